@@ -11,6 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
   libosd-dev libmcpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  fonts-dejavu-core                   # labels in the gallery contact sheet
 )
 
 missing=()
