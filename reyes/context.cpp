@@ -277,6 +277,7 @@ class Context::Impl {
   ContextOptions contextOptions_;
 
   Options options_;
+  std::map<std::string, std::string> declared_;  ///< Declare'd name -> type text
   std::shared_ptr<Attributes> attributes_;
   MovingTransform transform_;
   std::vector<Block> blocks_;
@@ -958,6 +959,15 @@ void Context::Impl::HandleOption(const Request& r) {
         Error(r, "Display needs a name and a mode");
         return;
       }
+      for (size_t start = 0; start <= d.mode.size();) {
+        size_t end = std::min(d.mode.find(',', start), d.mode.size());
+        std::string item = d.mode.substr(start, end - start);
+        item.erase(0, std::min(item.size(), item.find_first_not_of(' ')));
+        item.erase(item.find_last_not_of(' ') + 1);
+        auto it = declared_.find(item);
+        if (it != declared_.end()) d.declared.insert(*it);
+        start = end + 1;
+      }
       if (!add) o.displays.clear();
       o.displays.push_back(std::move(d));
       return;
@@ -1144,8 +1154,12 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
     return;
   }
   switch (r.id) {
-    case RequestId::version:
     case RequestId::Declare:
+      // The parser checks and applies declarations; kept here only to type
+      // the arbitrary output variables a later Display names.
+      declared_[ArgString(r, 0)] = ArgString(r, 1);
+      return;
+    case RequestId::version:
     case RequestId::ArchiveRecord: return;
     case RequestId::ErrorHandler: options_.errorHandler = ArgString(r, 0); return;
     case RequestId::FrameBegin:

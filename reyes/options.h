@@ -47,6 +47,9 @@ struct Display {
   std::string mode;  ///< "rgb", "rgba", "z", or an AOV name
   rib::ParamList params;
   rib::Location loc;
+  /// Declare'd types ("varying color") of the mode's comma-separated items,
+  /// as in force at this Display (the pipeline types AOVs with them).
+  std::map<std::string, std::string> declared;
 };
 
 /// One DisplayChannel request.

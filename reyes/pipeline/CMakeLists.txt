@@ -1,5 +1,6 @@
 # The Reyes pipeline: bound, cull, split, dice, shade, and bucketed hiding.
 add_library(reyes_pipeline
+  aov.cpp
   pipeline.cpp
   shade.cpp
   shading.cpp

@@ -13,6 +13,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -20,6 +21,7 @@
 #include "hider/hider.h"
 #include "primitives/parametric.h"
 #include "primitives/primitive.h"
+#include "reyes/pipeline/aov.h"
 #include "reyes/pipeline/shade.h"
 #include "reyes/pipeline/shading.h"
 
@@ -215,6 +217,7 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> FrontFacingRuns(
       while (end < grid.nu && !backfacing(end, j)) ++end;
       auto part = std::make_shared<hider::ShadedGridStorage>();
       part->Resize(end - i, 1);
+      for (size_t a = 0; a < shaded.aovData.size(); ++a) part->AddAov(shaded.aovData[a].first, shaded.aovComponents[a]);
       part->matte = shaded.matte;
       part->interpolation = shaded.interpolation;
       const int width = end - i + 1;
@@ -229,6 +232,9 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> FrontFacingRuns(
             part->ci[ch][to] = shaded.ci[ch][from];
             part->oi[ch][to] = shaded.oi[ch][from];
           }
+          for (size_t a = 0; a < shaded.aovData.size(); ++a)
+            for (int ch = 0; ch < shaded.aovComponents[a]; ++ch)
+              part->aovData[a].second[ch * 2 * width + to] = shaded.aovData[a].second[ch * n + from];
         }
       runs.push_back(std::move(part));
       i = end;
@@ -242,14 +248,15 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> FrontFacingRuns(
 class Renderer {
  public:
   Renderer(const Scene& scene, const RenderSettings& settings, rib::DiagnosticSink& sink,
-           hider::Hider& hider)
+           hider::Hider& hider, std::unique_ptr<ShaderLibrary> library)
       : scene_(scene),
         settings_(settings),
         sink_(sink),
         hider_(hider),
         frame_(hider.GetFrame()),
         rasterFromCamera_(scene.spaces.RasterFromCamera()),
-        perspective_(scene.options.projection == ProjectionKind::Perspective) {
+        perspective_(scene.options.projection == ProjectionKind::Perspective),
+        library_(std::move(library)) {
     const Options& o = scene.options;
     nearClip_ = std::max(static_cast<double>(o.nearClip), 1e-10);
     farClip_ = o.farClip;
@@ -315,8 +322,8 @@ class Renderer {
   tbb::task_group tasks_;
   tbb::enumerable_thread_specific<std::unique_ptr<hider::Bucket>> buckets_;
   tbb::enumerable_thread_specific<Grid> grids_;
-  std::unique_ptr<OnceReporter> report_;
   std::unique_ptr<ShaderLibrary> library_;
+  std::unique_ptr<OnceReporter> report_;
   std::vector<std::unique_ptr<slvm::vm::ShaderInstance>> lightInstances_;  // per Scene::lights, null: none
   tbb::enumerable_thread_specific<std::unique_ptr<GridShader>> gridShaders_;
   std::mutex schedule_;  // guards the fields below
@@ -339,7 +346,7 @@ void Renderer::Prepare() {
   const Scene& scene = scene_;
   records_.resize(scene.primitives.size());
   report_ = std::make_unique<OnceReporter>(sink_);
-  library_ = std::make_unique<ShaderLibrary>(scene.options, sink_);
+  if (!library_) library_ = std::make_unique<ShaderLibrary>(scene.options, sink_);
   lightInstances_.resize(scene.lights.size());
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& light = scene.lights[i];
@@ -369,6 +376,7 @@ void Renderer::Prepare() {
     if (info.oneSided) info.fields.Add(GridField::Ng);
     const Matrix4& cameraFromObject = rec.cameraFromObject.First();
     BindShaders(rec, info);
+    AddAovFields(frame_.Options().aovs, info.fields);
     DisplacementBound db = a.GetDisplacementBound();
     if (db.sphere > 0.0f) {
       LocalSpaces local;
@@ -679,6 +687,8 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
         ProjectGrid(grid, rasterFromCamera_, *storage, &x0, &y0, &x1, &y1);
         if (shader && piece.info->shading.surface) shader->CopyColors(*storage);
         else ShadeFallback(grid, piece.info->surface, perspective_, *storage);
+        if (!frame_.Options().aovs.empty())
+          GatherAovs(frame_.Options().aovs, grid, shader, piece.info->shading, perspective_, *storage);
         shadedPoints_ += static_cast<uint64_t>(grid.VertexCount());
         storage->matte = piece.info->matte;
         storage->interpolation = piece.info->interpolation;
@@ -868,6 +878,53 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
                  RenderStats* stats) {
   const Options& o = scene.options;
   hider::FrameOptions frameOptions = ToFrameOptions(o);
+  auto library = std::make_unique<ShaderLibrary>(o, sink);
+  std::vector<Display> displays;
+  std::vector<std::string> modes;  // per display: the mode for the hider, "" = refused
+  if (settings.writeDisplays) {
+    displays = o.displays;
+    if (displays.empty()) {
+      Display d;
+      d.name = settings.defaultDisplay;
+      d.type = "openexr";
+      d.mode = "rgba";
+      d.loc = scene.worldBegin;
+      displays.push_back(d);
+    }
+    // The AOVs of every display, typed (aov.h) before the frame is laid out.
+    std::vector<const ShaderBinding*> bound;  // one binding per shader name, found on first need
+    auto outputType = [&](const std::string& name) -> std::string {
+      if (bound.empty()) {
+        std::set<std::string> names;
+        for (const Primitive& rec : scene.primitives) {
+          const Attributes& a = *rec.attributes;
+          for (const ShaderBinding* b : {a.surface.get(), a.atmosphere.get(), a.displacement.get()})
+            if (b && names.insert(b->name).second) bound.push_back(b);
+        }
+      }
+      for (const ShaderBinding* b : bound) {
+        std::shared_ptr<const slvm::vm::Shader> s = library->Find(b->name, b->loc);
+        if (!s) continue;
+        const slvm::Program& prog = s->program();
+        const int idx = prog.FindParameter(name);
+        if (idx < 0) continue;
+        const slvm::Register& reg = prog.registers[static_cast<size_t>(prog.parameters[static_cast<size_t>(idx)].reg)];
+        if (reg.output) return AovTypeName(static_cast<int>(reg.type.base), reg.type.arrayLen);
+      }
+      return "";
+    };
+    for (const Display& d : displays) {
+      std::vector<hider::AovChannel> aovs = frameOptions.aovs;
+      try {
+        modes.push_back(ResolveDisplayMode(d, o, outputType, &aovs));
+        frameOptions.aovs = std::move(aovs);
+      } catch (const std::exception& e) {
+        modes.emplace_back();
+        sink.Error(d.loc.file ? d.loc : scene.worldBegin,
+                   "Display \"" + d.name + "\": " + e.what() + "; this display is skipped");
+      }
+    }
+  }
   std::unique_ptr<hider::Frame> frame;
   try {
     frame = std::make_unique<hider::Frame>(frameOptions);
@@ -877,17 +934,11 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
   }
   std::vector<hider::DisplaySpec> specs;
   if (settings.writeDisplays) {
-    std::vector<Display> displays = o.displays;
-    if (displays.empty()) {
-      Display d;
-      d.name = settings.defaultDisplay;
-      d.type = "openexr";
-      d.mode = "rgba";
-      d.loc = scene.worldBegin;
-      displays.push_back(d);
-    }
-    for (const Display& d : displays) {
+    for (size_t i = 0; i < displays.size(); ++i) {
+      const Display& d = displays[i];
+      if (modes[i].empty()) continue;
       hider::DisplaySpec spec = ToDisplaySpec(d, o);
+      spec.mode = modes[i];
       try {
         hider::CreateDisplay(spec);
         hider::SelectChannels(*frame, spec.mode);
@@ -902,7 +953,7 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
   try {
     hider::Hider hider(frameOptions, specs);
     hider.Open();
-    Renderer renderer(scene, settings, sink, hider);
+    Renderer renderer(scene, settings, sink, hider, std::move(library));
     return renderer.Run(stats);
   } catch (const std::exception& e) {
     sink.Error(scene.worldBegin, std::string("cannot render: ") + e.what());

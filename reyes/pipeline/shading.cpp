@@ -421,4 +421,26 @@ void GridShader::CopyColors(hider::ShadedGridStorage& out) {
   }
 }
 
+bool GridShader::FetchAov(const std::string& name, int components, const PrimitiveShading& ps, float* dst) {
+  const int n = grid_.Size();
+  slvm::vm::ValueView view;
+  for (const ShaderInstance* inst : {ps.atmosphere, ps.surface, ps.displacement}) {
+    if (!inst || !inst->shader) continue;
+    const Program& prog = inst->shader->program();
+    const int idx = prog.FindParameter(name);
+    if (idx < 0 || !prog.registers[static_cast<size_t>(prog.parameters[static_cast<size_t>(idx)].reg)].output)
+      continue;
+    view = grid_.Parameter(*inst, name);
+    if (view.f) break;
+  }
+  if (!view.f && grid_.HasGlobal(name)) view = grid_.GlobalView(name);
+  if (!view.f || view.type.IsArray()) return false;
+  const int have = view.type.Components();
+  if (have < 1) return false;
+  for (int c = 0; c < components; ++c)
+    for (int k = 0; k < n; ++k) dst[static_cast<size_t>(c) * static_cast<size_t>(n) + static_cast<size_t>(k)] =
+        view.At(k, std::min(c, have - 1));
+  return true;
+}
+
 }  // namespace reyes

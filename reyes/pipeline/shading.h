@@ -109,6 +109,11 @@ class GridShader {
   bool Shade(Grid& grid, const PrimitiveShading& ps, bool perspective, double bound);
   /// Copies Ci and Oi of the last Shade into out (sized to the grid).
   void CopyColors(hider::ShadedGridStorage& out);
+  /// Copies `components` planes of the value called name after the last
+  /// Shade into dst: an output parameter of the atmosphere, surface or
+  /// displacement shader, else a global the shading grid holds. False when
+  /// there is none.
+  bool FetchAov(const std::string& name, int components, const PrimitiveShading& ps, float* dst);
 
  private:
   SceneServices services_;

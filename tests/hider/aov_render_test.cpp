@@ -1,0 +1,343 @@
+// End to end from RIB: displays, channels, AOVs, crop windows and depth,
+// rendered through the Context and the pipeline into files that are read
+// back through OpenImageIO and checked against closed forms.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hider/sampler.h"
+#include "reyes/context.h"
+#include "reyes/pipeline/pipeline.h"
+#include "rib/parser.h"
+#include "tests/hider/image_files.h"
+
+namespace {
+
+using hidertest::Read;
+using hidertest::ReadImage;
+using hidertest::ScopedDir;
+
+struct Result {
+  rib::CollectingSink sink;
+  int renders = 0;
+  bool ok = true;
+  std::string Messages() const {
+    std::string all;
+    for (const std::string& l : sink.lines) all += l + "\n";
+    return all;
+  }
+};
+
+/// Parses and renders rib; `settings` may set a cancel flag or onBlock.
+std::unique_ptr<Result> RenderRib(const std::string& rib, reyes::RenderSettings settings = {}) {
+  auto result = std::make_unique<Result>();
+  reyes::ContextOptions options;
+  options.defaultSearchPaths["shader"] = REYES_SHADER_DIR;
+  reyes::Context context(
+      result->sink,
+      [&](std::shared_ptr<const reyes::Scene> scene) {
+        result->ok = reyes::RenderScene(*scene, settings, result->sink, nullptr) && result->ok;
+        ++result->renders;
+      },
+      options);
+  rib::Parser parser(context, result->sink);
+  parser.ParseString(rib, "test.rib");
+  return result;
+}
+
+/// An orthographic camera whose screen [-1, 1]^2 fills a size x size image.
+std::string Camera(int size, const std::string& extra = "") {
+  return "Format " + std::to_string(size) + " " + std::to_string(size) +
+         " 1\nScreenWindow -1 1 -1 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\n"
+         "Option \"limits\" \"bucketsize\" [8 8]\n" +
+         extra;
+}
+
+/// A bilinear patch covering the screen (s to the right, t down) at depth z.
+std::string ScreenPatch(double z) {
+  const std::string d = std::to_string(z);
+  return "Patch \"bilinear\" \"P\" [-1 1 " + d + " 1 1 " + d + " -1 -1 " + d + " 1 -1 " + d + "]\n";
+}
+
+/// The mean of f(x, y) over the raster positions of pixel (px, py)'s 4x4
+/// samples: what a box filter of width 1 makes of a value varying over the
+/// pixel (the samples are jittered, so not the value at the pixel centre).
+template <typename F>
+double SampleMean(int px, int py, F f) {
+  const hider::PixelSampler sampler(4, 4);
+  hider::PixelSample samples[16];
+  sampler.Generate(px, py, samples);
+  double sum = 0;
+  for (const hider::PixelSample& ps : samples) sum += f(double(ps.x), double(ps.y));
+  return sum / 16.0;
+}
+
+std::string Quote(const std::filesystem::path& p) {
+  return "\"" + p.string() + "\"";
+}
+
+TEST(RenderDisplays, SeveralDisplaysOneMultiChannelExrHalfAndFloat) {
+  const ScopedDir dir("render_multi");
+  const auto rgba = dir.path / "rgba.exr", multi = dir.path / "multi.exr",
+             half = dir.path / "st_half.exr";
+  const std::string rib = Camera(16) + "Display " + Quote(rgba) + " \"openexr\" \"rgba\"\n" +
+                          "Display \"+" + multi.string() +
+                          "\" \"openexr\" \"rgbaz,s,t,P\" \"string type\" [\"float\"]\n" +
+                          "Display \"+" + half.string() + "\" \"openexr\" \"s,t\"\n" +
+                          "WorldBegin\nShadingInterpolation \"smooth\"\nSurface \"constant\"\n" +
+                          ScreenPatch(3.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  ASSERT_TRUE(r->ok) << r->Messages();
+  EXPECT_EQ(r->sink.ErrorCount(), 0) << r->Messages();
+
+  const ReadImage a = Read(rgba.string());
+  EXPECT_EQ(a.spec.nchannels, 4);
+  EXPECT_EQ(a.spec.format, OIIO::TypeDesc::HALF);  // half by default
+
+  const ReadImage m = Read(multi.string());
+  ASSERT_EQ(m.spec.width, 16);
+  ASSERT_EQ(m.spec.height, 16);
+  std::vector<std::string> names = m.spec.channelnames;
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"A", "B", "G", "P.x", "P.y", "P.z", "R", "Z", "s", "t"}));
+  for (const auto& f : m.spec.channelformats) EXPECT_EQ(f, OIIO::TypeDesc::FLOAT);
+  const ReadImage h = Read(half.string());
+  EXPECT_EQ(h.spec.format, OIIO::TypeDesc::HALF);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      // s, t are linear across the patch: the box filter over the pixel gives the centre value.
+      const float s = float(SampleMean(x, y, [](double sx, double) { return sx / 16.0; }));
+      const float t = float(SampleMean(x, y, [](double, double sy) { return sy / 16.0; }));
+      EXPECT_NEAR(m.At(x, y, "s"), s, 2e-5f) << x << "," << y;
+      EXPECT_NEAR(m.At(x, y, "t"), t, 2e-5f) << x << "," << y;
+      EXPECT_NEAR(h.At(x, y, "s"), s, 1e-3f);  // half: 11 bits
+      EXPECT_NEAR(h.At(x, y, "t"), t, 1e-3f);
+      EXPECT_EQ(m.At(x, y, "Z"), 3.0f);  // depth of the plane
+      EXPECT_NEAR(m.At(x, y, "P.z"), 3.0f, 1e-6f);
+      EXPECT_NEAR(m.At(x, y, "P.x"), 2.0f * s - 1.0f, 2e-5f);  // camera space
+      EXPECT_NEAR(m.At(x, y, "P.y"), 1.0f - 2.0f * t, 2e-5f);
+      EXPECT_EQ(m.At(x, y, "A"), 1.0f);
+      EXPECT_EQ(a.At(x, y, "R"), 1.0f);  // constant white
+    }
+}
+
+// Sides 1 hands the hider the front-facing runs of mixed grids: their AOVs too.
+TEST(RenderDisplays, NormalOfASphereAtPixelCentres) {
+  for (const std::string sides : {"Sides 2\n", "Sides 1\n"}) {
+    SCOPED_TRACE(sides);
+    const ScopedDir dir("render_sphere");
+    const auto out = dir.path / "n.exr";
+    const int size = 32;
+    const std::string rib = Camera(size, "ShadingRate 0.25\n") + "Display " + Quote(out) +
+                            " \"openexr\" \"N,Ng,a\" \"string type\" [\"float\"]\n" +
+                            "WorldBegin\nShadingInterpolation \"smooth\"\nSurface \"matte\"\n" +
+                            sides +
+
+                            "Translate 0 0 5\nSphere 1 -1 1 360\nWorldEnd\n";
+    auto r = RenderRib(rib);
+    ASSERT_TRUE(r->ok) << r->Messages();
+    const ReadImage img = Read(out.string());
+    ASSERT_EQ(img.spec.width, size);
+    int checked = 0;
+    for (int py = 0; py < size; ++py)
+      for (int px = 0; px < size; ++px) {
+        const double x = 2.0 * (px + 0.5) / size - 1.0, y = 1.0 - 2.0 * (py + 0.5) / size;
+        if (x * x + y * y > 0.75 * 0.75) continue;
+        ASSERT_EQ(img.At(px, py, "A"), 1.0f);
+        // The outward normal of the unit sphere seen from -z, in camera space.
+        const double expect[3] = {x, y, -std::sqrt(1.0 - x * x - y * y)};
+        for (const char* name : {"N", "Ng"}) {
+          const std::string base(name);
+          const double v[3] = {img.At(px, py, base + ".x"), img.At(px, py, base + ".y"),
+                               img.At(px, py, base + ".z")};
+          const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+          ASSERT_GT(len, 0.0);
+          for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(v[c] / len, expect[c], 0.01) << name << " at " << px << "," << py;
+        }
+        ++checked;
+      }
+    EXPECT_GT(checked, 400);
+    // Where no surface is, every AOV is 0.
+    EXPECT_EQ(img.At(0, 0, "N.x"), 0.0f);
+    EXPECT_EQ(img.At(0, 0, "N.z"), 0.0f);
+    EXPECT_EQ(img.At(0, 0, "A"), 0.0f);
+  }
+}
+
+TEST(RenderDisplays, CropWindowWritesItsDataWindowWithTheSameValues) {
+  const ScopedDir dir("render_crop");
+  const auto out = dir.path / "crop.exr";
+  const std::string rib = Camera(32, "CropWindow 0.25 0.75 0.125 0.5\n") + "Display " + Quote(out) +
+                          " \"openexr\" \"rgba,s,t\" \"string type\" [\"float\"]\n" +
+                          "WorldBegin\nShadingInterpolation \"smooth\"\nSurface \"constant\"\n" +
+                          ScreenPatch(2.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  ASSERT_TRUE(r->ok) << r->Messages();
+  const ReadImage img = Read(out.string());
+  // Pixels whose centres are inside the window: x 8..23, y 4..15.
+  EXPECT_EQ(img.spec.x, 8);
+  EXPECT_EQ(img.spec.y, 4);
+  EXPECT_EQ(img.spec.width, 16);
+  EXPECT_EQ(img.spec.height, 12);
+  EXPECT_EQ(img.spec.full_width, 32);
+  EXPECT_EQ(img.spec.full_height, 32);
+  for (int y = 4; y < 16; ++y)
+    for (int x = 8; x < 24; ++x) {
+      EXPECT_NEAR(img.At(x, y, "s"), SampleMean(x, y, [](double sx, double) { return sx / 32.0; }),
+                  2e-5);
+      EXPECT_NEAR(img.At(x, y, "t"), SampleMean(x, y, [](double, double sy) { return sy / 32.0; }),
+                  2e-5);
+      EXPECT_EQ(img.At(x, y, "A"), 1.0f);
+    }
+}
+
+/// Writes a surface shader with output variables into dir.
+void WriteAovShader(const std::filesystem::path& dir) {
+  std::ofstream(dir / "aovsurf.sl") << "surface aovsurf(output varying color diffuse = 0;\n"
+                                       "                 output varying float depth = 0;\n"
+                                       "                 output varying float unused = 0;) {\n"
+                                       "  diffuse = color(s, t, 0.25);\n"
+                                       "  depth = zcomp(P);\n"
+                                       "  Oi = Os;\n"
+                                       "  Ci = Oi * Cs;\n"
+                                       "}\n";
+}
+
+TEST(RenderDisplays, ShaderOutputVariablesDeclaredInlineOrFoundInTheShader) {
+  const ScopedDir dir("render_outputs");
+  WriteAovShader(dir.path);
+  const auto declared = dir.path / "declared.exr", inlined = dir.path / "inline.exr";
+  const std::string rib =
+      Camera(16) + "Option \"searchpath\" \"shader\" [\"" + dir.path.string() + ":&\"]\n" +
+      "Declare \"diffuse\" \"varying color\"\n" + "Display " + Quote(declared) +
+      " \"openexr\" \"diffuse,depth\" \"string type\" [\"float\"]\n" + "Display \"+" +
+      inlined.string() +
+      "\" \"openexr\" \"varying color diffuse,Ci\" \"string type\" [\"float\"]\n" +
+      "WorldBegin\nShadingInterpolation \"smooth\"\nColor [0.5 0.25 1]\nSurface \"aovsurf\"\n" +
+      ScreenPatch(4.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  ASSERT_TRUE(r->ok) << r->Messages();
+  EXPECT_EQ(r->sink.ErrorCount(), 0) << r->Messages();
+  const ReadImage d = Read(declared.string());
+  const ReadImage i = Read(inlined.string());
+  // "depth" is typed by the shader's own declaration (float).
+  ASSERT_GE(d.Channel("depth"), 0);
+  ASSERT_GE(i.Channel("diffuse.r"), 0);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const float s = float(SampleMean(x, y, [](double sx, double) { return sx / 16.0; }));
+      const float t = float(SampleMean(x, y, [](double, double sy) { return sy / 16.0; }));
+      EXPECT_NEAR(d.At(x, y, "diffuse.r"), s, 2e-5f);
+      EXPECT_NEAR(d.At(x, y, "diffuse.g"), t, 2e-5f);
+      EXPECT_NEAR(d.At(x, y, "diffuse.b"), 0.25f, 1e-6f);
+      EXPECT_NEAR(d.At(x, y, "depth"), 4.0f, 1e-5f);
+      EXPECT_NEAR(i.At(x, y, "diffuse.r"), s, 2e-5f);
+      EXPECT_NEAR(i.At(x, y, "Ci.r"), 0.5f, 1e-6f);
+      EXPECT_NEAR(i.At(x, y, "Ci.g"), 0.25f, 1e-6f);
+      EXPECT_NEAR(i.At(x, y, "Ci.b"), 1.0f, 1e-6f);
+    }
+}
+
+TEST(RenderDisplays, AovsCompositeLikeCiWeightedByOpacity) {
+  const ScopedDir dir("render_composite");
+  const auto out = dir.path / "comp.exr";
+  // Left half: red at opacity 0.5 over opaque green; right half: the green only.
+  const std::string rib = Camera(16) + "Display " + Quote(out) +
+                          " \"openexr\" \"rgba,Cs,s\" \"string type\" [\"float\"]\n" +
+                          "WorldBegin\nShadingInterpolation \"smooth\"\nSurface \"constant\"\n"
+                          "AttributeBegin\nColor [1 0 0]\nOpacity [0.5 0.5 0.5]\n"
+                          "Patch \"bilinear\" \"P\" [-1 1 2 0 1 2 -1 -1 2 0 -1 2]\nAttributeEnd\n"
+                          "AttributeBegin\nColor [0 1 0]\n" +
+                          ScreenPatch(5.0) + "AttributeEnd\nWorldEnd\n";
+  auto r = RenderRib(rib);
+  ASSERT_TRUE(r->ok) << r->Messages();
+  const ReadImage img = Read(out.string());
+  for (int y = 0; y < 16; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      EXPECT_FLOAT_EQ(img.At(x, y, "Cs.r"), 0.5f);  // 0.5 * red
+      EXPECT_FLOAT_EQ(img.At(x, y, "Cs.g"), 0.5f);  // (1 - 0.5) * 1 * green
+      EXPECT_FLOAT_EQ(img.At(x, y, "R"), 0.5f);
+      EXPECT_FLOAT_EQ(img.At(x, y, "G"), 0.5f);
+      EXPECT_FLOAT_EQ(img.At(x, y, "A"), 1.0f);
+      // s: 0.5 * s of the half-width front patch + 0.5 * s of the full one.
+      const double sFront = SampleMean(x, y, [](double sx, double) { return sx / 8.0; });
+      const double sBack = SampleMean(x, y, [](double sx, double) { return sx / 16.0; });
+      EXPECT_NEAR(img.At(x, y, "s"), 0.5 * sFront + 0.5 * sBack, 2e-5);
+    }
+    for (int x = 8; x < 16; ++x) {
+      EXPECT_FLOAT_EQ(img.At(x, y, "Cs.r"), 0.0f);
+      EXPECT_FLOAT_EQ(img.At(x, y, "Cs.g"), 1.0f);
+    }
+  }
+}
+
+TEST(RenderDisplays, UnknownChannelRefusesOnlyItsDisplay) {
+  const ScopedDir dir("render_unknown");
+  const auto good = dir.path / "good.exr", bad = dir.path / "bad.exr";
+  const std::string rib = Camera(8) + "Display " + Quote(good) + " \"openexr\" \"rgba\"\n" +
+                          "Display \"+" + bad.string() +
+                          "\" \"openexr\" \"rgba,nosuchvariable\"\n" +
+                          "WorldBegin\nShadingInterpolation \"smooth\"\nSurface \"constant\"\n" +
+                          ScreenPatch(2.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  EXPECT_GE(r->sink.ErrorCount(), 1);
+  EXPECT_NE(r->Messages().find("test.rib:"), std::string::npos) << r->Messages();
+  EXPECT_NE(r->Messages().find("nosuchvariable"), std::string::npos) << r->Messages();
+  EXPECT_TRUE(std::filesystem::exists(good));
+  EXPECT_FALSE(std::filesystem::exists(bad));
+  EXPECT_EQ(hidertest::Entries(dir.path), std::vector<std::string>{"good.exr"});
+}
+
+TEST(RenderDisplays, InterruptedRenderLeavesAValidImageOfFinishedBuckets) {
+  const ScopedDir dir("render_cancel");
+  const auto out = dir.path / "partial.exr";
+  const std::string rib = Camera(32) + "Display " + Quote(out) + " \"openexr\" \"rgba\"\n" +
+                          "WorldBegin\nShadingInterpolation \"smooth\"\nSurface \"constant\"\n" +
+                          ScreenPatch(2.0) + "WorldEnd\n";
+  std::atomic<bool> cancel{false};
+  reyes::RenderSettings settings;
+  settings.cancel = &cancel;
+  int blocks = 0;
+  settings.onBlock = [&](const hider::PixelBlock&) {
+    if (++blocks == 2) cancel = true;  // as SIGINT would, after two buckets
+  };
+  auto r = RenderRib(rib, settings);
+  EXPECT_NE(r->Messages().find("render interrupted"), std::string::npos) << r->Messages();
+  EXPECT_EQ(hidertest::Entries(dir.path), std::vector<std::string>{"partial.exr"});
+  const ReadImage img = Read(out.string());
+  ASSERT_EQ(img.spec.width, 32);
+  int finished = 0;
+  for (int by = 0; by < 4; ++by)
+    for (int bx = 0; bx < 4; ++bx) {
+      const float a = img.At(bx * 8, by * 8, "A");
+      ASSERT_TRUE(a == 0.0f || a == 1.0f);
+      for (int y = by * 8; y < by * 8 + 8; ++y)
+        for (int x = bx * 8; x < bx * 8 + 8; ++x) ASSERT_EQ(img.At(x, y, "A"), a);
+      finished += a == 1.0f;
+    }
+  EXPECT_EQ(finished, blocks);
+  EXPECT_GE(finished, 2);
+  EXPECT_LT(finished, 16);
+}
+
+TEST(RenderDisplays, UnwritableDisplayLeavesNoFile) {
+  const ScopedDir dir("render_unwritable");
+  const auto out = dir.path / "missing" / "x.exr";
+  const std::string rib = Camera(8) + "Display " + Quote(out) + " \"openexr\" \"rgba\"\n" +
+                          "WorldBegin\nShadingInterpolation \"smooth\"\nSurface \"constant\"\n" +
+                          ScreenPatch(2.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  EXPECT_FALSE(r->ok);
+  EXPECT_GE(r->sink.ErrorCount(), 1);
+  EXPECT_TRUE(hidertest::Entries(dir.path).empty());
+}
+
+}  // namespace
