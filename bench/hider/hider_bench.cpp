@@ -1,12 +1,17 @@
 // Hider throughput on synthetic grids: point-in-micropolygon tests per
 // second and filtered pixels per second, one core, for PixelSamples 1x1,
-// 2x2 and 4x4.
+// 2x2 and 4x4 (1, 4 and 16 samples per pixel), without and with AOVs
+// (N, P and s: 7 more floats per sample). peak_rss_MB is the process's
+// peak resident memory so far.
 //
-//   build-hider/bin/hider_bench
+//   build/bin/hider_bench
 
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <vector>
 
 #include "hider/bucket.h"
 #include "hider/frame.h"
@@ -40,13 +45,32 @@ hider::ShadedGridStorage MakeGrid(float x0, float y0, float extent, float mpSize
 // amortised.
 constexpr int kLayers = 16;
 
-hider::FrameOptions Options(int samples) {
+double PeakRssMb() {
+  struct rusage usage {};
+  return getrusage(RUSAGE_SELF, &usage) == 0 ? double(usage.ru_maxrss) / 1024.0 : 0.0;
+}
+
+// The AOVs of the "with AOVs" runs.
+const std::vector<hider::AovChannel> kAovs = {{"N", "normal"}, {"P", "point"}, {"s", "float"}};
+
+// Gives a grid the AOV planes of kAovs (values from its raster position).
+void AddAovs(hider::ShadedGridStorage& g) {
+  const std::size_t n = g.x.size();
+  for (const hider::AovChannel& a : kAovs) {
+    float* d = g.AddAov(a.name, a.Components());
+    for (int c = 0; c < a.Components(); ++c)
+      for (std::size_t k = 0; k < n; ++k) d[std::size_t(c) * n + k] = c == 0 ? g.x[k] : c == 1 ? g.y[k] : g.z[k];
+  }
+}
+
+hider::FrameOptions Options(int samples, bool aovs = false) {
   hider::FrameOptions o;
   o.xResolution = 256;
   o.yResolution = 256;
   o.xSamples = o.ySamples = samples;
   o.filter = {"gaussian", 2.0f, 2.0f};
   o.bucketSize = 16;
+  if (aovs) o.aovs = kAovs;
   return o;
 }
 
@@ -54,9 +78,13 @@ hider::FrameOptions Options(int samples) {
 // into a 16x16 bucket, several layers deep.
 void BM_SampleOpaque(benchmark::State& state) {
   const int samples = int(state.range(0));
-  const hider::Frame frame(Options(samples));
+  const bool aovs = state.range(1) != 0;
+  const hider::Frame frame(Options(samples, aovs));
   std::vector<hider::ShadedGridStorage> layers;
-  for (int l = 0; l < kLayers; ++l) layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, 1.0f, 20.0f - float(l), 1.0f, 10u + unsigned(l)));
+  for (int l = 0; l < kLayers; ++l) {
+    layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, 1.0f, 20.0f - float(l), 1.0f, 10u + unsigned(l)));
+    if (aovs) AddAovs(layers.back());
+  }
   std::vector<hider::ShadedGrid> views;
   for (auto& l : layers) views.push_back(l.View());
   hider::Bucket bucket(frame);
@@ -69,14 +97,19 @@ void BM_SampleOpaque(benchmark::State& state) {
     tested += bucket.Stats().samplesTested;
   }
   state.counters["samples_tested/s"] = benchmark::Counter(double(tested), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
 // Same with partly transparent grids (visible-point lists).
 void BM_SampleTransparent(benchmark::State& state) {
   const int samples = int(state.range(0));
-  const hider::Frame frame(Options(samples));
+  const bool aovs = state.range(1) != 0;
+  const hider::Frame frame(Options(samples, aovs));
   std::vector<hider::ShadedGridStorage> layers;
-  for (int l = 0; l < kLayers; ++l) layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, 1.0f, 20.0f - float(l), 0.4f, 20u + unsigned(l)));
+  for (int l = 0; l < kLayers; ++l) {
+    layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, 1.0f, 20.0f - float(l), 0.4f, 20u + unsigned(l)));
+    if (aovs) AddAovs(layers.back());
+  }
   std::vector<hider::ShadedGrid> views;
   for (auto& l : layers) views.push_back(l.View());
   hider::Bucket bucket(frame);
@@ -89,13 +122,16 @@ void BM_SampleTransparent(benchmark::State& state) {
     tested += bucket.Stats().samplesTested;
   }
   state.counters["samples_tested/s"] = benchmark::Counter(double(tested), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
 // Resolve: compositing plus the 2x2 gaussian filter, per output pixel.
 void BM_Resolve(benchmark::State& state) {
   const int samples = int(state.range(0));
-  const hider::Frame frame(Options(samples));
+  const bool aovs = state.range(1) != 0;
+  const hider::Frame frame(Options(samples, aovs));
   auto grid = MakeGrid(30.0f, 30.0f, 22.0f, 1.0f, 5.0f, 1.0f, 31u);
+  if (aovs) AddAovs(grid);
   hider::Bucket bucket(frame);
   bucket.Reset(2, 2);
   bucket.Insert(grid.View());
@@ -107,11 +143,13 @@ void BM_Resolve(benchmark::State& state) {
     pixels += std::uint64_t(block.rect.Width() * block.rect.Height());
   }
   state.counters["pixels/s"] = benchmark::Counter(double(pixels), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
 }  // namespace
 
-BENCHMARK(BM_SampleOpaque)->Arg(1)->Arg(2)->Arg(4)->ArgName("xy_samples");
-BENCHMARK(BM_SampleTransparent)->Arg(1)->Arg(2)->Arg(4)->ArgName("xy_samples");
-BENCHMARK(BM_Resolve)->Arg(1)->Arg(2)->Arg(4)->ArgName("xy_samples");
+// xy_samples 1, 2, 4: PixelSamples 1, 4, 16 per pixel; aovs 0 / 1.
+BENCHMARK(BM_SampleOpaque)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
+BENCHMARK(BM_SampleTransparent)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
+BENCHMARK(BM_Resolve)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
 BENCHMARK_MAIN();

@@ -19,3 +19,7 @@ target_link_libraries(hider_render_test PRIVATE reyes_pipeline reyes_state rib T
                       OpenImageIO::OpenImageIO GTest::gtest_main)
 target_compile_definitions(hider_render_test PRIVATE REYES_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
 gtest_discover_tests(hider_render_test DISCOVERY_TIMEOUT 60)
+
+# Ctrl-C (SIGINT) during a render of the reyes command.
+add_test(NAME hider.interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:reyes_cmd> oiiotool)

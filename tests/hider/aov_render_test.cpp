@@ -78,6 +78,41 @@ double SampleMean(int px, int py, F f) {
   return sum / 16.0;
 }
 
+/// Renders rib into memory (no display): channels R G B A Z of every pixel.
+struct Pixels {
+  int width = 0, height = 0;
+  std::vector<float> data;  ///< 5 floats per pixel, rows top down
+  float At(int x, int y, int c) const {
+    return data[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 5 + std::size_t(c)];
+  }
+};
+
+Pixels RenderPixels(const std::string& rib, const std::string& size) {
+  Pixels p;
+  reyes::RenderSettings settings;
+  settings.writeDisplays = false;
+  settings.onBlock = [&](const hider::PixelBlock& block) {
+    for (int y = block.rect.y0; y < block.rect.y1; ++y)
+      for (int x = block.rect.x0; x < block.rect.x1; ++x)
+        for (int c = 0; c < 5; ++c)
+          p.data[(std::size_t(y) * std::size_t(p.width) + std::size_t(x)) * 5 + std::size_t(c)] =
+              block.At(x, y, c);
+  };
+  p.width = p.height = std::stoi(size);
+  p.data.assign(std::size_t(p.width) * std::size_t(p.height) * 5, -1.0f);
+  auto r = RenderRib(rib, settings);
+  EXPECT_TRUE(r->ok) << r->Messages();
+  EXPECT_EQ(r->sink.ErrorCount(), 0) << r->Messages();
+  return p;
+}
+
+double AlphaSum(const Pixels& p) {
+  double sum = 0;
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x) sum += p.At(x, y, 3);
+  return sum;
+}
+
 std::string Quote(const std::filesystem::path& p) {
   return "\"" + p.string() + "\"";
 }
@@ -338,6 +373,109 @@ TEST(RenderDisplays, UnwritableDisplayLeavesNoFile) {
   EXPECT_FALSE(r->ok);
   EXPECT_GE(r->sink.ErrorCount(), 1);
   EXPECT_TRUE(hidertest::Entries(dir.path).empty());
+}
+
+// Coverage from RIB: a diced Disk of known radius sums to its area in
+// alpha within 0.5% (PixelSamples 4 4, box filter), both projections.
+TEST(RenderChecks, DiskCoverageOrthographicAndPerspective) {
+  const double kPi = 3.14159265358979323846;
+  {
+    // Screen [-1, 1] over 64 pixels: radius 0.5 is 16 pixels.
+    const Pixels p = RenderPixels(Camera(64) +
+                                      "WorldBegin\nSurface \"constant\"\nTranslate 0.03 -0.02 5\n"
+                                      "Disk 0 0.5 360\nWorldEnd\n",
+                                  "64");
+    const double area = kPi * 16.0 * 16.0;
+    EXPECT_NEAR(AlphaSum(p), area, 0.005 * area);
+  }
+  {
+    // fov 40 over 96 pixels: a disk of radius 1 at depth 8 facing the eye
+    // projects to a circle of radius (1/8) / tan(20 deg) * 48 pixels.
+    const Pixels p = RenderPixels(
+        "Format 96 96 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\n"
+        "Projection \"perspective\" \"fov\" [40]\n"
+        "WorldBegin\nSurface \"constant\"\nTranslate 0.1 0.05 8\nDisk 0 1 360\nWorldEnd\n",
+        "96");
+    const double radius = 0.125 / std::tan(20.0 * kPi / 180.0) * 48.0;
+    const double area = kPi * radius * radius;
+    EXPECT_NEAR(AlphaSum(p), area, 0.005 * area);
+  }
+}
+
+// Watertight from RIB: a patch split into many grids of many micropolygons
+// renders exactly 1.0 in every pixel, at every bucket edge.
+TEST(RenderChecks, WatertightPatchIsExactlyOne) {
+  const Pixels p =
+      RenderPixels(Camera(40, "ShadingRate 0.3\nOption \"limits\" \"gridsize\" [64]\n") +
+                       "WorldBegin\nSurface \"constant\"\nRotate 17 0 0 1\nTranslate 0 0 3\n"
+                       "Patch \"bilinear\" \"P\" [-3 3 0 3 3 0 -3 -3 0 3 -3 1]\nWorldEnd\n",
+                   "40");
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) {
+      ASSERT_EQ(p.At(x, y, 3), 1.0f) << x << "," << y;
+      ASSERT_EQ(p.At(x, y, 0), 1.0f) << x << "," << y;
+    }
+}
+
+// Every filter keeps a constant image constant through the pipeline, whose
+// buckets must receive every grid within the filter margin.
+TEST(RenderChecks, EveryFilterKeepsAConstantImageConstantAtBucketEdges) {
+  const char* filters[] = {
+      "box 1 1",  "triangle 2 2",    "catmull-rom 4 4",     "gaussian 3 1.5",
+      "sinc 4 4", "mitchell 4 4",    "blackman-harris 4 4", "separable-catmull-rom 4 4",
+      "disk 3 3", "bessel 6.49 6.49"};
+  for (const char* f : filters) {
+    std::string name(f), widths;
+    widths = name.substr(name.find(' ') + 1);
+    name = name.substr(0, name.find(' '));
+    const Pixels p = RenderPixels(
+        "Format 24 24 1\nScreenWindow -1 1 -1 1\nPixelSamples 3 2\nPixelFilter \"" + name + "\" " +
+            widths +
+            "\nOption \"limits\" \"bucketsize\" [8 8]\n"
+            "WorldBegin\nSurface \"constant\"\nColor [0.25 0.5 0.75]\nTranslate 0 0 2\n"
+            "Patch \"bilinear\" \"P\" [-2 2 0 2 2 0 -2 -2 0 2 -2 0]\nWorldEnd\n",
+        "24");
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 24; ++x)
+        for (int c = 0; c < 3; ++c)
+          ASSERT_NEAR(p.At(x, y, c), 0.25f * float(c + 1), 2e-6f)
+              << name << " pixel " << x << "," << y;
+  }
+}
+
+// Exposure and Quantize from RIB reach the integer displays.
+TEST(RenderChecks, ExposureAndQuantizeFromRib) {
+  const ScopedDir dir("render_quantize");
+  const auto tif = dir.path / "q.tif", png = dir.path / "d.png";
+  // 0.125 exposed by gain 2, gamma 2: (0.25)^(1/2) = 0.5 -> 16 bits: 32767.5 + 0.5 rounds to 32768.
+  const std::string rib = Camera(8) + "Exposure 2 2\nQuantize \"rgba\" 65535 0 65535 0\n" +
+                          "Display " + Quote(tif) + " \"tiff\" \"rgb\"\n" +
+                          "WorldBegin\nSurface \"constant\"\nColor [0.125 0.125 0.125]\n" +
+                          ScreenPatch(2.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  ASSERT_TRUE(r->ok) << r->Messages();
+  auto in = OIIO::ImageInput::open(tif.string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
+  std::vector<unsigned short> codes(8 * 8 * 3);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT16, codes.data()));
+  for (unsigned short c : codes) ASSERT_EQ(c, 32768);
+  // Dither 0.5 on 8 bits: 127.5 + [-0.5, 0.5) gives 127 or 128, half each on average.
+  auto r2 = RenderRib(
+      Camera(32) + "Exposure 2 2\nQuantize \"rgba\" 255 0 255 0.5\nDisplay " + Quote(png) +
+      " \"png\" \"rgb\"\nWorldBegin\nSurface \"constant\"\nColor [0.125 0.125 0.125]\n" +
+      ScreenPatch(2.0) + "WorldEnd\n");
+  ASSERT_TRUE(r2->ok) << r2->Messages();
+  auto in2 = OIIO::ImageInput::open(png.string());
+  ASSERT_TRUE(in2);
+  std::vector<unsigned char> bytes(32 * 32 * 3);
+  ASSERT_TRUE(in2->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, bytes.data()));
+  double sum = 0;
+  for (unsigned char b : bytes) {
+    ASSERT_TRUE(b == 127 || b == 128) << int(b);
+    sum += b;
+  }
+  EXPECT_NEAR(sum / double(bytes.size()), 127.5, 0.1);
 }
 
 }  // namespace
