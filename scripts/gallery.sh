@@ -21,7 +21,7 @@ font=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
 [ -f "$font" ] || { echo "gallery: no $font: contact.png has no labels (index.html has)" >&2; font=""; }
 mkdir -p "$out/rib" "$out/exr" "$out/png" "$out/log"
 
-# name | parameters | displacement bound (shader space) | what it shows
+# name | parameters | displacement bound (shader space) | what it shows [| id suffix]
 shaders=(
   'gallery_bumps|"float Km" [0.06] "float frequency" [5]|0.06|round bumps on a lattice'
   'gallery_dents|"float Km" [0.1] "float frequency" [4] "float sharpness" [2]|0.1|hammered dents (noise turbulence)'
@@ -31,6 +31,7 @@ shaders=(
   'gallery_tiles|"float Km" [0.04]|0.04|bevelled tiles, grout grooves'
   'gallery_terrain|"float Km" [0.12]|0.12|fBm noise terrain'
   'gallery_thinridges|"float Km" [0.15]|0.15|stress: fins 0.15 high, 0.012 wide'
+  'gallery_thinridges|"float Km" [0.15]|0.05|the same with a bound 3x too small: counted as violations|_lowbound'
 )
 geometries=(sphere patch)
 modes=(displacement bump)
@@ -85,10 +86,10 @@ stat() { sed -n "s/^  $2  *\([0-9.]*\).*/\1/p" "$1" | head -1; }
 # render) and each file still renders alone.
 ids=() whats=()
 for entry in "${shaders[@]}"; do
-  IFS='|' read -r name params bound what <<<"$entry"
+  IFS='|' read -r name params bound what tag <<<"$entry"
   for geom in "${geometries[@]}"; do
     for mode in "${modes[@]}"; do
-      id=${name}_${geom}_${mode}
+      id=${name}${tag}_${geom}_${mode}
       ids+=("$id")
       scene "$name" "$params" "$bound" "$geom" "$mode" "$out/exr/$id.exr" >"$out/rib/$id.rib"
     done
@@ -120,8 +121,8 @@ rows=""
 total_mp=0 total_viol=0 total_time=0
 k=0
 for entry in "${shaders[@]}"; do
-  IFS='|' read -r name params bound what <<<"$entry"
-  rows+="<tr><th><a href=\"../../scenes/gallery/shaders/$name.sl\">$name</a><br><small>$what<br>"
+  IFS='|' read -r name params bound what tag <<<"$entry"
+  rows+="<tr><th><a href=\"../../scenes/gallery/shaders/$name.sl\">$name$tag</a><br><small>$what<br>"
   rows+="bound $bound (shader space)<br><code>$(sed 's/"/\&quot;/g' <<<"$params")</code></small></th>"
   for geom in "${geometries[@]}"; do
     for mode in "${modes[@]}"; do
@@ -137,13 +138,14 @@ for entry in "${shaders[@]}"; do
       compose+=("$out/exr/$id.exr" --pattern constant:color=0.16,0.17,0.19,1 "${size}x${size}" 4 --over
                 --ch R,G,B --colorconvert linear sRGB -d uint8 -o "$out/png/$id.png")
       if [ -n "$font" ]; then
-        compose+=(--text:x=4:y=14:size=12:color=1,1,0.8:font="$font" "${name#gallery_} $geom $mode"
+        compose+=(--text:x=4:y=14:size=12:color=1,1,0.8:font="$font" "${name#gallery_}${tag}"
+                  --text:x=4:y=28:size=11:color=1,1,0.8:font="$font" "$geom, $mode"
                   --text:x=4:y=$((size - 5)):size=11:color=0.8,0.9,1:font="$font"
                   "${secs} s, ${mp} mp, ${viol} viol.")
       fi
       cls=""; [ "$viol" != 0 ] && cls=' class="warn"'
       rows+="<td><img src=\"png/$id.png\" width=\"$size\" height=\"$size\" alt=\"$id\"><br>"
-      rows+="<b>${name#gallery_}</b> · $geom · $mode<br>$secs s · $mp micropolygons<br>"
+      rows+="<b>${name#gallery_}${tag}</b> · $geom · $mode<br>$secs s · $mp micropolygons<br>"
       rows+="<span$cls>$viol displacement-bound violations</span>"
       [ "$warnings" != 0 ] && rows+="<br><span class=\"warn\">$warnings warnings</span>"
       rows+="<br><a href=\"rib/$id.rib\">RIB</a> · <a href=\"log/$id.log\">stats</a></td>"
