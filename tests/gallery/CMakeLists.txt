@@ -7,3 +7,5 @@ add_test(NAME gallery.displace_vs_bump
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/displace_vs_bump.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
 add_test(NAME gallery.bound
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bound.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
+add_test(NAME gallery.default_scene
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/default_scene.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
