@@ -2,8 +2,6 @@
 // in-memory image, checked against closed forms.
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <cstring>
@@ -11,58 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "reyes/context.h"
-#include "reyes/pipeline/pipeline.h"
-#include "rib/parser.h"
+#include "tests/pipeline/render_rib.h"
 
 namespace {
 
-/// A rendered frame: r g b a per pixel, rows top to bottom.
-struct Image {
-  int width = 0, height = 0;
-  std::vector<float> rgba;
-  std::vector<float> depth;  ///< the Z channel
-  reyes::RenderStats stats;
-  int renders = 0;
-  float Alpha(int x, int y) const { return rgba[(size_t(y) * width + x) * 4 + 3]; }
-  float Red(int x, int y) const { return rgba[(size_t(y) * width + x) * 4]; }
-  double AlphaSum() const {
-    double sum = 0;
-    for (size_t i = 3; i < rgba.size(); i += 4) sum += rgba[i];
-    return sum;
-  }
-};
+using Image = pipelinetest::RenderedImage;
 
-/// Renders every world block of `rib` with `threads` workers (last one kept).
+/// Renders every world block of `rib` with `threads` workers (last one kept),
+/// expecting no error and one frame.
 Image Render(const std::string& rib, int threads = 2) {
-  Image image;
-  rib::CollectingSink sink;
-  // Allow more workers than cores so that 8 threads really run 8 ways.
-  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  tbb::task_arena arena(threads);
-  reyes::ContextOptions options;  // the standard shaders, as the reyes command finds them
-  options.defaultSearchPaths["shader"] = REYES_SHADER_DIR;
-  reyes::Context context(sink, [&](std::shared_ptr<const reyes::Scene> scene) {
-    image.width = scene->options.xResolution;
-    image.height = scene->options.yResolution;
-    image.rgba.assign(size_t(image.width) * image.height * 4, 0.0f);
-    image.depth.assign(size_t(image.width) * image.height, 0.0f);
-    reyes::RenderSettings settings;
-    settings.writeDisplays = false;
-    settings.onBlock = [&](const hider::PixelBlock& block) {
-      for (int y = block.rect.y0; y < block.rect.y1; ++y)
-        for (int x = block.rect.x0; x < block.rect.x1; ++x)
-          for (int c = 0; c < 5; ++c) {
-            if (c < 4) image.rgba[(size_t(y) * image.width + x) * 4 + c] = block.At(x, y, c);
-            else image.depth[size_t(y) * image.width + x] = block.At(x, y, c);
-          }
-    };
-    arena.execute([&] { EXPECT_TRUE(reyes::RenderScene(*scene, settings, sink, &image.stats)); });
-    ++image.renders;
-  }, options);
-  rib::Parser parser(context, sink);
-  parser.ParseString(rib, "test.rib");
-  EXPECT_EQ(sink.ErrorCount(), 0) << (sink.lines.empty() ? "" : sink.lines.front());
+  Image image = pipelinetest::RenderRib(rib, threads);
+  EXPECT_EQ(image.errors, 0) << (image.lines.empty() ? "" : image.lines.front());
   EXPECT_EQ(image.renders, 1);
   return image;
 }
@@ -159,21 +116,7 @@ TEST(Pipeline, OrthographicDiskCoverageMatchesItsArea) {
   EXPECT_NEAR(image.AlphaSum(), expected, 0.005 * expected);
 }
 
-/// Every pixel whose centre is at least `margin` inside the silhouette
-/// (inside(x, y) on the pixel's centre and its four corners pushed by margin)
-/// must be fully covered.
-template <class Inside>
-int HolesInside(const Image& image, double margin, Inside inside) {
-  int holes = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      double cx = x + 0.5, cy = y + 0.5;
-      bool deep = inside(cx, cy) && inside(cx - margin, cy - margin) && inside(cx + margin, cy - margin) &&
-                  inside(cx - margin, cy + margin) && inside(cx + margin, cy + margin);
-      if (deep && image.Alpha(x, y) < 1.0f) ++holes;
-    }
-  return holes;
-}
+using pipelinetest::HolesInside;
 
 // Small grids and a fine shading rate make many grid boundaries.
 const std::string kCrackOptions =

@@ -9,50 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "reyes/context.h"
-#include "reyes/pipeline/pipeline.h"
-#include "rib/parser.h"
+#include "tests/pipeline/render_rib.h"
 
 namespace {
 
-/// A rendered frame (r g b a per pixel) and what the render reported.
-struct Shot {
-  int width = 0, height = 0;
-  std::vector<float> rgba;
-  std::vector<std::string> lines;
-  int errors = 0;
-  reyes::RenderStats stats;
-  float At(int x, int y, int c) const { return rgba[(size_t(y) * width + x) * 4 + c]; }
-};
+using Shot = pipelinetest::RenderedImage;
 
 /// Renders rib with the standard shaders on the default search path.
-Shot Render(const std::string& rib) {
-  Shot shot;
-  rib::CollectingSink sink;
-  reyes::ContextOptions options;
-  options.defaultSearchPaths["shader"] = REYES_SHADER_DIR;
-  reyes::Context context(
-      sink,
-      [&](std::shared_ptr<const reyes::Scene> scene) {
-        shot.width = scene->options.xResolution;
-        shot.height = scene->options.yResolution;
-        shot.rgba.assign(size_t(shot.width) * shot.height * 4, 0.0f);
-        reyes::RenderSettings settings;
-        settings.writeDisplays = false;
-        settings.onBlock = [&](const hider::PixelBlock& block) {
-          for (int y = block.rect.y0; y < block.rect.y1; ++y)
-            for (int x = block.rect.x0; x < block.rect.x1; ++x)
-              for (int c = 0; c < 4; ++c) shot.rgba[(size_t(y) * shot.width + x) * 4 + c] = block.At(x, y, c);
-        };
-        EXPECT_TRUE(reyes::RenderScene(*scene, settings, sink, &shot.stats));
-      },
-      options);
-  rib::Parser parser(context, sink);
-  parser.ParseString(rib, "test.rib");
-  shot.lines = sink.lines;
-  shot.errors = sink.ErrorCount();
-  return shot;
-}
+Shot Render(const std::string& rib) { return pipelinetest::RenderRib(rib); }
 
 // 128 x 128 pixels, orthographic: the screen window -1..1 spans the image,
 // so a pixel is 1/64 screen units and pixel i has its centre at (i + 0.5)/64 - 1.

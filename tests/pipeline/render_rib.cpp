@@ -1,0 +1,63 @@
+#include "tests/pipeline/render_rib.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+
+#include <memory>
+
+#include "reyes/context.h"
+#include "rib/parser.h"
+
+namespace pipelinetest {
+
+double RenderedImage::AlphaSum() const {
+  double sum = 0;
+  for (size_t i = 3; i < rgba.size(); i += 4) sum += rgba[i];
+  return sum;
+}
+
+int RenderedImage::Mentions(const std::string& text) const {
+  int n = 0;
+  for (const std::string& line : lines)
+    if (line.find(text) != std::string::npos) ++n;
+  return n;
+}
+
+RenderedImage RenderRib(const std::string& rib, int threads) {
+  RenderedImage image;
+  rib::CollectingSink sink;
+  // Allow more workers than cores so that 8 threads really run 8 ways.
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  tbb::task_arena arena(threads);
+  reyes::ContextOptions options;  // the standard shaders, as the reyes command finds them
+  options.defaultSearchPaths["shader"] = REYES_SHADER_DIR;
+  reyes::Context context(
+      sink,
+      [&](std::shared_ptr<const reyes::Scene> scene) {
+        image.width = scene->options.xResolution;
+        image.height = scene->options.yResolution;
+        image.rgba.assign(size_t(image.width) * size_t(image.height) * 4, 0.0f);
+        image.depth.assign(size_t(image.width) * size_t(image.height), 0.0f);
+        reyes::RenderSettings settings;
+        settings.writeDisplays = false;
+        settings.onBlock = [&](const hider::PixelBlock& block) {
+          for (int y = block.rect.y0; y < block.rect.y1; ++y)
+            for (int x = block.rect.x0; x < block.rect.x1; ++x) {
+              const size_t k = size_t(y) * size_t(image.width) + size_t(x);
+              for (int c = 0; c < 4; ++c) image.rgba[k * 4 + size_t(c)] = block.At(x, y, c);
+              image.depth[k] = block.At(x, y, 4);
+            }
+        };
+        arena.execute([&] { EXPECT_TRUE(reyes::RenderScene(*scene, settings, sink, &image.stats)); });
+        ++image.renders;
+      },
+      options);
+  rib::Parser parser(context, sink);
+  parser.ParseString(rib, "test.rib");
+  image.lines = sink.lines;
+  image.errors = sink.ErrorCount();
+  return image;
+}
+
+}  // namespace pipelinetest
