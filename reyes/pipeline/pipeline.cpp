@@ -181,15 +181,19 @@ hider::FrameOptions ToFrameOptions(const Options& o) {
   return f;
 }
 
-/// Sides 1 on a grid that partly faces away: the runs of front-facing
-/// micropolygons of each row as one-row grids (copies of the same vertices,
-/// so they stay watertight), or nothing when every micropolygon faces the eye.
-std::vector<std::shared_ptr<const hider::ShadedGridStorage>> FrontFacingRuns(
-    const Grid& grid, const hider::ShadedGridStorage& shaded, bool perspective) {
-  std::vector<std::shared_ptr<const hider::ShadedGridStorage>> runs;
+/// The micropolygons of a shaded grid to leave out of the image (nu * nv
+/// flags, u fastest), and how many.
+struct DroppedMicropolygons {
+  std::vector<uint8_t> drop;
+  uint64_t count = 0;
+};
+
+/// Sides 1 on a grid that partly faces away: flags the micropolygons whose
+/// four vertices face away from the eye.
+void DropBackfacing(const Grid& grid, bool perspective, DroppedMicropolygons& out) {
   const size_t n = static_cast<size_t>(grid.VertexCount());
   const std::vector<float>& normal = grid.Ng.size() >= 3 * n ? grid.Ng : grid.N;
-  if (normal.size() < 3 * n || grid.P.size() < 3 * n) return runs;
+  if (normal.size() < 3 * n || grid.P.size() < 3 * n) return;
   std::vector<uint8_t> away(n);
   for (size_t k = 0; k < n; ++k) {
     float d = perspective ? normal[k] * grid.P[k] + normal[n + k] * grid.P[n + k] +
@@ -198,23 +202,72 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> FrontFacingRuns(
     away[k] = d > 0.0f;
   }
   const int row = grid.nu + 1;
-  auto backfacing = [&](int i, int j) {
-    return away[j * row + i] && away[j * row + i + 1] && away[(j + 1) * row + i] &&
-           away[(j + 1) * row + i + 1];
-  };
-  bool any = false;
-  for (int j = 0; j < grid.nv && !any; ++j)
-    for (int i = 0; i < grid.nu && !any; ++i) any = backfacing(i, j);
-  if (!any) return runs;
-  for (int j = 0; j < grid.nv; ++j) {
+  out.drop.resize(static_cast<size_t>(grid.nu) * static_cast<size_t>(grid.nv), 0);
+  for (int j = 0; j < grid.nv; ++j)
+    for (int i = 0; i < grid.nu; ++i) {
+      uint8_t& d = out.drop[static_cast<size_t>(j * grid.nu + i)];
+      if (!d && away[j * row + i] && away[j * row + i + 1] && away[(j + 1) * row + i] &&
+          away[(j + 1) * row + i + 1]) {
+        d = 1;
+        ++out.count;
+      }
+    }
+}
+
+/// Flags the micropolygons with a vertex whose colour, opacity or raster
+/// position is NaN or infinite (a shader that divided by zero, took the log
+/// of 0, ...): such samples would poison every pixel their filter reaches.
+/// Returns the number of such vertices.
+uint64_t DropNonFinite(const hider::ShadedGridStorage& shaded, DroppedMicropolygons& out) {
+  const size_t n = shaded.x.size();
+  std::vector<uint8_t> bad(n, 0);
+  uint64_t points = 0;
+  for (size_t k = 0; k < n; ++k) {
+    float sum = shaded.x[k] + shaded.y[k] + shaded.z[k];
+    for (int c = 0; c < 3; ++c) sum += shaded.ci[c][k] + shaded.oi[c][k];
+    // A sum of finite floats may overflow to infinity: check one by one then.
+    if (!std::isfinite(sum)) {
+      bool finite = std::isfinite(shaded.x[k]) && std::isfinite(shaded.y[k]) && std::isfinite(shaded.z[k]);
+      for (int c = 0; c < 3; ++c) finite = finite && std::isfinite(shaded.ci[c][k]) && std::isfinite(shaded.oi[c][k]);
+      if (!finite) {
+        bad[k] = 1;
+        ++points;
+      }
+    }
+  }
+  if (points == 0) return 0;
+  const int nu = shaded.nu, nv = shaded.nv, row = nu + 1;
+  out.drop.resize(static_cast<size_t>(nu) * static_cast<size_t>(nv), 0);
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      uint8_t& d = out.drop[static_cast<size_t>(j * nu + i)];
+      if (!d && (bad[static_cast<size_t>(j * row + i)] || bad[static_cast<size_t>(j * row + i + 1)] ||
+                 bad[static_cast<size_t>((j + 1) * row + i)] || bad[static_cast<size_t>((j + 1) * row + i + 1)])) {
+        d = 1;
+        ++out.count;
+      }
+    }
+  return points;
+}
+
+/// The runs of kept micropolygons of each row as one-row grids (copies of
+/// the same vertices, so they stay watertight); a single empty grid when
+/// every micropolygon is dropped.
+std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hider::ShadedGridStorage& shaded,
+                                                                      const DroppedMicropolygons& dropped) {
+  std::vector<std::shared_ptr<const hider::ShadedGridStorage>> runs;
+  const int nu = shaded.nu, nv = shaded.nv, row = nu + 1;
+  const size_t n = shaded.x.size();
+  auto dropped_ = [&](int i, int j) { return dropped.drop[static_cast<size_t>(j * nu + i)] != 0; };
+  for (int j = 0; j < nv; ++j) {
     int i = 0;
-    while (i < grid.nu) {
-      if (backfacing(i, j)) {
+    while (i < nu) {
+      if (dropped_(i, j)) {
         ++i;
         continue;
       }
       int end = i;
-      while (end < grid.nu && !backfacing(end, j)) ++end;
+      while (end < nu && !dropped_(end, j)) ++end;
       auto part = std::make_shared<hider::ShadedGridStorage>();
       part->Resize(end - i, 1);
       for (size_t a = 0; a < shaded.aovData.size(); ++a) part->AddAov(shaded.aovData[a].first, shaded.aovComponents[a]);
@@ -240,9 +293,28 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> FrontFacingRuns(
       i = end;
     }
   }
-  if (runs.empty()) runs.push_back(std::make_shared<hider::ShadedGridStorage>());  // all away
+  if (runs.empty()) runs.push_back(std::make_shared<hider::ShadedGridStorage>());  // all dropped
   return runs;
 }
+
+/// The primitive of the lowest-numbered job that met a problem: the place a
+/// once-per-render warning names, the same for any thread count.
+class FirstJob {
+ public:
+  void Note(uint64_t job, const rib::Location& loc) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (job < job_) {
+      job_ = job;
+      loc_ = loc;
+    }
+  }
+  const rib::Location& Loc() const { return loc_; }
+
+ private:
+  std::mutex mutex_;
+  uint64_t job_ = UINT64_MAX;
+  rib::Location loc_;
+};
 
 /// One render: the scheduler and its shared state.
 class Renderer {
@@ -334,11 +406,13 @@ class Renderer {
   std::mutex blockMutex_;
   std::mutex failureMutex_;
   std::exception_ptr failure_;
+  FirstJob firstNonFinite_, firstViolation_;
   std::atomic<bool> failed_{false};
   std::atomic<bool> cancelled_{false};
 
   std::atomic<uint64_t> primitives_{0}, splits_{0}, eyeSplits_{0}, eyeCulled_{0}, culled_{0},
-      gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0};
+      gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0},
+      nonFinitePoints_{0}, nonFiniteMicropolygons_{0};
   std::atomic<int64_t> boundNs_{0}, diceNs_{0}, shadeNs_{0}, hideNs_{0};
 };
 
@@ -680,8 +754,10 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
           std::unique_ptr<GridShader>& local = gridShaders_.local();
           if (!local) local = std::make_unique<GridShader>(scene_, *report_);
           shader = local.get();
-          if (shader->Shade(grid, piece.info->shading, perspective_, piece.info->displacementRadius))
+          if (shader->Shade(grid, piece.info->shading, perspective_, piece.info->displacementRadius)) {
             ++violations_;
+            firstViolation_.Note(id, piece.info->record->Loc());
+          }
         }
         float x0, y0, x1, y1;
         ProjectGrid(grid, rasterFromCamera_, *storage, &x0, &y0, &x1, &y1);
@@ -693,7 +769,15 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
         storage->matte = piece.info->matte;
         storage->interpolation = piece.info->interpolation;
         actual = RangeOf(x0, y0, x1, y1);
-        if (piece.info->oneSided) parts = FrontFacingRuns(grid, *storage, perspective_);
+        DroppedMicropolygons dropped;
+        if (piece.info->oneSided) DropBackfacing(grid, perspective_, dropped);
+        const uint64_t dropBackfacing = dropped.count;
+        if (const uint64_t bad = DropNonFinite(*storage, dropped)) {
+          nonFinitePoints_ += bad;
+          nonFiniteMicropolygons_ += dropped.count - dropBackfacing;
+          firstNonFinite_.Note(id, piece.info->record->Loc());
+        }
+        if (dropped.count > 0) parts = KeptRuns(*storage, dropped);
       }
       AddTime(shadeNs_, t1);
     } catch (...) {
@@ -848,6 +932,19 @@ bool Renderer::Run(RenderStats* stats) {
                                            " buckets finished; the rest of the image is empty");
     }
   }
+  // Reported once per render, at the first primitive (in job order) concerned.
+  if (violations_ > 0)
+    sink_.Warning(firstViolation_.Loc(),
+                  std::to_string(violations_.load()) +
+                      " grids were displaced beyond their Attribute \"displacementbound\" (the first from this "
+                      "primitive); parts of them may be missing from buckets they were not bound to");
+  if (nonFinitePoints_ > 0)
+    sink_.Warning(firstNonFinite_.Loc(),
+                  std::to_string(nonFinitePoints_.load()) +
+                      " shaded points had a NaN or infinite colour, opacity or position (the first on this "
+                      "primitive); the " +
+                      std::to_string(nonFiniteMicropolygons_.load()) +
+                      " micropolygons touching them were left out of the image");
   if (stats) {
     stats->primitives = primitives_;
     stats->splits = splits_;
@@ -858,6 +955,8 @@ bool Renderer::Run(RenderStats* stats) {
     stats->micropolygons = micropolygons_;
     stats->shadedPoints = shadedPoints_;
     stats->displacementViolations = violations_;
+    stats->nonFinitePoints = nonFinitePoints_;
+    stats->nonFiniteMicropolygons = nonFiniteMicropolygons_;
     stats->buckets = delivered_;
     stats->bucketsTotal = static_cast<uint64_t>(total);
     stats->boundSeconds = boundNs_.load() * 1e-9;
@@ -971,6 +1070,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 "  micropolygons            %llu\n"
                 "  shaded points            %llu\n"
                 "  displacement violations  %llu\n"
+                "  non-finite shaded points %llu (micropolygons left out %llu)\n"
                 "  buckets                  %llu of %llu%s\n"
                 "  time bound/split         %.3f s (serial)\n"
                 "  time dice                %.3f s (summed over threads)\n"
@@ -984,6 +1084,8 @@ std::string FormatRenderStats(const RenderStats& s) {
                 static_cast<unsigned long long>(s.micropolygons),
                 static_cast<unsigned long long>(s.shadedPoints),
                 static_cast<unsigned long long>(s.displacementViolations),
+                static_cast<unsigned long long>(s.nonFinitePoints),
+                static_cast<unsigned long long>(s.nonFiniteMicropolygons),
                 static_cast<unsigned long long>(s.buckets),
                 static_cast<unsigned long long>(s.bucketsTotal), s.cancelled ? " (interrupted)" : "",
                 s.boundSeconds, s.diceSeconds, s.shadeSeconds, s.hideSeconds, s.wallSeconds,

@@ -47,6 +47,14 @@
 // now, and area lights are not run. Sides 1 culls whole
 // backfacing grids and the backfacing micropolygons of mixed ones; Matte and
 // ShadingInterpolation pass to the hider. Motion blur uses the first key.
+//
+// Non-finite values. Where a shaded grid is handed to the hider, a vertex
+// whose Ci, Oi or projected position is NaN or infinite (a shader dividing
+// by zero, sqrt(-1), log(0), ...) is counted, and every micropolygon
+// touching it is left out of the image (as Sides 1 leaves out backfacing
+// ones): what lies behind shows through, and no NaN reaches the pixel
+// filter. One warning per render gives the count and names the first
+// primitive concerned; so does one for displacement-bound violations.
 
 #include <atomic>
 #include <cstdint>
@@ -70,6 +78,8 @@ struct RenderStats {
   uint64_t micropolygons = 0;    ///< micropolygons diced
   uint64_t shadedPoints = 0;     ///< grid vertices shaded
   uint64_t displacementViolations = 0;  ///< grids displaced beyond their bound
+  uint64_t nonFinitePoints = 0;         ///< shaded vertices with NaN/Inf colour, opacity or position
+  uint64_t nonFiniteMicropolygons = 0;  ///< micropolygons left out because a vertex was non-finite
   uint64_t buckets = 0;          ///< buckets delivered to the displays
   uint64_t bucketsTotal = 0;     ///< buckets in the crop window
   double boundSeconds = 0;       ///< bound, cull and split (serial geometry step)
