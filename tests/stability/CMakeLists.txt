@@ -2,6 +2,7 @@
 # grazing views, scale, the eye plane, displacement, non-finite shading,
 # sub-pixel primitives and tiny shading rates, rendered in-process.
 add_executable(stability_test
+  degenerate_test.cpp
   nonfinite_test.cpp
 )
 target_link_libraries(stability_test PRIVATE pipeline_test_render primitives GTest::gtest_main)
