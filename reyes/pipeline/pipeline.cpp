@@ -36,6 +36,36 @@ constexpr int kEyeSplitLimit = 16;
 constexpr double kMaxRootRate = 32768.0;
 /// Test grid used to measure a root in raster space.
 constexpr int kTestRate = 8;
+/// Largest angle (radians) a root's surface may turn across one micropolygon,
+/// however small it is on screen: a full circle takes at least 16.
+constexpr double kMaxTurnPerMicropolygon = 3.14159265358979323846 / 8.0;
+
+/// How far (radians) the test grid's rows (alongU) or columns turn: the
+/// largest over rows of the angles between consecutive non-zero edges, scaled
+/// from the rate - 1 turns between edges to the rate edges.
+double TestGridTurning(const Grid& grid, bool alongU) {
+  const int rate = alongU ? grid.nu : grid.nv, lines = (alongU ? grid.nv : grid.nu) + 1;
+  const size_t n = static_cast<size_t>(grid.VertexCount());
+  auto at = [&](int line, int k) {
+    const size_t idx = static_cast<size_t>(alongU ? line * (grid.nu + 1) + k : k * (grid.nu + 1) + line);
+    return Vec3(grid.P[idx], grid.P[n + idx], grid.P[2 * n + idx]);
+  };
+  double most = 0.0;
+  for (int line = 0; line < lines; ++line) {
+    double turning = 0.0;
+    Vec3 previous(0.0);
+    for (int k = 0; k < rate; ++k) {
+      Vec3 e = at(line, k + 1) - at(line, k);
+      const double len = glm::length(e);
+      if (!(len > 0.0) || !std::isfinite(len)) continue;
+      e /= len;
+      if (previous != Vec3(0.0)) turning += std::acos(std::clamp(glm::dot(previous, e), -1.0, 1.0));
+      previous = e;
+    }
+    most = std::max(most, turning);
+  }
+  return rate > 1 ? most * rate / (rate - 1) : most;
+}
 
 /// Forwards diagnostics from any thread to a sink, one at a time.
 class LockedSink : public rib::DiagnosticSink {
@@ -365,7 +395,9 @@ class Renderer {
   bool Culled(const Bound3& b) const;
   BucketRange RangeOf(double x0, double y0, double x1, double y1) const;
   bool RasterBound(const Bound3& b, double* x0, double* y0, double* x1, double* y1) const;
-  std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece);
+  /// The dice density of a root; `onScreenOnly`: from edges with both ends
+  /// on (or near) the screen only, null when there is none.
+  std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly = false);
   void Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range, int firstBucket);
   void Release(int k);
   void Hide(int k);
@@ -585,7 +617,7 @@ BucketRange Renderer::RangeOf(double x0, double y0, double x1, double y1) const 
   return r;
 }
 
-std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece) {
+std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, bool onScreenOnly) {
   auto density = std::make_shared<RootDensity>();
   double extentU = 1.0, extentV = 1.0;
   if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get())) {
@@ -616,10 +648,11 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece) {
            ry[a] <= regionY1_ + slackY;
   };
   double longestU = 0.0, longestV = 0.0;
-  for (int pass = 0; pass < 2 && longestU == 0.0 && longestV == 0.0; ++pass) {
+  for (int pass = 0; pass < (onScreenOnly ? 1 : 2) && longestU == 0.0 && longestV == 0.0; ++pass) {
     auto edge = [&](size_t a, size_t b) {
       if (!ok[a] || !ok[b]) return 0.0;
       if (pass == 0 && !onScreen(a) && !onScreen(b)) return 0.0;
+      if (onScreenOnly && !(onScreen(a) && onScreen(b))) return 0.0;
       double len = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
       return std::isfinite(len) ? std::min(len, maxEdge_) : maxEdge_;
     };
@@ -631,14 +664,19 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece) {
   }
   const double side = std::sqrt(piece.info->shadingRate);
   const bool binary = piece.info->binaryDice;
-  auto rate = [&](double longest, double extent) {
-    double perUnit = longest * kTestRate / std::max(extent, 1e-300) / side;
+  // However small on screen, a curved root gets enough micropolygons to
+  // follow its shape (a sub-pixel sphere diced 1 x 1 has no area at all).
+  const double turnsU = TestGridTurning(testGrid_, true) / kMaxTurnPerMicropolygon;
+  const double turnsV = TestGridTurning(testGrid_, false) / kMaxTurnPerMicropolygon;
+  auto rate = [&](double longest, double extent, double turns) {
+    double perUnit = std::max(longest * kTestRate / side, std::ceil(turns - 0.01)) / std::max(extent, 1e-300);
     double cap = std::max(1.0, PowerOfTwoAtMost(std::max(1.0, kMaxRootRate / std::max(extent, 1.0))));
     double d = binary ? PowerOfTwoAtLeast(std::max(1.0, perUnit)) : DyadicRateAtLeast(std::max(1.0, perUnit));
     return std::min(d, cap);
   };
-  density->u = rate(longestU, extentU);
-  density->v = rate(longestV, extentV);
+  if (onScreenOnly && longestU == 0.0 && longestV == 0.0) return nullptr;
+  density->u = rate(longestU, extentU, turnsU);
+  density->v = rate(longestV, extentV, turnsV);
   return density;
 }
 
@@ -678,6 +716,10 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
       ++culled_;
       return;
     }
+    // One density for the pieces on both sides (curved neighbours diced at
+    // different rates crack), measured on the edges well on screen: those
+    // reaching towards the eye plane project without bound.
+    if (!piece.root) piece.root = MeasureRoot(piece, true);
     ++eyeSplits_;
     split(primitives::SplitDirection::Auto, true, piece.eyeSplits + 1);
     return;

@@ -14,7 +14,11 @@
 // only), and the root's dice density (per unit parameter, in u and in v) is
 // that length over sqrt(ShadingRate), rounded UP to m * 2^s with m in
 // {1, 3, 5, 7} (a power of two under Attribute "dice" "binary" 1), at least
-// 1. Every piece split from the root dices at nu = density * (its parameter
+// 1 and at least enough that the surface turns by no more than 22.5 degrees
+// across a micropolygon (the test grid's turning; a sphere however small
+// gets 16 x 8). A root spanning the eye plane is measured before its eye
+// splits (edges with both ends near the screen only), so the pieces on both
+// sides share one density. Every piece split from the root dices at nu = density * (its parameter
 // extent); a piece is halved only along an even rate (or at a patch
 // boundary), so nu stays an exact integer and two pieces sharing an edge
 // dice it at the same parameters, giving bit-identical vertices along it
