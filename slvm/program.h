@@ -79,6 +79,7 @@ struct Parameter {
     int32_t reg = -1;
     int32_t initBegin = 0; ///< default-value code is [initBegin, initEnd) of Program::code
     int32_t initEnd = 0;
+    std::string source; ///< the default as written (SL text), for descriptions; may be empty
 };
 
 /// A built-in function used by the program, named by its builtins.def entry.

@@ -82,6 +82,11 @@ public:
         if (pos_ >= s_.size() || s_[pos_] != '"') return Fail("expected a quoted string");
         return QuotedString(v);
     }
+    /// True when the next word is a quoted string (an optional field).
+    bool AtString() {
+        SkipSpace();
+        return pos_ < s_.size() && s_[pos_] == '"';
+    }
     bool Fail(std::string msg) {
         if (error_.empty()) error_ = "line " + std::to_string(line_) + ": " + msg;
         return false;
@@ -192,7 +197,11 @@ std::string WriteSlo(const Program& prog) {
     for (const auto& b : prog.builtins)
         o << "  " << Quote(b.name) << " " << Quote(b.ret) << " " << Quote(b.args) << " " << Quote(b.flags) << "\n";
     o << "parameters " << prog.parameters.size() << "\n";
-    for (const auto& p : prog.parameters) o << "  " << p.reg << " " << p.initBegin << " " << p.initEnd << "\n";
+    for (const auto& p : prog.parameters) {
+        o << "  " << p.reg << " " << p.initBegin << " " << p.initEnd;
+        if (!p.source.empty()) o << " " << Quote(p.source);
+        o << "\n";
+    }
     o << "body " << prog.bodyBegin << "\n";
     o << "code " << prog.code.size() << "\n";
     for (size_t i = 0; i < prog.code.size(); ++i) {
@@ -288,6 +297,7 @@ bool ReadSlo(const std::string& text, Program& prog, std::string* error) {
         par.reg = int32_t(a);
         par.initBegin = int32_t(b);
         par.initEnd = int32_t(c);
+        if (in.AtString() && !in.String(par.source)) return fail();
     }
     if (!in.Expect("body") || !in.Int(n, 0, kMaxCount)) return fail();
     p.bodyBegin = int32_t(n);

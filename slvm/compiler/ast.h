@@ -279,6 +279,10 @@ struct ShaderDecl : Stmt {
     void Generate(CodeGen& g) override;
 };
 
+/// An expression written back as SL source (after preprocessing), with only
+/// the parentheses precedence needs: for messages and slc --info.
+std::string SourceText(const Expr& e);
+
 /// A whole source file: file-scope declarations, functions and shaders in order.
 struct TranslationUnit {
     std::vector<StmtPtr> items;

@@ -89,6 +89,7 @@ int CodeGen::NewReg(Type t, RegisterKind kind, const std::string& name, StorageS
     info.declared = storage;
     info.isTemp = isTemp;
     info.loc = loc;
+    if (kind == RegisterKind::Temporary) info.expr = currentExpr;
     b.info.push_back(info);
     return int(b.prog.registers.size() - 1);
 }
@@ -185,7 +186,7 @@ int VarExpr::Generate(CodeGen& g) {
 }
 
 int IndexExpr::Generate(CodeGen& g) {
-    LocGuard lg(g, loc);
+    LocGuard lg(g, *this);
     int arr = base->Generate(g);
     int idx = index->Generate(g);
     int t = g.Temp(type);
@@ -194,7 +195,7 @@ int IndexExpr::Generate(CodeGen& g) {
 }
 
 int UnaryExpr::Generate(CodeGen& g) {
-    LocGuard lg(g, loc);
+    LocGuard lg(g, *this);
     int v = operand->Generate(g);
     int t = g.Temp(type);
     g.Emit(op == Tok::Not ? Opcode::not_ : Opcode::neg_, {t, v});
@@ -202,7 +203,7 @@ int UnaryExpr::Generate(CodeGen& g) {
 }
 
 int BinaryExpr::Generate(CodeGen& g) {
-    LocGuard lg(g, loc);
+    LocGuard lg(g, *this);
     int l = g.GenerateAs(*lhs, lhsAs);
     int r = g.GenerateAs(*rhs, rhsAs);
     int t = g.Temp(type);
@@ -211,7 +212,7 @@ int BinaryExpr::Generate(CodeGen& g) {
 }
 
 int AssignExpr::Generate(CodeGen& g) {
-    LocGuard lg(g, loc);
+    LocGuard lg(g, *this);
     auto* ix = dynamic_cast<IndexExpr*>(target.get());
     VarExpr* var = RootVar(target.get());
     if (!var || !var->sym) {
@@ -245,7 +246,7 @@ int AssignExpr::Generate(CodeGen& g) {
 }
 
 int TernaryExpr::Generate(CodeGen& g) {
-    LocGuard lg(g, loc);
+    LocGuard lg(g, *this);
     int c = cond->Generate(g);
     int result = g.NewReg(type, RegisterKind::Temporary, "", StorageSpec::None, false);
     g.Emit(Opcode::if_, {c});
@@ -257,7 +258,7 @@ int TernaryExpr::Generate(CodeGen& g) {
 }
 
 int CallExpr::Generate(CodeGen& g) {
-    LocGuard lg(g, loc);
+    LocGuard lg(g, *this);
     struct WriteBack {
         int array, index, value;
     };
@@ -316,6 +317,17 @@ int CallExpr::Generate(CodeGen& g) {
         argRegs.push_back(r);
     }
     for (size_t i = 0; i < args.size(); ++i) {
+        // A uniform parameter needs a uniform argument: a copy the storage
+        // inference checks (and the optimiser drops); the parameter itself
+        // stays bound to the argument, by reference.
+        const Symbol* p = func->params[i];
+        if (p->storage == StorageSpec::Uniform && argRegs[i] >= 0) {
+            int check = g.NewReg(g.TypeOf(argRegs[i]), RegisterKind::Temporary, "", StorageSpec::Uniform, true);
+            g.b.info[size_t(check)].passedTo = "uniform parameter '" + p->name + "' of '" + fd->name + "'";
+            g.Emit(Opcode::mov_, {check, argRegs[i]});
+        }
+    }
+    for (size_t i = 0; i < args.size(); ++i) {
         saved.push_back({func->params[i], g.Binding(func->params[i])});
         g.Bind(func->params[i], argRegs[i]);
     }
@@ -339,7 +351,7 @@ int CallExpr::Generate(CodeGen& g) {
 }
 
 int TypeCtorExpr::Generate(CodeGen& g) {
-    LocGuard lg(g, loc);
+    LocGuard lg(g, *this);
     Type t(target);
     int v;
     if (args.size() == 1) {
@@ -480,6 +492,14 @@ void ShaderDecl::Generate(CodeGen& g) {
             g.Bind(d.sym, reg);
             Parameter param;
             param.reg = reg;
+            if (d.init) {
+                param.source = SourceText(*d.init);
+            } else if (d.hasArrayInit) {
+                param.source = "{";
+                for (size_t k = 0; k < d.arrayInit.size(); ++k)
+                    param.source += (k ? ", " : "") + SourceText(*d.arrayInit[k]);
+                param.source += "}";
+            }
             g.b.prog.parameters.push_back(param);
             g.BeginSegment();
             if (d.init) {

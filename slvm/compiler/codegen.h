@@ -18,6 +18,8 @@ struct RegInfo {
     StorageSpec declared = StorageSpec::None; ///< storage class as written (None: inferred)
     bool isTemp = false;  ///< written exactly once, read only in the same context
     SourceLoc loc;        ///< declaration
+    const Expr* expr = nullptr; ///< temporaries: the expression whose value they hold (for messages)
+    std::string passedTo;       ///< set when the register only checks an argument: "uniform parameter 'x' of 'f'"
 };
 
 /// Code being generated for one shader, in segments: one per parameter
@@ -45,6 +47,9 @@ public:
     void BeginSegment();
     /// Current source location for emitted instructions.
     SourceLoc loc;
+    /// The expression being generated (null in statements), recorded in
+    /// the RegInfo of the temporaries it creates.
+    const Expr* currentExpr = nullptr;
 
     /// Adds a register.
     int NewReg(Type t, RegisterKind kind, const std::string& name, StorageSpec storage, bool isTemp);
@@ -96,12 +101,24 @@ private:
     std::vector<std::pair<std::vector<float>, int>> floatConsts_;
 };
 
-/// Sets the generator's location for the lifetime of the guard.
+/// Sets the generator's location (and expression, or none in a statement)
+/// for the lifetime of the guard.
 struct LocGuard {
     CodeGen& g;
     SourceLoc saved;
-    LocGuard(CodeGen& gen, SourceLoc l) : g(gen), saved(gen.loc) { g.loc = l; }
-    ~LocGuard() { g.loc = saved; }
+    const Expr* savedExpr;
+    LocGuard(CodeGen& gen, SourceLoc l) : g(gen), saved(gen.loc), savedExpr(gen.currentExpr) {
+        g.loc = l;
+        g.currentExpr = nullptr;
+    }
+    LocGuard(CodeGen& gen, const Expr& e) : g(gen), saved(gen.loc), savedExpr(gen.currentExpr) {
+        g.loc = e.loc;
+        g.currentExpr = &e;
+    }
+    ~LocGuard() {
+        g.loc = saved;
+        g.currentExpr = savedExpr;
+    }
 };
 
 } // namespace slvm::compiler

@@ -238,6 +238,16 @@ std::optional<Value> FoldInstruction(const Program& prog, const Instruction& ins
     case Opcode::call_: {
         if (a.size() < 2 || a[1] < 0 || !allConst(2)) return std::nullopt;
         const BuiltinRef& b = prog.builtins[size_t(a[0])];
+        if (b.name == "concat") { // of constant strings
+            std::string joined;
+            for (size_t i = 2; i < a.size(); ++i) {
+                const auto& strs = val(a[i]).strings;
+                if (strs.size() != 1) return std::nullopt;
+                joined += strs[0];
+            }
+            out.strings = {joined};
+            return out;
+        }
         std::vector<const Floats*> args;
         for (size_t i = 2; i < a.size(); ++i) {
             if (regs[size_t(a[i])].type.base == BaseType::String || regs[size_t(a[i])].type.IsArray())

@@ -291,6 +291,20 @@ private:
 
 } // namespace
 
+int BinaryLevel(Tok k) {
+    switch (k) {
+    case Tok::OrOr: return 0;
+    case Tok::AndAnd: return 1;
+    case Tok::Eq: case Tok::Ne: return 2;
+    case Tok::Lt: case Tok::Le: case Tok::Gt: case Tok::Ge: return 3;
+    case Tok::Plus: case Tok::Minus: return 4;
+    case Tok::Caret: return 5;
+    case Tok::Star: case Tok::Slash: return 6;
+    case Tok::Dot: return 7;
+    default: return -1;
+    }
+}
+
 std::string TokName(Tok t) {
     switch (t) {
     case Tok::End: return "end of file";

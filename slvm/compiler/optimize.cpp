@@ -4,6 +4,8 @@
 #include "slvm/compiler/storage.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <set>
 
 namespace slvm::compiler {
@@ -437,16 +439,56 @@ void Optimize(ProgramBuilder& b, const OptimizeOptions& options) {
     Optimizer(b, options).Run();
 }
 
+namespace {
+
+// The value a parameter's default code stores when it only moves a
+// constant into it or sets every element of an array to constants.
+std::optional<Value> ConstantDefault(const Program& prog, const std::vector<Instruction>& seg, int reg) {
+    const Register& target = prog.registers[size_t(reg)];
+    auto isConst = [&](int r) { return r >= 0 && prog.registers[size_t(r)].kind == RegisterKind::Constant; };
+    if (seg.size() == 1 && seg[0].op == Opcode::mov_ && seg[0].args[0] == reg && isConst(seg[0].args[1]) &&
+        prog.registers[size_t(seg[0].args[1])].type == target.type)
+        return prog.registers[size_t(seg[0].args[1])].value;
+    int len = target.type.arrayLen;
+    if (len <= 0 || seg.size() != size_t(len)) return std::nullopt;
+    bool isString = target.type.base == BaseType::String;
+    size_t comps = size_t(target.type.Components());
+    Value v;
+    if (isString) v.strings.resize(size_t(len));
+    else v.floats.resize(size_t(len) * comps);
+    std::vector<char> set(size_t(len), 0);
+    for (const Instruction& ins : seg) {
+        if (ins.op != Opcode::aset_ || ins.args[0] != reg || !isConst(ins.args[1]) || !isConst(ins.args[2]))
+            return std::nullopt;
+        const Value& idx = prog.registers[size_t(ins.args[1])].value;
+        const Register& elem = prog.registers[size_t(ins.args[2])];
+        if (idx.floats.size() != 1 || elem.type != Type(target.type.base)) return std::nullopt;
+        float fi = idx.floats[0];
+        if (!(fi >= 0 && fi < float(len)) || fi != std::trunc(fi)) return std::nullopt;
+        size_t i = size_t(fi);
+        set[i] = 1;
+        if (isString) {
+            if (elem.value.strings.size() != 1) return std::nullopt;
+            v.strings[i] = elem.value.strings[0];
+        } else {
+            if (elem.value.floats.size() != comps) return std::nullopt;
+            std::copy(elem.value.floats.begin(), elem.value.floats.end(), v.floats.begin() + long(i * comps));
+        }
+    }
+    if (std::find(set.begin(), set.end(), 0) != set.end()) return std::nullopt;
+    return v;
+}
+
+} // namespace
+
 Program Finalize(ProgramBuilder& b, const std::vector<std::string>& files) {
     Program& src = b.prog;
     // Constant parameter defaults become the parameter's value.
     for (size_t p = 0; p < src.parameters.size() && p < b.segments.size(); ++p) {
         auto& seg = b.segments[p];
         int reg = src.parameters[p].reg;
-        if (seg.size() == 1 && seg[0].op == Opcode::mov_ && seg[0].args[0] == reg &&
-            src.registers[size_t(seg[0].args[1])].kind == RegisterKind::Constant &&
-            src.registers[size_t(seg[0].args[1])].type == src.registers[size_t(reg)].type) {
-            src.registers[size_t(reg)].value = src.registers[size_t(seg[0].args[1])].value;
+        if (auto v = ConstantDefault(src, seg, reg)) {
+            src.registers[size_t(reg)].value = std::move(*v);
             seg.clear();
         }
     }
@@ -479,6 +521,7 @@ Program Finalize(ProgramBuilder& b, const std::vector<std::string>& files) {
     for (size_t p = 0; p < src.parameters.size(); ++p) {
         Parameter param;
         param.reg = remap[size_t(src.parameters[p].reg)];
+        param.source = src.parameters[p].source;
         param.initBegin = int32_t(out.code.size());
         if (p < b.segments.size())
             for (auto& ins : b.segments[p]) out.code.push_back(mapIns(ins));

@@ -557,21 +557,8 @@ private:
         return t;
     }
 
-    // Binary operator levels, lowest first.
-    static int LevelOf(Tok k) {
-        switch (k) {
-        case Tok::OrOr: return 0;
-        case Tok::AndAnd: return 1;
-        case Tok::Eq: case Tok::Ne: return 2;
-        case Tok::Lt: case Tok::Le: case Tok::Gt: case Tok::Ge: return 3;
-        case Tok::Plus: case Tok::Minus: return 4;
-        case Tok::Caret: return 5;
-        case Tok::Star: case Tok::Slash: return 6;
-        case Tok::Dot: return 7;
-        default: return -1;
-        }
-    }
-    static constexpr int kLevels = 8;
+    static int LevelOf(Tok k) { return BinaryLevel(k); }
+    static constexpr int kLevels = kBinaryLevels;
 
     // Operators that C has and SL has not, reported at the level C gives them.
     static int BadLevelOf(Tok k) {

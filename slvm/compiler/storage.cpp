@@ -33,6 +33,32 @@ std::string Describe(const Register& r) {
     }
 }
 
+// The SL text of the expression a temporary holds, or "".
+std::string ExprText(const ProgramBuilder& b, size_t r) {
+    const RegInfo& info = b.info[r];
+    return b.prog.registers[r].kind == RegisterKind::Temporary && info.expr ? SourceText(*info.expr) : "";
+}
+
+// A varying value reaches uniform register r.
+std::string VaryingValueMessage(const ProgramBuilder& b, size_t r) {
+    const RegInfo& info = b.info[r];
+    if (!info.passedTo.empty()) return "cannot pass a varying argument to " + info.passedTo;
+    std::string text = ExprText(b, r);
+    if (!text.empty() && b.prog.registers[r].type.base == BaseType::String)
+        return "'" + text + "' is a varying string: strings are uniform only";
+    if (!text.empty()) return "'" + text + "' must be uniform here but is varying";
+    return "cannot assign a varying value to " + Describe(b.prog.registers[r]);
+}
+
+// Uniform register r is assigned under a varying condition.
+std::string ConditionMessage(const ProgramBuilder& b, size_t r) {
+    std::string text = ExprText(b, r);
+    if (!text.empty() && b.prog.registers[r].type.base == BaseType::String)
+        return "'" + text + "' chooses a string under a varying condition: strings are uniform only";
+    if (!text.empty()) return "'" + text + "' must be uniform here but depends on a varying condition";
+    return Describe(b.prog.registers[r]) + " is assigned under a varying condition";
+}
+
 // Where to report a problem with instruction i of segment si: code
 // expanded from a function is reported at the call in the shader.
 SourceLoc Origin(const ProgramBuilder& b, size_t si, size_t i) {
@@ -221,9 +247,9 @@ void InferStorage(ProgramBuilder& b, Diagnostics* diags) {
                         if (report && diags && !varying[r] && regs[r].kind != RegisterKind::Constant) {
                             SourceLoc loc = Origin(b, si, i);
                             if (srcVar)
-                                diags->Error(loc, "cannot assign a varying value to " + Describe(regs[r]));
+                                diags->Error(loc, VaryingValueMessage(b, r));
                             else if (inCondCtx && !b.info[r].isTemp)
-                                diags->Error(loc, Describe(regs[r]) + " is assigned under a varying condition");
+                                diags->Error(loc, ConditionMessage(b, r));
                         }
                     } else if (valueVarying && !varying[r]) {
                         varying[r] = 1;

@@ -41,4 +41,10 @@ struct Token {
 /// How a token kind is written, for messages ("'+'", "identifier").
 std::string TokName(Tok t);
 
+/// Precedence level of an SL binary operator, 0 (||) to kBinaryLevels-1
+/// (the dot product); -1 for other tokens.
+int BinaryLevel(Tok t);
+/// Number of binary precedence levels.
+inline constexpr int kBinaryLevels = 8;
+
 } // namespace slvm::compiler

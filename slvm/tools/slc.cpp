@@ -62,6 +62,10 @@ void PrintInfo(const slvm::Program& p, std::ostream& out) {
             // A constant given in a named space, converted at render time.
             out << slvm::BaseTypeName(r.type.base) << " \"" << p.registers[size_t(single->args[1])].value.strings[0]
                 << "\" " << ValueText(p.registers[size_t(single->args[2])]) << " (converted at run time)";
+        } else if (param.initEnd > param.initBegin && !param.source.empty()) {
+            // Not a compile-time constant (it reads other parameters, the
+            // renderer...): the expression as written.
+            out << param.source << " (computed at run time)";
         } else if (param.initEnd > param.initBegin) {
             out << "<computed at run time, " << (param.initEnd - param.initBegin) << " instructions>";
         } else if (!r.value.floats.empty() || !r.value.strings.empty()) {

@@ -47,3 +47,6 @@ set_tests_properties(slc_info_sl PROPERTIES PASS_REGULAR_EXPRESSION "uniform flo
 add_test(NAME slc_rejects_errors COMMAND slc -o ${CMAKE_CURRENT_BINARY_DIR}/errors.slo
   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/errors.sl)
 set_tests_properties(slc_rejects_errors PROPERTIES WILL_FAIL TRUE)
+add_test(NAME slc_info_defaults COMMAND slc --info ${CMAKE_CURRENT_SOURCE_DIR}/valid/parameter_defaults.sl)
+set_tests_properties(slc_info_defaults PROPERTIES PASS_REGULAR_EXPRESSION
+  "float angle = 0.523599\n.*point origin = point \"world\" \\(0, 0, 0\\).*float twice = angle \\* 2 \\(computed at run time\\)\n.*color tint = \\(2, 1, 0.5\\)\n.*string map = \"grid.tx\"\n.*float weights\\[2\\] = {1, 0}\n.*vector up = vector \"object\" \\(0, 1, 0\\)")

@@ -214,6 +214,33 @@ TEST(Codegen, ParameterDefaults) {
     EXPECT_EQ(p.FindParameter("ang"), 2);
 }
 
+TEST(Codegen, ParameterDefaultsFoldOrKeepTheirSourceText) {
+    Program p = CompileOne(R"(
+        surface s(float a = radians(30); float b = a * (2 + a); float arr[2] = {1, cos(0) * 3};
+                  string n = concat("ab", "cd"); point q = point "world" (0, 0, 0);
+                  string f = format("%d", 1); float neg = -(-a)) {
+            Ci = a + b + arr[1] + xcomp(q) + neg; printf("%s %s", n, f);
+        })");
+    ASSERT_EQ(p.parameters.size(), 7u);
+    auto param = [&](int i) -> const Register& { return p.registers[size_t(p.parameters[size_t(i)].reg)]; };
+    auto runs = [&](int i) { return p.parameters[size_t(i)].initEnd > p.parameters[size_t(i)].initBegin; };
+    // Folded: pi/6, an array of constants, a concatenation of literals.
+    EXPECT_FALSE(runs(0));
+    EXPECT_FLOAT_EQ(param(0).value.floats.at(0), float(M_PI / 6));
+    EXPECT_FALSE(runs(2));
+    EXPECT_EQ(param(2).value.floats, (std::vector<float>{1, 3}));
+    EXPECT_FALSE(runs(3));
+    EXPECT_EQ(param(3).value.strings, std::vector<std::string>{"abcd"});
+    // Not folded (another parameter, a space, format): the source text is kept.
+    EXPECT_TRUE(runs(1));
+    EXPECT_EQ(p.parameters[1].source, "a * (2 + a)");
+    EXPECT_TRUE(runs(4));
+    EXPECT_EQ(p.parameters[4].source, "point \"world\" (0, 0, 0)");
+    EXPECT_EQ(p.parameters[5].source, "format(\"%d\", 1)");
+    EXPECT_EQ(p.parameters[6].source, "- -a");
+    EXPECT_EQ(p.parameters[0].source, "radians(30)");
+}
+
 TEST(Codegen, EveryInstructionKeepsItsSourceLine) {
     Program p = CompileOne("surface s()\n{\n  float a = s;\n  Ci = a * t;\n}\n");
     for (const auto& ins : p.code) {

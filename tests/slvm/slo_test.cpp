@@ -32,7 +32,7 @@ bool SamePrograms(const Program& a, const Program& b) {
     }
     for (size_t i = 0; i < a.parameters.size(); ++i)
         if (a.parameters[i].reg != b.parameters[i].reg || a.parameters[i].initBegin != b.parameters[i].initBegin ||
-            a.parameters[i].initEnd != b.parameters[i].initEnd)
+            a.parameters[i].initEnd != b.parameters[i].initEnd || a.parameters[i].source != b.parameters[i].source)
             return false;
     return true;
 }
@@ -61,6 +61,38 @@ TEST(Slo, RoundTripIsExact) {
     ASSERT_TRUE(ReadSlo(text, back, &err)) << err << "\n" << text;
     EXPECT_TRUE(SamePrograms(p, back));
     EXPECT_EQ(WriteSlo(back), text);
+}
+
+TEST(Slo, DefaultSourceTextIsOptional) {
+    auto r = compiler::CompileSource(kShader, "rt.sl");
+    ASSERT_TRUE(r.ok) << r.diagnostics.Format();
+    const Program& p = r.programs.at(0);
+    ASSERT_EQ(p.parameters.size(), 5u);
+    EXPECT_EQ(p.parameters[2].source, "color \"hsv\" (0.1, 0.5, 1)");
+    EXPECT_EQ(p.parameters[1].source, "\"tex \\\"q\\\".tx\"");
+    // A file written before parameter lines carried the source text reads
+    // the same, with empty texts.
+    std::string text = WriteSlo(p);
+    size_t begin = text.find("parameters "), end = text.find("body ");
+    ASSERT_NE(begin, std::string::npos);
+    std::string params = text.substr(begin, end - begin), old;
+    for (size_t i = 0; i < params.size(); ++i) {
+        if (params[i] != '"') {
+            old += params[i];
+            continue;
+        }
+        for (++i; i < params.size() && params[i] != '"'; ++i)
+            if (params[i] == '\\') ++i;
+    }
+    text = text.substr(0, begin) + old + text.substr(end);
+    Program back;
+    std::string err;
+    ASSERT_TRUE(ReadSlo(text, back, &err)) << err << "\n" << text;
+    ASSERT_EQ(back.parameters.size(), p.parameters.size());
+    for (size_t i = 0; i < back.parameters.size(); ++i) {
+        EXPECT_TRUE(back.parameters[i].source.empty());
+        EXPECT_EQ(back.parameters[i].initEnd, p.parameters[i].initEnd);
+    }
 }
 
 TEST(Slo, FileRoundTrip) {

@@ -88,6 +88,8 @@ TEST_P(SuiteTest, MatchesAnnotations) {
                            << report;
     }
     for (const auto& d : diags) {
+        // Messages name what the user wrote, never a nameless compiler temporary.
+        EXPECT_EQ(d.message.find("''"), std::string::npos) << "message names nothing: " << result.diagnostics.Format(d);
         if (d.severity != Severity::Error) continue;
         bool annotated = std::any_of(expected.begin(), expected.end(), [&](const Expectation& e) {
             return e.severity == Severity::Error && e.line == d.loc.line && inFile(d);
