@@ -1,5 +1,7 @@
-// Compile time of each standard shader (shaders/*.sl) and of the whole
-// suite, from file (through mcpp) to a finished program.
+// Compile time of each standard shader (shaders/*.sl), of all of them, and
+// of the valid compile suite (tests/slvm/valid/*.sl), from file (through
+// mcpp) to a finished program. Each benchmark reports the process's peak
+// resident memory so far (peak_rss_mb).
 
 #include "slvm/compiler/compiler.h"
 
@@ -10,15 +12,26 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/resource.h>
+
 namespace {
 
-std::vector<std::string> StandardShaders() {
+std::vector<std::string> ShadersIn(const char* dir) {
     std::vector<std::string> files;
     std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(SLVM_SHADER_DIR, ec))
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
         if (e.path().extension() == ".sl") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
     return files;
+}
+
+std::vector<std::string> StandardShaders() { return ShadersIn(SLVM_SHADER_DIR); }
+
+// Peak resident set size of the process, in MiB.
+double PeakRssMb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_maxrss) / 1024.0;
 }
 
 void CompileOne(benchmark::State& state, const std::string& path) {
@@ -30,6 +43,7 @@ void CompileOne(benchmark::State& state, const std::string& path) {
         }
         benchmark::DoNotOptimize(r.programs.data());
     }
+    state.counters["peak_rss_mb"] = PeakRssMb();
 }
 
 void CompileSuite(benchmark::State& state) {
@@ -40,6 +54,23 @@ void CompileSuite(benchmark::State& state) {
             benchmark::DoNotOptimize(r.programs.data());
         }
     state.counters["shaders"] = double(files.size());
+    state.counters["peak_rss_mb"] = PeakRssMb();
+}
+
+// Every shader of the valid compile suite (every construct of the language).
+void CompileValidSuite(benchmark::State& state) {
+    auto files = ShadersIn(SLVM_VALID_DIR);
+    for (auto _ : state)
+        for (const auto& f : files) {
+            auto r = slvm::compiler::CompileFile(f);
+            if (!r.ok) {
+                state.SkipWithError(r.diagnostics.Format().c_str());
+                return;
+            }
+            benchmark::DoNotOptimize(r.programs.data());
+        }
+    state.counters["shaders"] = double(files.size());
+    state.counters["peak_rss_mb"] = PeakRssMb();
 }
 
 // The compiler without mcpp: the same sources from memory, preprocessing skipped.
@@ -57,6 +88,7 @@ void CompileSuiteFromMemory(benchmark::State& state) {
             benchmark::DoNotOptimize(r.programs.data());
         }
     state.counters["shaders"] = double(sources.size());
+    state.counters["peak_rss_mb"] = PeakRssMb();
 }
 
 int RegisterAll() {
@@ -65,6 +97,7 @@ int RegisterAll() {
                                      [f](benchmark::State& s) { CompileOne(s, f); })
             ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("CompileSuite", CompileSuite)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("CompileValidSuite", CompileValidSuite)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("CompileSuiteFromMemory", CompileSuiteFromMemory)->Unit(benchmark::kMillisecond);
     return 0;
 }

@@ -50,3 +50,24 @@ set_tests_properties(slc_rejects_errors PROPERTIES WILL_FAIL TRUE)
 add_test(NAME slc_info_defaults COMMAND slc --info ${CMAKE_CURRENT_SOURCE_DIR}/valid/parameter_defaults.sl)
 set_tests_properties(slc_info_defaults PROPERTIES PASS_REGULAR_EXPRESSION
   "float angle = 0.523599\n.*point origin = point \"world\" \\(0, 0, 0\\).*float twice = angle \\* 2 \\(computed at run time\\)\n.*color tint = \\(2, 1, 0.5\\)\n.*string map = \"grid.tx\"\n.*float weights\\[2\\] = {1, 0}\n.*vector up = vector \"object\" \\(0, 1, 0\\)")
+
+# -I and -D on the command line; -w silences warnings; several files into a directory.
+set(slc_out ${CMAKE_CURRENT_BINARY_DIR}/slc_out)
+file(MAKE_DIRECTORY ${slc_out})
+add_test(NAME slc_flags_include_define COMMAND slc -I ${CMAKE_CURRENT_SOURCE_DIR}/valid/include -D KD=0.5
+  -o ${slc_out}/flags.slo ${CMAKE_CURRENT_SOURCE_DIR}/cli/flags.sl)
+add_test(NAME slc_flags_without_define COMMAND slc -I ${CMAKE_CURRENT_SOURCE_DIR}/valid/include
+  -o ${slc_out}/flags_nodef.slo ${CMAKE_CURRENT_SOURCE_DIR}/cli/flags.sl)
+set_tests_properties(slc_flags_without_define PROPERTIES PASS_REGULAR_EXPRESSION "flags.sl:9:[0-9]+: error: undeclared variable 'KD'")
+add_test(NAME slc_flags_without_include COMMAND slc -D KD=0.5 -o ${slc_out}/flags_noinc.slo
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/flags.sl)
+set_tests_properties(slc_flags_without_include PROPERTIES PASS_REGULAR_EXPRESSION "flags.sl:4:[0-9]+: error: .*helpers.h")
+add_test(NAME slc_warnings_shown COMMAND slc -o ${slc_out}/warn.slo ${CMAKE_CURRENT_SOURCE_DIR}/valid/warning_point_dot.sl)
+set_tests_properties(slc_warnings_shown PROPERTIES PASS_REGULAR_EXPRESSION "warning_point_dot.sl:[0-9]+:[0-9]+: warning: ")
+add_test(NAME slc_warnings_silenced COMMAND slc -w -o ${slc_out}/warn.slo ${CMAKE_CURRENT_SOURCE_DIR}/valid/warning_point_dot.sl)
+set_tests_properties(slc_warnings_silenced PROPERTIES FAIL_REGULAR_EXPRESSION "warning")
+add_test(NAME slc_several_files COMMAND slc -o ${slc_out} ${CMAKE_SOURCE_DIR}/shaders/matte.sl ${CMAKE_SOURCE_DIR}/shaders/pointlight.sl)
+set_tests_properties(slc_several_files PROPERTIES FIXTURES_SETUP slc_several)
+add_test(NAME slc_several_files_info COMMAND slc --info ${slc_out}/matte.slo ${slc_out}/pointlight.slo)
+set_tests_properties(slc_several_files_info PROPERTIES FIXTURES_REQUIRED slc_several
+  PASS_REGULAR_EXPRESSION "surface \"matte\".*light \"pointlight\".*point from = point \"shader\" \\(0, 0, 0\\)")

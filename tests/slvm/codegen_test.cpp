@@ -241,6 +241,28 @@ TEST(Codegen, ParameterDefaultsFoldOrKeepTheirSourceText) {
     EXPECT_EQ(p.parameters[0].source, "radians(30)");
 }
 
+TEST(Codegen, UserFunctionsHideBuiltinsOfTheSameName) {
+    // The chapter's own faceforward (section 7.5), written in SL.
+    Program p = CompileOne(R"(
+        vector faceforward(vector N, I, Nref) { return (I.Nref > 0) ? -N : N; }
+        surface s() { Ci = color faceforward(vector N, I, vector Ng); })");
+    for (const auto& b : p.builtins) EXPECT_NE(b.name, "faceforward");
+    EXPECT_EQ(Count(p, Opcode::dot_), 1u);
+    EXPECT_EQ(Count(p, Opcode::neg_), 1u);
+}
+
+TEST(Codegen, UniformParameterCheckCostsNothing) {
+    // The argument check of a uniform function parameter leaves no code.
+    auto compile = [](const char* storage) {
+        return CompileOne(std::string("float twice(") + storage +
+                          " float x) { return 2 * x; }\n"
+                          "surface s(float k = 1) { uniform float u = twice(k); Ci = u * s; }");
+    };
+    Program plain = compile(""), uniform = compile("uniform");
+    EXPECT_EQ(uniform.code.size(), plain.code.size());
+    EXPECT_EQ(uniform.registers.size(), plain.registers.size());
+}
+
 TEST(Codegen, EveryInstructionKeepsItsSourceLine) {
     Program p = CompileOne("surface s()\n{\n  float a = s;\n  Ci = a * t;\n}\n");
     for (const auto& ins : p.code) {

@@ -1,6 +1,10 @@
 // Type checking and diagnostics: messages, lines, columns, carets.
 
 #include "slvm/compiler/compiler.h"
+#include "slvm/compiler/builtins.h"
+#include "slvm/compiler/lexer.h"
+#include "slvm/compiler/parser.h"
+#include "slvm/compiler/typecheck.h"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +24,59 @@ std::string FirstError(const std::string& src) {
         if (d.severity == Severity::Error)
             return std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + ": " + d.message;
     return "";
+}
+
+// The type of each expression statement of a surface body that declares
+// f, c, p, v, n, m, str (one of each type), after type checking.
+std::vector<std::string> StatementTypes(const std::string& statements, std::string* errors) {
+    Diagnostics d;
+    std::string src = "surface s() { float f = 1; color c = 1; point p = P; vector v = I; normal n = N; "
+                      "matrix m = 1; string str = \"a\";\n" + statements + "\n}";
+    auto toks = Tokenize(src, d.AddFile("t.sl"), d);
+    auto unit = Parse(toks, d);
+    Checker checker(d, BuiltinTable::Get());
+    checker.CheckUnit(*unit);
+    *errors = d.Format();
+    std::vector<std::string> types;
+    for (auto& item : unit->items)
+        if (auto sh = dynamic_cast<ShaderDecl*>(item.get()))
+            for (auto& st : sh->body->stmts)
+                if (auto es = dynamic_cast<ExprStmt*>(st.get())) types.push_back(es->expr->type.Name());
+    return types;
+}
+
+// The built-ins of reference section 7.5 that take any of several types
+// ("type" = float, color or a point-like type; "pctype" = point, vector or
+// normal) return the type the chapter gives for each argument type.
+TEST(Builtins, PolymorphicSignaturesOfTheChapterResolve) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"min(f, 1, 2)", "float"}, {"min(c, c)", "color"}, {"min(p, p, p)", "point"}, {"max(v, v)", "vector"},
+        {"max(n, n)", "normal"}, {"clamp(c, 0, 1)", "color"}, {"clamp(p, p, p)", "point"},
+        {"clamp(n, n, n)", "normal"}, {"mix(f, 2, 0.5)", "float"}, {"mix(c, c, 0.5)", "color"},
+        {"mix(v, v, f)", "vector"}, {"mix(n, n, f)", "normal"}, {"mix(p, p, f)", "point"},
+        {"comp(c, 1)", "float"}, {"comp(p, 1)", "float"}, {"comp(m, 1, 2)", "float"}, {"xcomp(v)", "float"},
+        {"zcomp(n)", "float"}, {"length(v)", "float"}, {"length(n)", "float"}, {"distance(p, p)", "float"},
+        {"ptlined(p, p, p)", "float"}, {"normalize(v)", "vector"}, {"normalize(n)", "normal"},
+        {"faceforward(v, I, v)", "vector"}, {"faceforward(n, I)", "normal"}, {"reflect(v, n)", "vector"},
+        {"refract(v, n, 1.5)", "vector"}, {"transform(\"world\", p)", "point"},
+        {"transform(\"world\", \"object\", p)", "point"}, {"transform(m, p)", "point"},
+        {"transform(\"world\", m, p)", "point"}, {"vtransform(\"world\", \"object\", v)", "vector"},
+        {"vtransform(m, v)", "vector"}, {"ntransform(\"world\", n)", "normal"}, {"ntransform(\"world\", m, n)", "normal"},
+        {"rotate(p, 1, p, p)", "point"}, {"ctransform(\"hsv\", c)", "color"}, {"ctransform(\"hsv\", \"rgb\", c)", "color"},
+        {"determinant(m)", "float"}, {"translate(m, v)", "matrix"}, {"rotate(m, 1, v)", "matrix"},
+        {"scale(m, p)", "matrix"}, {"format(\"%f\", f)", "string"}, {"concat(str, \"b\", str)", "string"},
+        {"match(\"a\", str)", "float"}, {"printf(\"%f %c %p %m %s\", f, c, p, m, str)", "void"},
+        {"setcomp(c, 0, f)", "void"}, {"setxcomp(p, f)", "void"}, {"setcomp(n, 2, f)", "void"},
+        {"atan(f, 1)", "float"}, {"log(f, 2)", "float"}, {"mod(f, 2)", "float"}, {"smoothstep(0, 1, f)", "float"},
+        {"Du(p)", "vector"}, {"Deriv(c, f)", "color"}, {"spline(f, c, c, c, c)", "color"},
+        {"spline(\"linear\", f, v, v, v, v)", "vector"}};
+    std::string statements;
+    for (auto& [call, type] : cases) statements += call + ";\n";
+    std::string errors;
+    auto types = StatementTypes(statements, &errors);
+    EXPECT_EQ(errors, "");
+    ASSERT_EQ(types.size(), cases.size());
+    for (size_t i = 0; i < cases.size(); ++i) EXPECT_EQ(types[i], cases[i].second) << cases[i].first;
 }
 
 TEST(Diagnostics, FormatHasFileLineColumnSourceAndCaret) {

@@ -1,4 +1,4 @@
-// preprocessor: object-like and function-like #define, #ifdef/#ifndef/#else/#endif, #if with an expression, #undef, line continuation
+// preprocessor: object-like and function-like #define, #ifdef/#ifndef/#else/#endif, #if with an expression, #elif, #undef, line continuation
 #define GAIN 2
 #define SQUARE(x) ((x) * (x))
 #define LERP(a, b, k) \
@@ -10,6 +10,13 @@
 #endif
 #if GAIN > 1
 #define BOOST 1
+#endif
+#if GAIN > 5
+#define OFFSET undeclared_if_taken
+#elif GAIN == 2
+#define OFFSET 0.25
+#else
+#define OFFSET also_undeclared
 #endif
 
 surface preproc()
@@ -24,5 +31,5 @@ surface preproc()
     k = 0;
 #endif
     Oi = Os;
-    Ci = SHADE(Cs * LERP(0, 1, k));
+    Ci = SHADE(Cs * LERP(0, 1, k)) + OFFSET;
 }
