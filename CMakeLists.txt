@@ -48,6 +48,7 @@ endif()
 add_subdirectory(reyes)
 add_subdirectory(primitives)
 add_subdirectory(hider)
+add_subdirectory(tools/imgdiff)
 
 if(REYES_BUILD_TESTS)
   enable_testing()

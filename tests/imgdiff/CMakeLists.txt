@@ -1,0 +1,5 @@
+add_executable(imgdiff_test imgdiff_test.cpp)
+target_link_libraries(imgdiff_test PRIVATE reyes_imgdiff GTest::gtest_main)
+target_compile_definitions(imgdiff_test PRIVATE IMGDIFF_EXE="$<TARGET_FILE:imgdiff>")
+add_dependencies(imgdiff_test imgdiff)
+gtest_discover_tests(imgdiff_test DISCOVERY_TIMEOUT 60)
