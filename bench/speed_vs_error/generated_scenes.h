@@ -1,0 +1,18 @@
+#pragma once
+// Benchmark scenes too big to commit, written at bench time: plastic spheres
+// on a lattice (any count) and a heightfield of triangles (any count).
+
+#include <cstdio>
+
+namespace speedbench {
+
+/// `count` plastic spheres on a square lattice filling a 4:3 frame, under an
+/// ambient, a distant and a point light. Format 640 480, PixelSamples 4 4,
+/// ShadingRate 1, each on its own line before WorldBegin.
+bool WriteSpheresRib(int count, std::FILE* out);
+
+/// A rolling heightfield made of at least `triangles` triangles (one
+/// PointsPolygons), plastic, seen from above at an angle.
+bool WriteTriangleMeshRib(long triangles, std::FILE* out);
+
+}  // namespace speedbench
