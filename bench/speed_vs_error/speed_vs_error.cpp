@@ -105,21 +105,9 @@ bool WriteBody(const BenchScene& scene, const Config& cfg, const fs::path& body,
   return bool(out);
 }
 
-// Renders body with the settings; fills the cost fields of *run.
-bool Render(const Config& cfg, const fs::path& body, const fs::path& image, Run* run, std::string* error) {
-  const fs::path header = image.string() + ".header.rib";
-  const fs::path log = image.string() + ".log";
-  {
-    std::ofstream h(header);
-    h << "Display \"" << image.string() << "\" \"openexr\" \"rgba\" \"string type\" \"float\"\n"
-      << "Format " << cfg.width << " " << cfg.height << " 1\n"
-      << "PixelSamples " << run->pixelSamples << " " << run->pixelSamples << "\n"
-      << "ShadingRate " << run->shadingRate << "\n";
-  }
-  const std::string shaderPath = cfg.source + "/scenes/bench/shaders:" + cfg.source + "/shaders";
-  const std::string threads = std::to_string(cfg.threads);
-  std::vector<std::string> args = {cfg.reyes, "--stats", "--quiet", "--threads", threads,
-                                   "--shaderpath", shaderPath, header.string(), body.string()};
+// Runs a command with its output in `log`; fills the wall and CPU time and
+// peak memory of *run. False (with *error) if it could not run or failed.
+bool Execute(std::vector<std::string> args, const fs::path& log, Run* run, std::string* error) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -149,16 +137,35 @@ bool Render(const Config& cfg, const fs::path& body, const fs::path& image, Run*
   run->cpu = double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
              1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   run->peakMb = double(usage.ru_maxrss) / 1024.0;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    *error = args[0] + " failed (status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+             "), see " + log.string();
+    return false;
+  }
+  return true;
+}
+
+// Renders body with the settings; fills the cost fields of *run.
+bool Render(const Config& cfg, const fs::path& body, const fs::path& image, Run* run, std::string* error) {
+  const fs::path header = image.string() + ".header.rib";
+  const fs::path log = image.string() + ".log";
+  {
+    std::ofstream h(header);
+    h << "Display \"" << image.string() << "\" \"openexr\" \"rgba\" \"string type\" \"float\"\n"
+      << "Format " << cfg.width << " " << cfg.height << " 1\n"
+      << "PixelSamples " << run->pixelSamples << " " << run->pixelSamples << "\n"
+      << "ShadingRate " << run->shadingRate << "\n";
+  }
+  const std::string shaderPath = cfg.source + "/scenes/bench/shaders:" + cfg.source + "/shaders";
+  const std::string threads = std::to_string(cfg.threads);
+  std::vector<std::string> args = {cfg.reyes, "--stats", "--quiet", "--threads", threads,
+                                   "--shaderpath", shaderPath, header.string(), body.string()};
+  if (!Execute(args, log, run, error)) return false;
   std::ifstream in(log);
   std::string line;
   while (std::getline(in, line)) {
     std::size_t at = line.find("micropolygons");
     if (at != std::string::npos) run->micropolygons = std::strtoull(line.c_str() + at + 13, nullptr, 10);
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    *error = "reyes failed (status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "), see " +
-             log.string();
-    return false;
   }
   fs::remove(header);
   return true;
@@ -339,6 +346,15 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // What the reyes command costs before it renders anything.
+  std::vector<double> startup;
+  for (int i = 0; i < 3; ++i) {
+    Run r;
+    std::string error;
+    if (Execute({cfg.reyes, "--version"}, cfg.out / "startup.log", &r, &error)) startup.push_back(r.cpu);
+  }
+  std::sort(startup.begin(), startup.end());
+  const double startupCpu = startup.empty() ? 0.0 : startup[startup.size() / 2];
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
   std::ostringstream md;
@@ -350,7 +366,8 @@ int main(int argc, char** argv) {
      << " at the start (other work on the machine inflates wall time more than CPU time).  \n"
      << "Error: RMS and maximum over R, G, B, A against a reference rendered at ShadingRate " << cfg.refRate
      << ", PixelSamples " << cfg.refSamples << ". Pareto front (P) on " << (cfg.useWall ? "wall" : "CPU")
-     << " time against RMS error.\n\n";
+     << " time against RMS error. Starting the renderer (`reyes --version`) costs " << Fmt("%.2f", startupCpu)
+     << " s CPU (median of 3), included in every time below.\n\n";
   const std::string tag = std::to_string(cfg.width) + "x" + std::to_string(cfg.height);
   int failures = 0;
   for (const BenchScene& scene : chosen) {
