@@ -45,6 +45,8 @@ add_subdirectory(slvm)
 if(EXISTS ${CMAKE_SOURCE_DIR}/slvm/vm/CMakeLists.txt)
   add_subdirectory(slvm/vm)
 endif()
+# Texture, environment and shadow maps through OpenImageIO.
+add_subdirectory(slvm/texture)
 add_subdirectory(reyes)
 add_subdirectory(primitives)
 add_subdirectory(hider)

@@ -171,8 +171,10 @@ class ExrDisplay final : public Display {
 
 class OiioDisplay final : public Display {
  public:
-  OiioDisplay(const DisplaySpec& spec, std::string format, std::string path, bool announce)
-      : spec_(spec), format_(std::move(format)), path_(std::move(path)), announce_(announce) {}
+  OiioDisplay(const DisplaySpec& spec, std::string format, std::string path, bool announce,
+              bool depthMap = false)
+      : spec_(spec), format_(std::move(format)), path_(std::move(path)), announce_(announce),
+        depthMap_(depthMap) {}
 
   void Open(const Frame& frame) override {
     channels_ = SelectChannels(frame, spec_.mode);
@@ -218,6 +220,10 @@ class OiioDisplay final : public Display {
       spec.channelnames.push_back(channels_[std::size_t(c)].name);
       if (channels_[std::size_t(c)].name == "A") spec.alpha_channel = c;
       if (channels_[std::size_t(c)].depth) spec.z_channel = c;
+    }
+    if (depthMap_) {
+      spec.attribute("worldtocamera", OIIO::TypeMatrix, spec_.worldToCamera.data());
+      spec.attribute("worldtoscreen", OIIO::TypeMatrix, spec_.worldToScreen.data());
     }
     const std::string temp = TemporaryPathFor(path_);
     auto out = OIIO::ImageOutput::create(format_);
@@ -268,6 +274,7 @@ class OiioDisplay final : public Display {
   DisplaySpec spec_;
   std::string format_, path_;
   bool announce_;
+  bool depthMap_;
   bool open_ = false;
   std::vector<OutputChannel> channels_;
   PixelRect crop_;
@@ -342,6 +349,12 @@ std::unique_ptr<Display> CreateDisplay(const DisplaySpec& spec) {
   if (type == "framebuffer") {
     const std::string path = EndsWith(Lower(spec.name), ".png") ? spec.name : spec.name + ".png";
     return std::make_unique<OiioDisplay>(spec, "png", path, true);
+  }
+  if (type == "zfile" || type == "shadow") {
+    DisplaySpec depth = spec;
+    depth.mode = "z";
+    depth.depthQuantize = QuantizeSpec{0, 0, 0, 0.0f};
+    return std::make_unique<OiioDisplay>(depth, "tiff", spec.name, false, true);
   }
   throw std::invalid_argument("display: unknown type \"" + spec.type + "\"");
 }

@@ -16,6 +16,10 @@
 //   "png"             PNG through OpenImageIO, buffered, written at Close.
 //   "framebuffer"     a PNG at NAME.png (NAME if it ends in .png), and prints
 //                     where it went.
+//   "zfile", "shadow" a float TIFF of camera-space depth (Z only, whatever
+//                     the mode; no surface: +infinity) holding the
+//                     "worldtocamera" and "worldtoscreen" matrices of
+//                     DisplaySpec, the input of MakeShadow.
 // Integer outputs quantize colour and alpha with the "rgba" Quantize setting
 // and a display holding only depth with the "z" one; one == 0 writes float.
 //
@@ -24,6 +28,7 @@
 // file). Channel names: R G B A Z; an AOV "N" of type normal/point/vector
 // gives N.x N.y N.z, of type color N.r N.g N.b, of type float just N.
 
+#include <array>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -42,6 +47,10 @@ struct DisplaySpec {
   bool floatPixels = false;    ///< EXR: "string type" "float" (default half)
   QuantizeSpec colorQuantize{255, 0, 255, 0.5f};  ///< Quantize "rgba"
   QuantizeSpec depthQuantize{0, 0, 0, 0.0f};      ///< Quantize "z"
+  /// "zfile"/"shadow": world to camera and world to screen (the image
+  /// spanning [-1,1] in x and y, y up), row-vector convention.
+  std::array<float, 16> worldToCamera{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  std::array<float, 16> worldToScreen{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 };
 
 /// One output channel: its name in the file and where it is in a PixelBlock.

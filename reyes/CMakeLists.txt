@@ -11,11 +11,12 @@ add_library(reyes_state
   attributes.cpp
   camera.cpp
   context.cpp
+  make_texture.cpp
   options.cpp
   scene.cpp
   user_params.cpp
 )
-target_link_libraries(reyes_state PUBLIC reyes_core rib)
+target_link_libraries(reyes_state PUBLIC reyes_core rib PRIVATE slvm_texture)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/CMakeLists.txt)
   add_subdirectory(pipeline)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reyes/camera.h"
+#include "reyes/make_texture.h"
 #include "rib/counts.h"
 #include "rib/searchpath.h"
 
@@ -1300,10 +1301,10 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
     }
     case RequestId::MotionEnd: Error(r, "MotionEnd without a matching MotionBegin"); return;
     case RequestId::MakeTexture:
-    case RequestId::MakeBump:
     case RequestId::MakeLatLongEnvironment:
     case RequestId::MakeCubeFaceEnvironment:
-    case RequestId::MakeShadow:
+    case RequestId::MakeShadow: MakeTextureRequest(r, sink_); return;
+    case RequestId::MakeBump:
     case RequestId::Resource:
     case RequestId::ResourceBegin:
     case RequestId::ResourceEnd: WarnOnce(r, Name(r.id) + " is not implemented yet"); return;

@@ -5,5 +5,5 @@ add_library(reyes_pipeline
   shade.cpp
   shading.cpp
 )
-target_link_libraries(reyes_pipeline PUBLIC reyes_state reyes_core primitives hider rib slvm_vm
+target_link_libraries(reyes_pipeline PUBLIC reyes_state reyes_core primitives hider rib slvm_vm slvm_texture
                       PRIVATE slvm_compiler TBB::tbb)

@@ -187,6 +187,17 @@ hider::DisplaySpec ToDisplaySpec(const Display& d, const Options& options) {
   return spec;
 }
 
+/// The matrices a "zfile"/"shadow" display stores: world to camera, and
+/// world to screen normalised so that the image spans [-1,1] (y up).
+void SetDepthMapMatrices(const SpaceTable& spaces, hider::DisplaySpec* spec) {
+  const Matrix4 normalFromNdc(2, 0, 0, 0, 0, -2, 0, 0, 0, 0, 1, 0, -1, 1, 0, 1);
+  const Matrix4 screen = spaces.cameraFromWorld * spaces.screenFromCamera * spaces.ndcFromScreen * normalFromNdc;
+  for (int k = 0; k < 16; ++k) {
+    spec->worldToCamera[size_t(k)] = static_cast<float>(spaces.cameraFromWorld.Rows()[size_t(k)]);
+    spec->worldToScreen[size_t(k)] = static_cast<float>(screen.Rows()[size_t(k)]);
+  }
+}
+
 hider::FrameOptions ToFrameOptions(const Options& o) {
   hider::FrameOptions f;
   f.xResolution = o.xResolution;
@@ -428,6 +439,7 @@ class Renderer {
   tbb::enumerable_thread_specific<Grid> grids_;
   std::unique_ptr<ShaderLibrary> library_;
   std::unique_ptr<OnceReporter> report_;
+  std::unique_ptr<slvm::texture::TextureSystem> textures_;  // the maps of this render
   std::vector<std::unique_ptr<slvm::vm::ShaderInstance>> lightInstances_;  // per Scene::lights, null: none
   tbb::enumerable_thread_specific<std::unique_ptr<GridShader>> gridShaders_;
   std::mutex schedule_;  // guards the fields below
@@ -453,6 +465,7 @@ void Renderer::Prepare() {
   records_.resize(scene.primitives.size());
   report_ = std::make_unique<OnceReporter>(sink_);
   if (!library_) library_ = std::make_unique<ShaderLibrary>(scene.options, sink_);
+  textures_ = std::make_unique<slvm::texture::TextureSystem>(scene.options.SearchPath("texture"));
   lightInstances_.resize(scene.lights.size());
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& light = scene.lights[i];
@@ -794,7 +807,7 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
         GridShader* shader = nullptr;
         if (piece.info->runShaders) {
           std::unique_ptr<GridShader>& local = gridShaders_.local();
-          if (!local) local = std::make_unique<GridShader>(scene_, *report_);
+          if (!local) local = std::make_unique<GridShader>(scene_, *report_, textures_.get());
           shader = local.get();
           if (shader->Shade(grid, piece.info->shading, perspective_, piece.info->displacementRadius)) {
             ++violations_;
@@ -1080,6 +1093,7 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
       if (modes[i].empty()) continue;
       hider::DisplaySpec spec = ToDisplaySpec(d, o);
       spec.mode = modes[i];
+      SetDepthMapMatrices(scene.spaces, &spec);
       try {
         hider::CreateDisplay(spec);
         hider::SelectChannels(*frame, spec.mode);

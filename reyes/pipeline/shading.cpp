@@ -216,25 +216,30 @@ void SceneServices::Clipping(float& hither, float& yon) {
   yon = scene_.options.farClip;
 }
 
-bool SceneServices::Texture(std::string_view name, const slvm::vm::TextureParams& params, const float*,
+bool SceneServices::Texture(std::string_view name, const slvm::vm::TextureParams& params, const float st[8],
                             int nchannels, float* out) {
-  Warning("texture \"" + std::string(name) + "\": texture maps are not read yet; using the fill value");
-  for (int c = 0; c < nchannels; ++c) out[c] = params.fill;
-  return true;
+  if (!textures_) return RendererServices::Texture(name, params, st, nchannels, out);
+  return textures_->Texture(name, params, st, nchannels, out);
 }
 
-bool SceneServices::Environment(std::string_view name, const slvm::vm::TextureParams& params, const float*,
+bool SceneServices::Environment(std::string_view name, const slvm::vm::TextureParams& params, const float dirs[12],
                                 int nchannels, float* out) {
-  Warning("environment \"" + std::string(name) + "\": environment maps are not read yet; using the fill value");
-  for (int c = 0; c < nchannels; ++c) out[c] = params.fill;
-  return true;
+  if (!textures_) return RendererServices::Environment(name, params, dirs, nchannels, out);
+  return textures_->Environment(name, params, dirs, nchannels, out);
 }
 
-bool SceneServices::Shadow(std::string_view name, const slvm::vm::TextureParams&, const float*, int nchannels,
-                           float* out) {
-  Warning("shadow \"" + std::string(name) + "\": shadow maps are not read yet; nothing is in shadow");
-  for (int c = 0; c < nchannels; ++c) out[c] = 0.0f;
-  return true;
+bool SceneServices::Shadow(std::string_view name, const slvm::vm::TextureParams& params, const float pts[12],
+                           int nchannels, float* out) {
+  Mat4 toWorld;
+  if (!textures_ || !CurrentToSpace("world", Time(), toWorld))
+    return RendererServices::Shadow(name, params, pts, nchannels, out);
+  float world[12];
+  slvm::texture::PointsToWorld(toWorld, pts, world);
+  return textures_->Shadow(name, params, world, nchannels, out);
+}
+
+bool SceneServices::TextureInfo(std::string_view name, std::string_view dataname, slvm::vm::QueryValue& out) {
+  return textures_ && textures_->TextureInfo(name, dataname, out);
 }
 
 bool SceneServices::Option(std::string_view name, slvm::vm::QueryValue& out) {

@@ -14,6 +14,7 @@
 #include "reyes/core/grid.h"
 #include "reyes/scene.h"
 #include "rib/request.h"
+#include "slvm/texture/texture_system.h"
 #include "slvm/vm/shading_grid.h"
 
 namespace reyes {
@@ -72,12 +73,13 @@ struct PrimitiveShading {
 };
 
 /// The renderer services of one thread: named spaces from the scene's
-/// SpaceTable and the primitive being shaded. Textures, environments and
-/// shadows are not read yet: lookups give the fill value (the default
-/// services' behaviour) and say so once.
+/// SpaceTable and the primitive being shaded; texture, environment and
+/// shadow maps from the render's TextureSystem (none: lookups give the fill
+/// value and nothing is in shadow).
 class SceneServices : public slvm::vm::RendererServices {
  public:
-  SceneServices(const Scene& scene, OnceReporter& report) : scene_(scene), report_(report) {}
+  SceneServices(const Scene& scene, OnceReporter& report, slvm::texture::TextureSystem* textures = nullptr)
+      : scene_(scene), report_(report), textures_(textures) {}
   LocalSpaces local;  ///< the primitive (and surface shader) being shaded
 
   bool CurrentToSpace(std::string_view space, float time, slvm::vm::Mat4& m) override;
@@ -88,6 +90,7 @@ class SceneServices : public slvm::vm::RendererServices {
                    int nchannels, float* out) override;
   bool Shadow(std::string_view name, const slvm::vm::TextureParams& params, const float pts[12],
               int nchannels, float* out) override;
+  bool TextureInfo(std::string_view name, std::string_view dataname, slvm::vm::QueryValue& out) override;
   bool Option(std::string_view name, slvm::vm::QueryValue& out) override;
   void Print(std::string_view text) override;
   void Warning(std::string_view text) override;
@@ -95,13 +98,14 @@ class SceneServices : public slvm::vm::RendererServices {
  private:
   const Scene& scene_;
   OnceReporter& report_;
+  slvm::texture::TextureSystem* textures_;
 };
 
 /// The per-thread state that shades grids.
 class GridShader {
  public:
-  GridShader(const Scene& scene, OnceReporter& report)
-      : services_(scene, report), grid_(services_), report_(report), scene_(scene) {}
+  GridShader(const Scene& scene, OnceReporter& report, slvm::texture::TextureSystem* textures = nullptr)
+      : services_(scene, report, textures), grid_(services_), report_(report), scene_(scene) {}
   /// Runs displacement, lights, surface and atmosphere over grid (moving its
   /// P and N when displaced). Returns true when the displacement left
   /// `bound` (camera-space radius; negative: no check). Ci/Oi stay in the

@@ -27,4 +27,4 @@ target_link_libraries(slvm_vm PUBLIC slvm_program)
 # slshade: run one shader on a synthetic grid.
 add_executable(slshade_vm slshade.cpp)
 set_target_properties(slshade_vm PROPERTIES OUTPUT_NAME slshade)
-target_link_libraries(slshade_vm PRIVATE slvm_vm slvm_compiler CLI11::CLI11)
+target_link_libraries(slshade_vm PRIVATE slvm_vm slvm_texture slvm_compiler CLI11::CLI11)

@@ -1,9 +1,10 @@
 // slshade: runs one shader on a test grid and prints what it computed.
 //   slshade [--grid WxH] [--param NAME=VALUE]... [--light "SHADER NAME=VALUE ..."]...
-//           [--print VAR]... [--iterations N] [--profile] SHADER(.sl|.slo)
+//           [--print VAR]... [--iterations N] [--profile] [--texturepath PATH] SHADER(.sl|.slo)
 
 #include "slvm/compiler/compiler.h"
 #include "slvm/slo.h"
+#include "slvm/texture/texture_system.h"
 #include "slvm/vm/shading_grid.h"
 
 #include <CLI/CLI.hpp>
@@ -162,7 +163,7 @@ std::string FormatValue(const ValueView& v, int i) {
 
 int main(int argc, char** argv) {
     CLI::App app{"slshade: run a shader on a test grid"};
-    std::string gridSpec = "1x1", shaderPath;
+    std::string gridSpec = "1x1", shaderPath, texturePath;
     std::vector<std::string> params, lights, prints;
     int iterations = 0;
     bool profile = false;
@@ -173,6 +174,7 @@ int main(int argc, char** argv) {
     one(app.add_option("--print", prints, "print a global or output variable per point"));
     app.add_option("--iterations", iterations, "rerun N times and report points shaded per second");
     app.add_flag("--profile", profile, "print the execution counters");
+    app.add_option("--texturepath", texturePath, "colon-separated texture search path");
     app.add_option("shader", shaderPath, "shader source (.sl) or compiled (.slo)")->required();
     CLI11_PARSE(app, argc, argv);
 
@@ -216,7 +218,8 @@ int main(int argc, char** argv) {
     std::vector<const ShaderInstance*> lightPtrs;
     for (auto& l : lightInsts) lightPtrs.push_back(l.get());
 
-    DefaultRendererServices services;
+    slvm::texture::TextureSystem textures(texturePath);
+    slvm::texture::TexturedServices services(textures);
     ShadingGrid grid(services);
     Profile prof;
     auto runOnce = [&]() -> bool {
