@@ -1303,7 +1303,9 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
     case RequestId::MakeTexture:
     case RequestId::MakeLatLongEnvironment:
     case RequestId::MakeCubeFaceEnvironment:
-    case RequestId::MakeShadow: MakeTextureRequest(r, sink_); return;
+    case RequestId::MakeShadow:
+      if (contextOptions_.makeTextures) MakeTextureRequest(r, sink_);
+      return;
     case RequestId::MakeBump:
     case RequestId::Resource:
     case RequestId::ResourceBegin:

@@ -24,6 +24,9 @@ struct ContextOptions {
   /// Per kind ("shader", "texture", ...): the search path until RIB sets one,
   /// and what `@` expands to in Option "searchpath".
   std::map<std::string, std::string, std::less<>> defaultSearchPaths;
+  /// MakeTexture, MakeShadow and the like write their files (false: they
+  /// are only checked, as `reyes --check` wants).
+  bool makeTextures = true;
 };
 
 /// Receives each finished world block.

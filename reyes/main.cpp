@@ -85,6 +85,7 @@ int Run(const CommandLine& cmd) {
   std::string shaderDefault = REYES_SHADER_DIR;
   if (!cmd.shaderPath.empty()) shaderDefault = cmd.shaderPath + ":" + shaderDefault;
   contextOptions.defaultSearchPaths["shader"] = shaderDefault;
+  contextOptions.makeTextures = !cmd.check;
 
   int worlds = 0;
   int failedRenders = 0;

@@ -54,6 +54,7 @@ OIIO::ImageSpec Config(const std::string& out, const MakeSettings& s) {
 // Runs make_texture to a temporary file and renames it to out.
 bool Make(OIIO::ImageBufAlgo::MakeTextureMode mode, const OIIO::ImageBuf& input, const std::string& out,
           const OIIO::ImageSpec& config, std::string* error) {
+    if (out.empty()) return Fail(error, "no output file named");
     std::string temp = TemporaryBeside(out);
     std::stringstream log;
     if (!OIIO::ImageBufAlgo::make_texture(mode, input, temp, config, &log)) {
@@ -72,12 +73,16 @@ bool Make(OIIO::ImageBufAlgo::MakeTextureMode mode, const OIIO::ImageBuf& input,
 }
 
 bool Read(const std::string& in, OIIO::ImageBuf& buf, std::string* error) {
+    if (in.empty()) return Fail(error, "no input image named");
     buf.reset(in);
     if (!buf.read(0, 0, true, OIIO::TypeFloat)) {
         std::string why = buf.geterror();
         (void)OIIO::geterror();
         return Fail(error, "cannot read \"" + in + "\"" + (why.empty() ? "" : ": " + why));
     }
+    const OIIO::ImageSpec& spec = buf.spec();
+    if (spec.nchannels < 1 || spec.width < 1 || spec.height < 1)
+        return Fail(error, "\"" + in + "\" holds no pixels");
     return true;
 }
 
@@ -126,6 +131,7 @@ bool MakeLatLongFile(const std::string& in, const std::string& out, const MakeSe
 bool MakeCubeFaceFile(const std::string faces[6], const std::string& out, float fovDegrees,
                       const MakeSettings& settings, std::string* error) {
     if (!CheckSettings(settings, error)) return false;
+    if (out.empty()) return Fail(error, "no output file named");
     if (!(fovDegrees >= 90.0f && fovDegrees < 180.0f))
         return Fail(error, "cube face field of view must be in [90, 180) degrees");
     OIIO::ImageBuf face[6];

@@ -507,8 +507,8 @@ TEST(Context, TooFewArgumentsIsAnErrorNotACrash) {
 
 TEST(Context, NotImplementedRequestsWarnOnce) {
   Harness h;
-  h.Do("MakeTexture", {S("a.tif"), S("a.tx"), S("periodic"), S("periodic"), S("box"), F(1), F(1)});
-  h.Do("MakeTexture", {S("b.tif"), S("b.tx"), S("periodic"), S("periodic"), S("box"), F(1), F(1)});
+  h.Do("MakeBump", {S("a.tif"), S("a.tx"), S("periodic"), S("periodic"), S("box"), F(1), F(1)});
+  h.Do("MakeBump", {S("b.tif"), S("b.tx"), S("periodic"), S("periodic"), S("box"), F(1), F(1)});
   EXPECT_EQ(h.sink.WarningCount(), 1);
   EXPECT_EQ(h.sink.ErrorCount(), 0);
 }
