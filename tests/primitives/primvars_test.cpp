@@ -180,7 +180,7 @@ TEST(PrimVars, PointsVectorsAndNormalsReachCameraSpace) {
 }
 
 TEST(PrimVars, StringsAndFilteredVariables) {
-  auto prim = Make(SphereWith({StringParam("constant string name", {"ball"}), Param("uniform float a", {1}),
+  auto prim = Make(SphereWith({DeclaredStringParam("constant string name", {"ball"}), Param("uniform float a", {1}),
                                Param("uniform float b", {2})}));
   GridFields fields(GridField::Variables);
   fields.variables = {"name", "b"};

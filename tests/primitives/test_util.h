@@ -1,6 +1,6 @@
 #pragma once
-// Helpers for the primitive tests: hand-built requests, grid access and
-// the analytic checks shared by several files.
+// Helpers for the primitive tests: grid access and the analytic checks
+// shared by several files; requests are built with tests/reyes/request_builder.h.
 
 #include <gtest/gtest.h>
 
@@ -10,67 +10,19 @@
 #include <vector>
 
 #include "primitives/primitive.h"
-#include "rib/declarations.h"
 #include "rib/request.h"
+#include "tests/reyes/request_builder.h"
 
 namespace primitives::testing {
 
-/// A float positional argument.
-inline rib::Arg F(float v) {
-  rib::Arg a;
-  a.kind = rib::Arg::Kind::Float;
-  a.floats = {v};
-  return a;
-}
-/// An integer positional argument.
-inline rib::Arg I(int v) {
-  rib::Arg a;
-  a.kind = rib::Arg::Kind::Int;
-  a.ints = {v};
-  return a;
-}
-/// A string positional argument.
-inline rib::Arg S(std::string v) {
-  rib::Arg a;
-  a.kind = rib::Arg::Kind::String;
-  a.strings = {std::move(v)};
-  return a;
-}
-/// An integer array argument.
-inline rib::Arg IA(std::vector<int> v) {
-  rib::Arg a;
-  a.kind = rib::Arg::Kind::IntArray;
-  a.ints = std::move(v);
-  return a;
-}
-
-/// A parameter from an inline declaration such as "varying color Cs".
-inline rib::Parameter Param(const std::string& token, std::vector<float> values) {
-  rib::Parameter p;
-  std::string error;
-  EXPECT_TRUE(rib::ParseDeclaration(token, &p.decl, &p.name, &error)) << error;
-  if (p.decl.type == rib::DataType::Integer) p.ints.assign(values.begin(), values.end());
-  else p.floats = std::move(values);
-  return p;
-}
-/// A string parameter from an inline declaration.
-inline rib::Parameter StringParam(const std::string& token, std::vector<std::string> values) {
-  rib::Parameter p;
-  std::string error;
-  EXPECT_TRUE(rib::ParseDeclaration(token, &p.decl, &p.name, &error)) << error;
-  p.strings = std::move(values);
-  return p;
-}
-
-/// A request with positional arguments and parameters.
-inline rib::Request MakeRequest(rib::RequestId id, std::vector<rib::Arg> args,
-                                rib::ParamList params = {}) {
-  rib::Request r;
-  r.id = id;
-  r.args = std::move(args);
-  r.params = std::move(params);
-  return r;
-}
+// The request builders live in one place.
+using reyes::testing::DeclaredStringParam;
+using reyes::testing::F;
+using reyes::testing::I;
+using reyes::testing::IA;
+using reyes::testing::MakeRequest;
+using reyes::testing::Param;
+using reyes::testing::S;
 
 /// Creates the primitive, failing the test on diagnostics.
 inline std::unique_ptr<Primitive> Make(const rib::Request& r, const PrimitiveSetup& setup = {}) {

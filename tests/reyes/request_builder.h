@@ -1,11 +1,15 @@
 #pragma once
-// Builds rib::Request values by hand, standing in for the parser in tests.
+// Builds rib::Request values by hand, standing in for the parser in tests
+// (the graphics-state tests and the primitive tests share these builders).
+
+#include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "reyes/context.h"
+#include "rib/declarations.h"
 #include "rib/request.h"
 
 namespace reyes::testing {
@@ -63,6 +67,33 @@ inline rib::Parameter FloatParam(std::string name, std::vector<float> values) {
   p.decl.isArray = values.size() != 1;
   p.floats = std::move(values);
   return p;
+}
+
+/// A parameter from an inline declaration such as "varying color Cs".
+inline rib::Parameter Param(const std::string& token, std::vector<float> values) {
+  rib::Parameter p;
+  std::string error;
+  EXPECT_TRUE(rib::ParseDeclaration(token, &p.decl, &p.name, &error)) << error;
+  if (p.decl.type == rib::DataType::Integer) p.ints.assign(values.begin(), values.end());
+  else p.floats = std::move(values);
+  return p;
+}
+/// A string parameter from an inline declaration such as "constant string name".
+inline rib::Parameter DeclaredStringParam(const std::string& token, std::vector<std::string> values) {
+  rib::Parameter p;
+  std::string error;
+  EXPECT_TRUE(rib::ParseDeclaration(token, &p.decl, &p.name, &error)) << error;
+  p.strings = std::move(values);
+  return p;
+}
+
+/// A request by id with positional arguments and parameters (no location).
+inline rib::Request MakeRequest(rib::RequestId id, std::vector<rib::Arg> args, rib::ParamList params = {}) {
+  rib::Request r;
+  r.id = id;
+  r.args = std::move(args);
+  r.params = std::move(params);
+  return r;
 }
 
 /// The shared file name of every location built here.
