@@ -116,27 +116,45 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
         if (Degenerate(dPdu[k], dPdv[k])) degenerate.push_back(k);
       }
       if (!degenerate.empty()) {
-        // Re-evaluate the derivatives a little inward (file comment of parametric.h).
+        // Re-evaluate the derivatives a little inward (file comment of
+        // parametric.h): once at the vertex's own parameter along the
+        // degenerate direction, once at the start of its patch (0 for a
+        // quadric) in that direction.
         size_t m = degenerate.size();
-        std::vector<double> ou(m), ov(m);
-        std::vector<Vec3> oP(m), oU(m), oV(m);
+        std::vector<double> ou(2 * m), ov(2 * m);
+        std::vector<Vec3> oP(2 * m), oU(2 * m), oV(2 * m);
+        auto patchStart = [](double x, double domain) { return std::max(0.0, std::min(std::floor(x), domain - 1.0)); };
         for (size_t d = 0; d < m; ++d) {
           size_t k = degenerate[d];
-          ou[d] = us[k];
-          ov[d] = vs[k];
+          ou[d] = ou[m + d] = us[k];
+          ov[d] = ov[m + d] = vs[k];
+          const double step = DegenerateOffset();
           if (glm::length(dPdu[k]) < glm::length(dPdv[k])) {
-            double step = DegenerateOffset();
-            ov[d] += vs[k] <= 0.5 * domainV ? step : -step;
+            ov[d] = ov[m + d] = vs[k] + (vs[k] <= 0.5 * domainV ? step : -step);
+            ou[m + d] = patchStart(us[k], domainU);
           } else {
-            double step = DegenerateOffset();
-            ou[d] += us[k] <= 0.5 * domainU ? step : -step;
+            ou[d] = ou[m + d] = us[k] + (us[k] <= 0.5 * domainU ? step : -step);
+            ov[m + d] = patchStart(vs[k], domainV);
           }
         }
-        EvaluateGeometry(ou.data(), ov.data(), m, oP.data(), oU.data(), oV.data());
+        EvaluateGeometry(ou.data(), ov.data(), 2 * m, oP.data(), oU.data(), oV.data());
         for (size_t d = 0; d < m; ++d) {
           size_t k = degenerate[d];
-          if (!Degenerate(oU[d], oV[d])) normal[k] = glm::cross(oU[d], oV[d]) * (domainU * domainV);
-          else if (FallbackNormal() != Vec3(0.0)) normal[k] = FallbackNormal();
+          if (!Degenerate(oU[d], oV[d])) {
+            normal[k] = glm::cross(oU[d], oV[d]) * (domainU * domainV);
+            // Where the surface has one normal at that point (a sphere's
+            // pole: both agree), every vertex there takes the patch-start
+            // one, so that the vertices that are one point stay one point
+            // when displaced. A cusp (a cone's apex) has no normal of its
+            // own: each vertex keeps the normal of its side.
+            if (!Degenerate(oU[m + d], oV[m + d])) {
+              Vec3 common = glm::cross(oU[m + d], oV[m + d]) * (domainU * domainV);
+              const double cosine = glm::dot(common, normal[k]) / (glm::length(common) * glm::length(normal[k]));
+              if (cosine > 0.999) normal[k] = common;
+            }
+          } else if (FallbackNormal() != Vec3(0.0)) {
+            normal[k] = FallbackNormal();
+          }
         }
       }
       if (shared.setup.flipNormals)

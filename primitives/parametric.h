@@ -9,9 +9,12 @@
 // patch with coincident corners) both derivatives are re-evaluated at a
 // nearby parameter, DegenerateOffset() inward along the other
 // direction (along v when dPdu is the shorter derivative, else along u), and
-// Ng is their cross product. It depends only on the vertex's original
-// parameters, so neighbours still agree. If that too vanishes the family's
-// FallbackNormal() is used. The dPdu/dPdv planes keep their true values.
+// Ng is their cross product; where that agrees (within 2.6 degrees) with the
+// same evaluated at the start of the patch along the degenerate direction,
+// that one is used instead, so that all the vertices that are one point
+// with one normal (a sphere's pole) share it exactly and stay one point when
+// displaced (a cusp such as a cone's apex keeps a normal per side). If that
+// too vanishes the family's FallbackNormal() is used. The dPdu/dPdv planes keep their true values.
 
 #include <memory>
 #include <vector>
@@ -43,6 +46,8 @@ class ParametricSurface : public Primitive {
   void Dice(int nu, int nv, const GridFields& wanted, Grid& out) const override;
   /// The parameter rectangle of this piece (in the surface's own parameters).
   const ParamRange& Range() const { return range_; }
+  /// True when the piece is longer along u than along v in camera space.
+  bool LongerInU() const;
 
  protected:
   ParametricSurface(std::shared_ptr<const SurfaceShared> shared, const ParamRange& range)
@@ -73,8 +78,6 @@ class ParametricSurface : public Primitive {
 
   /// The direction Split(Auto) cuts: by default the longer side in camera space.
   virtual bool AutoSplitAlongU() const { return LongerInU(); }
-  /// True when the piece is longer along u than along v in camera space.
-  bool LongerInU() const;
 
   std::shared_ptr<const SurfaceShared> shared_;
   ParamRange range_;
