@@ -63,6 +63,29 @@ void PrintSceneStats(const reyes::Scene& scene, int frame) {
   for (const auto& [kind, count] : byKind) std::fprintf(stderr, "  %-24s %d\n", kind.c_str(), count);
 }
 
+#ifdef REYES_HAVE_PIPELINE
+/// Writes the shader profile as JSON to path (through a temporary file, so a
+/// failed write leaves no half file) and prints its top lines to stderr.
+bool WriteProfile(const slvm::vm::Profile& profile, const std::string& path, bool quiet) {
+  const std::string temp = path + ".tmp";
+  std::FILE* f = std::fopen(temp.c_str(), "wb");
+  const std::string json = profile.ToJson() + "\n";
+  bool ok = f && std::fwrite(json.data(), 1, json.size(), f) == json.size();
+  if (f && std::fclose(f) != 0) ok = false;
+  if (ok && std::rename(temp.c_str(), path.c_str()) != 0) ok = false;
+  if (!ok) {
+    std::remove(temp.c_str());
+    std::fprintf(stderr, "reyes: error: --profile: cannot write %s\n", path.c_str());
+    return false;
+  }
+  if (!quiet) {
+    std::fprintf(stderr, "reyes: shader profile written to %s; the most expensive source lines:\n%s",
+                 path.c_str(), profile.TopLines(10).c_str());
+  }
+  return true;
+}
+#endif
+
 int Run(const CommandLine& cmd) {
   rib::StderrSink sink(cmd.quiet);
   rib::ParseOptions parseOptions;
@@ -89,6 +112,9 @@ int Run(const CommandLine& cmd) {
 
   int worlds = 0;
   int failedRenders = 0;
+#ifdef REYES_HAVE_PIPELINE
+  slvm::vm::Profile profile;  // --profile: every world block's shading, merged
+#endif
   reyes::Context context(
       sink,
       [&](std::shared_ptr<const reyes::Scene> scene) {
@@ -99,6 +125,7 @@ int Run(const CommandLine& cmd) {
         reyes::RenderSettings settings;
         settings.cancel = &interrupted;
         settings.progress = cmd.progress && !cmd.quiet;
+        if (!cmd.profile.empty()) settings.profile = &profile;
         reyes::RenderStats stats;
         std::signal(SIGINT, OnInterrupt);
         bool ok = reyes::RenderScene(*scene, settings, sink, &stats);
@@ -131,11 +158,9 @@ int Run(const CommandLine& cmd) {
     return 1;
   }
 #endif
-  if (!cmd.profile.empty())
-    std::fprintf(stderr,
-                 "reyes: --profile: shader profiles are not available yet (the SL interpreter "
-                 "has not landed); %s was not written\n",
-                 cmd.profile.c_str());
+#ifdef REYES_HAVE_PIPELINE
+  if (!cmd.profile.empty() && !WriteProfile(profile, cmd.profile, cmd.quiet)) return 1;
+#endif
   if (interrupted.load()) return 130;
   return sink.ErrorCount() > 0 || failedRenders > 0 ? 1 : 0;
 }

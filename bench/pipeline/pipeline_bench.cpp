@@ -1,11 +1,14 @@
 // Pipeline throughput: micropolygons and shaded points per second per core
-// for the benchmark scenes, at 1 and 2 threads. Peak memory against scene
-// size is measured by rss_scaling.sh (one process per size).
+// for the benchmark scenes (SL shaders running: plastic, bumpy + plastic,
+// matte), at 1 and 2 threads, with the load average of the machine beside
+// each figure. Peak memory against scene size is measured by rss_scaling.sh
+// (one process per size).
 
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -17,6 +20,16 @@
 #include "rib/parser.h"
 
 namespace {
+
+/// The 1-minute load average (the machine is shared: report it beside every figure).
+double LoadAverage() {
+  double load = -1.0;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1.0;
+    std::fclose(f);
+  }
+  return load;
+}
 
 std::string ReadScene(const std::string& name) {
   std::ifstream in(std::string(REYES_SCENE_DIR) + "/" + name);
@@ -54,6 +67,8 @@ void RenderBenchmark(benchmark::State& state, const std::string& rib) {
       benchmark::Counter(double(micropolygons) / threads, benchmark::Counter::kIsRate);
   state.counters["shaded/s/core"] = benchmark::Counter(double(shaded) / threads, benchmark::Counter::kIsRate);
   state.counters["upolys"] = double(micropolygons) / double(state.iterations());
+  state.counters["shaded"] = double(shaded) / double(state.iterations());
+  state.counters["load1"] = LoadAverage();
 }
 
 void BM_PlasticSpheres(benchmark::State& state) { RenderBenchmark(state, ReadScene("bench_spheres.rib")); }

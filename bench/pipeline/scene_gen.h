@@ -6,11 +6,11 @@
 
 namespace bench {
 
-/// `count` small spheres on a jittered lattice filling a 640x480 frame.
+/// `count` small matte spheres under a distant light, on a jittered lattice filling a 640x480 frame.
 inline std::string ManySpheresRib(int count) {
   std::string rib =
       "Format 640 480 1\nPixelSamples 4 4\nShadingRate 1\nProjection \"perspective\" \"fov\" [40]\n"
-      "Translate 0 0 20\nWorldBegin\nSurface \"matte\"\n";
+      "Translate 0 0 20\nWorldBegin\nLightSource \"distantlight\" 1\nSurface \"matte\"\n";
   int side = 1;
   while (side * side < count) ++side;
   char line[256];

@@ -110,6 +110,7 @@ struct Piece {
   const RecordInfo* info = nullptr;
   std::shared_ptr<const RootDensity> root;  ///< null until measured
   int eyeSplits = 0;
+  bool spansEye = false;  ///< diced across the eye plane: keep only what lies in front
 };
 
 /// Buckets a raster rectangle touches (inclusive), empty when none.
@@ -132,12 +133,32 @@ void AddTime(std::atomic<int64_t>& counter, Clock::time_point since) {
   counter += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - since).count();
 }
 
-/// Largest factor by which the upper 3x3 of m can stretch a vector (Frobenius bound).
+/// Largest factor by which the upper 3x3 of m stretches a vector (its
+/// spectral norm: the root of the largest eigenvalue of A^T A, by power
+/// iteration; exact for similarity transforms), never below the truth by
+/// more than a rounding error.
 double MaxStretch(const Matrix4& m) {
-  double sum = 0.0;
+  double ata[3][3];
+  double frobenius = 0.0;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) sum += m(r, c) * m(r, c);
-  return std::sqrt(sum);
+    for (int c = 0; c < 3; ++c) {
+      ata[r][c] = 0.0;
+      for (int k = 0; k < 3; ++k) ata[r][c] += m(r, k) * m(c, k);
+      frobenius += m(r, c) * m(r, c);
+    }
+  if (!(frobenius > 0.0) || !std::isfinite(frobenius)) return std::sqrt(std::max(0.0, frobenius));
+  double v[3] = {1.0, 0.7, 0.4}, lambda = 0.0;
+  for (int it = 0; it < 100; ++it) {
+    double w[3];
+    for (int r = 0; r < 3; ++r) w[r] = ata[r][0] * v[0] + ata[r][1] * v[1] + ata[r][2] * v[2];
+    const double len = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (!(len > 0.0)) break;
+    for (int r = 0; r < 3; ++r) v[r] = w[r] / len;
+    lambda = len;
+  }
+  // Power iteration approaches the largest eigenvalue from below: a tiny
+  // margin keeps the bound conservative; the Frobenius norm caps it.
+  return std::min(std::sqrt(frobenius), std::sqrt(lambda) * (1.0 + 1e-6));
 }
 
 /// The smallest power of two >= x (x >= 1).
@@ -222,6 +243,7 @@ hider::FrameOptions ToFrameOptions(const Options& o) {
   return f;
 }
 
+
 /// The micropolygons of a shaded grid to leave out of the image (nu * nv
 /// flags, u fastest), and how many.
 struct DroppedMicropolygons {
@@ -249,6 +271,26 @@ void DropBackfacing(const Grid& grid, bool perspective, DroppedMicropolygons& ou
       uint8_t& d = out.drop[static_cast<size_t>(j * grid.nu + i)];
       if (!d && away[j * row + i] && away[j * row + i + 1] && away[(j + 1) * row + i] &&
           away[(j + 1) * row + i + 1]) {
+        d = 1;
+        ++out.count;
+      }
+    }
+}
+
+/// A grid spanning the eye plane: flags the micropolygons with a vertex on or
+/// behind it (z <= eyeEpsilon), which cannot be projected.
+void DropBehindEye(const Grid& grid, double eyeEpsilon, DroppedMicropolygons& out) {
+  const size_t n = static_cast<size_t>(grid.VertexCount());
+  if (grid.P.size() < 3 * n) return;
+  std::vector<uint8_t> behind(n);
+  for (size_t k = 0; k < n; ++k) behind[k] = !(grid.P[2 * n + k] > eyeEpsilon);
+  const int row = grid.nu + 1;
+  out.drop.resize(static_cast<size_t>(grid.nu) * static_cast<size_t>(grid.nv), 0);
+  for (int j = 0; j < grid.nv; ++j)
+    for (int i = 0; i < grid.nu; ++i) {
+      uint8_t& d = out.drop[static_cast<size_t>(j * grid.nu + i)];
+      if (!d && (behind[j * row + i] || behind[j * row + i + 1] || behind[(j + 1) * row + i] ||
+                 behind[(j + 1) * row + i + 1])) {
         d = 1;
         ++out.count;
       }
@@ -357,6 +399,22 @@ class FirstJob {
   rib::Location loc_;
 };
 
+/// The raster bound of the vertices of a projected grid that lie in front of
+/// the eye plane (z > eyeEpsilon); an empty bound when none does.
+void FrontRasterBound(const Grid& grid, const hider::ShadedGridStorage& shaded, double eyeEpsilon, float* x0,
+                      float* y0, float* x1, float* y1) {
+  const size_t n = static_cast<size_t>(grid.VertexCount());
+  *x0 = *y0 = INFINITY;
+  *x1 = *y1 = -INFINITY;
+  for (size_t k = 0; k < n; ++k) {
+    if (!(grid.P[2 * n + k] > eyeEpsilon)) continue;
+    *x0 = std::min(*x0, shaded.x[k]);
+    *y0 = std::min(*y0, shaded.y[k]);
+    *x1 = std::max(*x1, shaded.x[k]);
+    *y1 = std::max(*y1, shaded.y[k]);
+  }
+}
+
 /// One render: the scheduler and its shared state.
 class Renderer {
  public:
@@ -398,6 +456,8 @@ class Renderer {
 
  private:
   void Prepare();
+  /// Says how each area light is approximated and how much geometry it registered.
+  void ReportAreaLights();
   /// Finds and binds the SL shaders of a scene primitive (Prepare only).
   void BindShaders(const Primitive& rec, RecordInfo& info);
   void StartGeometryLocked();
@@ -409,6 +469,7 @@ class Renderer {
   /// The dice density of a root; `onScreenOnly`: from edges with both ends
   /// on (or near) the screen only, null when there is none.
   std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly = false);
+  std::shared_ptr<const RootDensity> MeasureAggregate(const Piece& piece);
   void Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range, int firstBucket);
   void Release(int k);
   void Hide(int k);
@@ -442,6 +503,7 @@ class Renderer {
   std::unique_ptr<slvm::texture::TextureSystem> textures_;  // the maps of this render
   std::vector<std::unique_ptr<slvm::vm::ShaderInstance>> lightInstances_;  // per Scene::lights, null: none
   tbb::enumerable_thread_specific<std::unique_ptr<GridShader>> gridShaders_;
+  tbb::enumerable_thread_specific<slvm::vm::Profile> profiles_;  // --profile: one per thread
   std::mutex schedule_;  // guards the fields below
   int nextGeometry_ = 0;
   bool geometryRunning_ = false;
@@ -454,7 +516,7 @@ class Renderer {
   std::atomic<bool> failed_{false};
   std::atomic<bool> cancelled_{false};
 
-  std::atomic<uint64_t> primitives_{0}, splits_{0}, eyeSplits_{0}, eyeCulled_{0}, culled_{0},
+  std::atomic<uint64_t> primitives_{0}, splits_{0}, eyeSplits_{0}, eyeClipped_{0}, culled_{0},
       gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0},
       nonFinitePoints_{0}, nonFiniteMicropolygons_{0};
   std::atomic<int64_t> boundNs_{0}, diceNs_{0}, shadeNs_{0}, hideNs_{0};
@@ -469,7 +531,6 @@ void Renderer::Prepare() {
   lightInstances_.resize(scene.lights.size());
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& light = scene.lights[i];
-    if (light.isArea) continue;  // area lights are not run yet
     std::shared_ptr<const slvm::vm::Shader> s = library_->Find(light.shader.name, light.shader.loc);
     if (s && s->program().type != slvm::ShaderType::Light) {
       report_->Error(light.shader.loc, "shader \"" + light.shader.name + "\" is not a light shader");
@@ -477,6 +538,7 @@ void Renderer::Prepare() {
     }
     if (s) lightInstances_[i] = std::make_unique<slvm::vm::ShaderInstance>(MakeInstance(s, light.shader, *report_));
   }
+  ReportAreaLights();
   for (size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& rec = scene.primitives[i];
     const Attributes& a = *rec.attributes;
@@ -535,11 +597,30 @@ void Renderer::Prepare() {
   }
 }
 
+void Renderer::ReportAreaLights() {
+  const Scene& scene = scene_;
+  std::vector<int> geometry(scene.lights.size(), 0);
+  for (const Primitive& rec : scene.primitives) {
+    const int index = rec.attributes->areaLight;
+    if (index >= 0 && static_cast<size_t>(index) < geometry.size()) ++geometry[static_cast<size_t>(index)];
+  }
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& light = scene.lights[i];
+    if (!light.isArea) continue;
+    sink_.Warning(light.shader.loc,
+                  "AreaLightSource \"" + light.shader.name + "\" (handle " + light.handle +
+                      "): shaded as a light placed by its transform (its illuminate position in shader "
+                      "space), not integrated over its surface; its " + std::to_string(geometry[i]) +
+                      " primitive(s) render as ordinary geometry");
+  }
+}
+
 void Renderer::BindShaders(const Primitive& rec, RecordInfo& info) {
   const Attributes& a = *rec.attributes;
   PrimitiveShading& ps = info.shading;
   ps.cameraFromObject = rec.cameraFromObject.First();
   ps.scoped = a.scopedSpaces.get();
+  ps.attributes = &a;
   auto bind = [&](const ShaderBinding& b, slvm::ShaderType type) -> const slvm::vm::ShaderInstance* {
     std::shared_ptr<const slvm::vm::Shader> s = library_->Find(b.name, b.loc);
     if (!s) return nullptr;
@@ -693,6 +774,38 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, boo
   return density;
 }
 
+std::shared_ptr<const RootDensity> Renderer::MeasureAggregate(const Piece& piece) {
+  // Every face of the aggregate, measured as a root; one power-of-two
+  // density for all of them, the same in u and v, because an edge shared by
+  // two faces can be the u side of one and the v side of the other, and
+  // linear edges evaluate identically from both ends only at dyadic
+  // parameters (primitive.h).
+  double densest = 1.0;
+  std::vector<std::unique_ptr<primitives::Primitive>> todo, parts;
+  piece.prim->Split(primitives::SplitDirection::Auto, todo);
+  while (!todo.empty()) {
+    std::unique_ptr<primitives::Primitive> p = std::move(todo.back());
+    todo.pop_back();
+    if (!p) continue;
+    if (!p->Diceable()) {
+      parts.clear();
+      p->Split(primitives::SplitDirection::Auto, parts);
+      for (auto& q : parts) todo.push_back(std::move(q));
+      continue;
+    }
+    Bound3 b = p->Bound();
+    if (Culled(b)) continue;  // an off-screen face must not set the rate of the rest
+    Piece face;
+    face.prim = std::move(p);
+    face.info = piece.info;
+    std::shared_ptr<const RootDensity> d = MeasureRoot(face);
+    densest = std::max({densest, d->u, d->v});
+  }
+  auto density = std::make_shared<RootDensity>();
+  density->u = density->v = PowerOfTwoAtLeast(std::min(densest, kMaxRootRate));
+  return density;
+}
+
 void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   Bound3 b = piece.prim->Bound();
   const double r = piece.info->displacementRadius;
@@ -718,64 +831,88 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
       stack.push_back(std::move(child));
     }
   };
-  if (perspective_ && b.min.z < eyeEpsilon_) {
-    // Spans the eye plane: split until the parts are in front or behind.
-    if (piece.eyeSplits >= kEyeSplitLimit || !piece.prim->Diceable()) {
-      if (!piece.prim->Diceable()) {
-        split(primitives::SplitDirection::Auto, false, piece.eyeSplits);
-        return;
-      }
-      ++eyeCulled_;
+  // An aggregate (polygon mesh, concave polygon) measures all its faces at
+  // once, so that they share one dice density and edges between faces dice
+  // alike; any other root measures itself.
+  const bool aggregate = !piece.prim->Diceable();
+  const bool spansEye = perspective_ && b.min.z < eyeEpsilon_;
+  if (!piece.root) {
+    if (aggregate) {
+      piece.root = MeasureAggregate(piece);
+    } else {
+      // A root spanning the eye plane is measured on its edges well on
+      // screen: those reaching towards the eye plane project without bound.
+      if (spansEye) piece.root = MeasureRoot(piece, true);
+      if (!piece.root) piece.root = MeasureRoot(piece);
+    }
+  }
+  BucketRange range;
+  if (!spansEye) {
+    double x0, y0, x1, y1;
+    if (!RasterBound(b, &x0, &y0, &x1, &y1)) {
       ++culled_;
       return;
     }
-    // One density for the pieces on both sides (curved neighbours diced at
-    // different rates crack), measured on the edges well on screen: those
-    // reaching towards the eye plane project without bound.
-    if (!piece.root) piece.root = MeasureRoot(piece, true);
-    ++eyeSplits_;
-    split(primitives::SplitDirection::Auto, true, piece.eyeSplits + 1);
+    range = RangeOf(x0, y0, x1, y1);
+    if (range.Empty()) {
+      ++culled_;
+      return;
+    }
+    const int first = range.by0 * bucketsX_ + range.bx0;
+    if (first > k) {
+      slots_[first].queue.push_back(std::move(piece));
+      return;
+    }
+  }
+  if (aggregate) {
+    split(primitives::SplitDirection::Auto, true, piece.eyeSplits);
     return;
   }
-  double x0, y0, x1, y1;
-  if (!RasterBound(b, &x0, &y0, &x1, &y1)) {
-    ++culled_;
-    return;
-  }
-  BucketRange range = RangeOf(x0, y0, x1, y1);
-  if (range.Empty()) {
-    ++culled_;
-    return;
-  }
-  const int first = range.by0 * bucketsX_ + range.bx0;
-  if (first > k) {
-    slots_[first].queue.push_back(std::move(piece));
-    return;
-  }
-  if (!piece.prim->Diceable()) {
-    split(primitives::SplitDirection::Auto, false, piece.eyeSplits);
-    return;
-  }
-  if (!piece.root) piece.root = MeasureRoot(piece);
   double extentU = 1.0, extentV = 1.0;
-  if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get())) {
+  const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get());
+  if (surface) {
     extentU = surface->Range().u1 - surface->Range().u0;
     extentV = surface->Range().v1 - surface->Range().v0;
   }
   const double nuExact = std::max(1.0, std::round(piece.root->u * extentU));
   const double nvExact = std::max(1.0, std::round(piece.root->v * extentV));
-  if (nuExact * nvExact > gridSize_) {
-    // Halve an even rate only (rates are m * 2^s): the halves stay exact.
-    // (A patch mesh piece of two or more whole patches is cut at a patch
-    // boundary, which is exact for any rate.)
-    const bool evenU = std::fmod(nuExact, 2.0) == 0.0 || extentU >= 2.0;
-    const bool evenV = std::fmod(nvExact, 2.0) == 0.0 || extentV >= 2.0;
-    if (evenU || evenV) {
-      bool alongU = evenU && (!evenV || nuExact >= nvExact);
-      split(alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, true,
-            piece.eyeSplits);
+  // Halve an even rate only (rates are m * 2^s): the halves stay exact.
+  // (A patch mesh piece of two or more whole patches is cut at a patch
+  // boundary, which is exact for any rate.)
+  const bool evenU = std::fmod(nuExact, 2.0) == 0.0 || extentU >= 2.0;
+  const bool evenV = std::fmod(nvExact, 2.0) == 0.0 || extentV >= 2.0;
+  // preferLonger: of two exact directions cut the longer side in camera space
+  // (eye splits), else the larger rate (size splits).
+  auto exactSplit = [&](bool preferLonger, int eyeSplits) {
+    bool alongU = evenU;
+    if (evenU && evenV) alongU = preferLonger && surface ? surface->LongerInU() : nuExact >= nvExact;
+    split(alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, true, eyeSplits);
+  };
+  if (spansEye) {
+    // Split exactly (so the parts still meet without cracks) until the parts
+    // are in front or behind. A part that cannot be halved exactly any more
+    // is small (at most 7 micropolygons each way): it is diced whole and only
+    // its micropolygons in front of the eye plane are kept.
+    if (piece.eyeSplits < kEyeSplitLimit && (evenU || evenV)) {
+      ++eyeSplits_;
+      exactSplit(true, piece.eyeSplits + 1);
       return;
     }
+    ++eyeClipped_;
+    piece.spansEye = true;
+    // Its projection has no bound: every bucket from here on may see it.
+    range.bx0 = 0;
+    range.by0 = 0;
+    range.bx1 = bucketsX_ - 1;
+    range.by1 = bucketsY_ - 1;
+    if (range.Empty()) {
+      ++culled_;
+      return;
+    }
+  }
+  if (nuExact * nvExact > gridSize_ && (evenU || evenV)) {
+    exactSplit(false, piece.eyeSplits);
+    return;
   }
   const int nu = static_cast<int>(nuExact), nv = static_cast<int>(nvExact);
   const uint64_t id = nextJob_++;
@@ -807,15 +944,23 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
         GridShader* shader = nullptr;
         if (piece.info->runShaders) {
           std::unique_ptr<GridShader>& local = gridShaders_.local();
-          if (!local) local = std::make_unique<GridShader>(scene_, *report_, textures_.get());
+          if (!local) {
+            local = std::make_unique<GridShader>(scene_, *report_, textures_.get());
+            if (settings_.profile) local->SetProfile(&profiles_.local());
+          }
           shader = local.get();
           if (shader->Shade(grid, piece.info->shading, perspective_, piece.info->displacementRadius)) {
             ++violations_;
             firstViolation_.Note(id, piece.info->record->Loc());
           }
         }
+        if (settings_.onGrid) {
+          std::lock_guard<std::mutex> lock(blockMutex_);
+          settings_.onGrid(grid);
+        }
         float x0, y0, x1, y1;
         ProjectGrid(grid, rasterFromCamera_, *storage, &x0, &y0, &x1, &y1);
+        if (piece.spansEye) FrontRasterBound(grid, *storage, eyeEpsilon_, &x0, &y0, &x1, &y1);
         if (shader && piece.info->shading.surface) shader->CopyColors(*storage);
         else ShadeFallback(grid, piece.info->surface, perspective_, *storage);
         if (!frame_.Options().aovs.empty())
@@ -826,10 +971,11 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
         actual = RangeOf(x0, y0, x1, y1);
         DroppedMicropolygons dropped;
         if (piece.info->oneSided) DropBackfacing(grid, perspective_, dropped);
-        const uint64_t dropBackfacing = dropped.count;
+        if (piece.spansEye) DropBehindEye(grid, eyeEpsilon_, dropped);
+        const uint64_t droppedBefore = dropped.count;
         if (const uint64_t bad = DropNonFinite(*storage, dropped)) {
           nonFinitePoints_ += bad;
-          nonFiniteMicropolygons_ += dropped.count - dropBackfacing;
+          nonFiniteMicropolygons_ += dropped.count - droppedBefore;
           firstNonFinite_.Note(id, piece.info->record->Loc());
         }
         if (dropped.count > 0) parts = KeptRuns(*storage, dropped);
@@ -991,7 +1137,8 @@ bool Renderer::Run(RenderStats* stats) {
   if (violations_ > 0)
     sink_.Warning(firstViolation_.Loc(),
                   std::to_string(violations_.load()) +
-                      " grids were displaced beyond their Attribute \"displacementbound\" (the first from this "
+                      " grids were displaced beyond their displacement bound (Attribute \"displacementbound\"; the first "
+                      "from this "
                       "primitive); parts of them may be missing from buckets they were not bound to");
   if (nonFinitePoints_ > 0)
     sink_.Warning(firstNonFinite_.Loc(),
@@ -1000,11 +1147,16 @@ bool Renderer::Run(RenderStats* stats) {
                       "primitive); the " +
                       std::to_string(nonFiniteMicropolygons_.load()) +
                       " micropolygons touching them were left out of the image");
+  if (settings_.profile) {
+    // Merged by shader name and code (not by thread), so the counts do not
+    // depend on which thread shaded which grid.
+    for (const slvm::vm::Profile& p : profiles_) settings_.profile->Merge(p);
+  }
   if (stats) {
     stats->primitives = primitives_;
     stats->splits = splits_;
     stats->eyeSplits = eyeSplits_;
-    stats->eyeCulled = eyeCulled_;
+    stats->eyeClipped = eyeClipped_;
     stats->culled = culled_;
     stats->grids = gridCount_;
     stats->micropolygons = micropolygons_;
@@ -1121,7 +1273,8 @@ std::string FormatRenderStats(const RenderStats& s) {
   std::snprintf(buffer, sizeof buffer,
                 "  primitives               %llu\n"
                 "  splits                   %llu (eye splits %llu)\n"
-                "  culled                   %llu (at the eye-split limit %llu)\n"
+                "  culled                   %llu\n"
+                "  diced across eye plane   %llu (only what lies in front of the eye kept)\n"
                 "  grids                    %llu\n"
                 "  micropolygons            %llu\n"
                 "  shaded points            %llu\n"
@@ -1136,7 +1289,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 "  peak memory              %.1f MB\n",
                 static_cast<unsigned long long>(s.primitives), static_cast<unsigned long long>(s.splits),
                 static_cast<unsigned long long>(s.eyeSplits), static_cast<unsigned long long>(s.culled),
-                static_cast<unsigned long long>(s.eyeCulled), static_cast<unsigned long long>(s.grids),
+                static_cast<unsigned long long>(s.eyeClipped), static_cast<unsigned long long>(s.grids),
                 static_cast<unsigned long long>(s.micropolygons),
                 static_cast<unsigned long long>(s.shadedPoints),
                 static_cast<unsigned long long>(s.displacementViolations),

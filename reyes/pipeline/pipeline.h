@@ -8,24 +8,41 @@
 // micropolygons overlap.
 //
 // Dicing and cracks. Each diceable primitive that comes straight from the
-// scene (or from splitting a polygon mesh into faces) is a "root": a coarse
-// 8x8 test grid of P measured in raster space gives the largest micropolygon
-// edge per unit of its own parameters (edges with an end near the screen
-// only), and the root's dice density (per unit parameter, in u and in v) is
-// that length over sqrt(ShadingRate), rounded UP to m * 2^s with m in
-// {1, 3, 5, 7} (a power of two under Attribute "dice" "binary" 1), at least
-// 1 and at least enough that the surface turns by no more than 22.5 degrees
-// across a micropolygon (the test grid's turning; a sphere however small
-// gets 16 x 8). A root spanning the eye plane is measured before its eye
-// splits (edges with both ends near the screen only), so the pieces on both
-// sides share one density. Every piece split from the root dices at nu = density * (its parameter
-// extent); a piece is halved only along an even rate (or at a patch
-// boundary), so nu stays an exact integer and two pieces sharing an edge
-// dice it at the same parameters, giving bit-identical vertices along it
-// (primitives/primitive.h). No neighbour ever has another rate along a
-// shared edge, so there are no T-junctions and no cracks, displaced or not.
-// The price: one density per root, set by its largest on-screen
-// micropolygon, over-dices the parts that project smaller.
+// scene is a "root": a coarse 8x8 test grid of P measured in raster space
+// gives the largest micropolygon edge per unit of its own parameters (edges
+// with an end near the screen only), and the root's dice density (per unit
+// parameter, in u and in v) is that length over sqrt(ShadingRate), rounded
+// UP to m * 2^s with m in {1, 3, 5, 7} (a power of two under
+// Attribute "dice" "binary" 1), at least 1 and at least enough that the
+// surface turns by no more than 22.5 degrees across a micropolygon (the test
+// grid's turning; a sphere however small gets 16 x 8). A root spanning the
+// eye plane is measured before its eye splits, on its edges with both ends
+// near the screen (those reaching towards the eye project without bound).
+// Every piece split from the root
+// dices at nu = density * (its parameter extent); a piece is halved only
+// along an even rate (or at a patch boundary), so nu stays an exact integer
+// and two pieces sharing an edge dice it at the same parameters, giving
+// bit-identical vertices along it (primitives/primitive.h). An aggregate
+// (polygon mesh, or a polygon triangulated into several patches) measures
+// all its faces before the first split and gives every face one power-of-two
+// density, equal in u and v, since an edge shared by two faces may be the u
+// side of one and the v side of the other. No neighbour ever has another rate
+// along a shared edge, so there are no T-junctions and no cracks, displaced
+// or not (displacement moves equal vertices equally: same P, N, u, v, s, t).
+// This method (one rate per root, exact halving) was chosen over stitching
+// or edge snapping because it needs no knowledge of neighbours, costs
+// nothing per grid and holds for displacement by construction. The price:
+// one density per root (per mesh) set by its largest on-screen
+// micropolygon over-dices the parts (faces) that project smaller.
+//
+// The eye plane. A piece whose bound spans the eye plane is measured like
+// any root and then halved exactly (as above) until its parts lie in front
+// or behind; parts behind are culled. A part that cannot be halved exactly
+// any more (odd rates, at most 7 micropolygons each way) or that reached
+// the eye-split limit is diced whole, and only its micropolygons with all
+// four vertices in front of the eye (z > min(near, 1e-4)) are kept
+// (RenderStats::eyeClipped counts such parts). Nothing hangs and nothing in
+// front of the eye is lost except micropolygons touching the eye plane.
 //
 // Scheduling. Buckets are visited in scan order by one serial "geometry"
 // step: pieces wait in the queue of the first bucket (in scan order) that
@@ -48,7 +65,14 @@
 // is missing or does not compile is reported once and its primitives get the
 // built-in fallback (shade.h): Ci = Os * Cs * |N.I|, or Os * Cs for
 // "constant". Textures, environments and shadows give their fill value for
-// now, and area lights are not run. Sides 1 culls whole
+// now. Area lights (AreaLightSource) run as lights placed by their transform:
+// the shader is evaluated like any light shader (an illuminate() from its
+// default position shines from the origin of its shader space), Illuminate
+// turns them on and off, and the geometry that follows in the attribute
+// block renders as ordinary geometry and is registered with the light (its
+// count is reported). Approximate: the light is not integrated over that
+// geometry (no soft falloff from the surface's extent), and a shader reading
+// the light surface's P or N sees the lit point's. Sides 1 culls whole
 // backfacing grids and the backfacing micropolygons of mixed ones; Matte and
 // ShadingInterpolation pass to the hider. Motion blur uses the first key.
 //
@@ -66,8 +90,10 @@
 #include <string>
 
 #include "hider/frame.h"
+#include "reyes/core/grid.h"
 #include "reyes/scene.h"
 #include "rib/request.h"
+#include "slvm/vm/profile.h"
 
 namespace reyes {
 
@@ -76,7 +102,7 @@ struct RenderStats {
   uint64_t primitives = 0;       ///< scene primitives that made geometry
   uint64_t splits = 0;           ///< split operations (size, mesh and eye splits)
   uint64_t eyeSplits = 0;        ///< splits made because a piece spanned the eye plane
-  uint64_t eyeCulled = 0;        ///< pieces still spanning the eye plane at the split limit
+  uint64_t eyeClipped = 0;       ///< pieces diced across the eye plane (only what lies in front kept)
   uint64_t culled = 0;           ///< pieces culled (frustum, clipping, backfacing grids)
   uint64_t grids = 0;            ///< grids diced
   uint64_t micropolygons = 0;    ///< micropolygons diced
@@ -103,6 +129,13 @@ struct RenderSettings {
   std::string defaultDisplay = "reyes.exr";  ///< used when the scene names no Display
   /// Called (serialised) with every finished bucket after exposure, before the displays.
   std::function<void(const hider::PixelBlock&)> onBlock;
+  /// When set, the interpreter counts per instruction (each thread into its
+  /// own profile) and the render merges the counts into *profile at its end.
+  /// Null: the uncounted dispatch loop runs (no cost).
+  slvm::vm::Profile* profile = nullptr;
+  /// Called (serialised) with every grid once it is displaced and shaded, in
+  /// camera space, before projection (tests check seams with it).
+  std::function<void(const Grid&)> onGrid;
 };
 
 /// Renders one world block. Problems (bad display, unknown filter, ...) go to

@@ -242,15 +242,102 @@ bool SceneServices::TextureInfo(std::string_view name, std::string_view dataname
   return textures_ && textures_->TextureInfo(name, dataname, out);
 }
 
+namespace {
+
+/// A float answer (an array of that many floats when there are several); true.
+bool FloatAnswer(slvm::vm::QueryValue& out, std::vector<float> values) {
+  const int count = static_cast<int>(values.size());
+  out.type = slvm::Type(BaseType::Float, count > 1 ? count : 0);
+  out.floats = std::move(values);
+  return true;
+}
+
+/// A string answer; true.
+bool StringAnswer(slvm::vm::QueryValue& out, std::string value) {
+  out.type = slvm::Type(BaseType::String);
+  out.strings = {std::move(value)};
+  return true;
+}
+
+/// The answer of a stored Option/Attribute parameter, typed as declared
+/// (integers as floats; values as given, in no particular space).
+bool ParameterAnswer(const rib::Parameter* p, slvm::vm::QueryValue& out) {
+  if (!p) return false;
+  BaseType base = BaseType::Float;
+  switch (p->decl.type) {
+    case rib::DataType::Float:
+    case rib::DataType::Integer: base = BaseType::Float; break;
+    case rib::DataType::String: base = BaseType::String; break;
+    case rib::DataType::Point: base = BaseType::Point; break;
+    case rib::DataType::Vector: base = BaseType::Vector; break;
+    case rib::DataType::Normal: base = BaseType::Normal; break;
+    case rib::DataType::Color: base = BaseType::Color; break;
+    case rib::DataType::Matrix: base = BaseType::Matrix; break;
+    case rib::DataType::HPoint: return false;
+  }
+  const int elements = std::max(1, p->decl.arraySize);
+  out.type = slvm::Type(base, p->decl.isArray || elements > 1 ? elements : 0);
+  if (base == BaseType::String) {
+    out.strings = p->strings;
+    return !out.strings.empty();
+  }
+  if (p->decl.type == rib::DataType::Integer) {
+    out.floats.assign(p->ints.begin(), p->ints.end());
+  } else {
+    out.floats = p->floats;
+  }
+  return !out.floats.empty();
+}
+
+/// "category:name" split at the first colon; false without one.
+bool SplitQuery(std::string_view name, std::string_view* category, std::string_view* rest) {
+  size_t colon = name.find(':');
+  if (colon == std::string_view::npos) return false;
+  *category = name.substr(0, colon);
+  *rest = name.substr(colon + 1);
+  return true;
+}
+
+}  // namespace
+
+bool SceneServices::Attribute(std::string_view name, slvm::vm::QueryValue& out) {
+  if (!attributes) return false;
+  const Attributes& a = *attributes;
+  if (name == "ShadingRate") return FloatAnswer(out, {a.shadingRate});
+  if (name == "Sides") return FloatAnswer(out, {static_cast<float>(a.sides)});
+  if (name == "Matte") return FloatAnswer(out, {a.matte ? 1.0f : 0.0f});
+  if (name == "GeometricApproximation") name = "GeometricApproximation:flatness";
+  std::string_view category, rest;
+  if (!SplitQuery(name, &category, &rest)) return false;
+  if (category == "GeometricApproximation") {
+    auto it = a.geometricApproximation.find(rest);
+    if (it == a.geometricApproximation.end()) return false;
+    return FloatAnswer(out, {it->second});
+  }
+  if (category == "displacementbound") {
+    DisplacementBound db = a.GetDisplacementBound();
+    if (rest == "sphere") return FloatAnswer(out, {db.sphere});
+    if (rest == "coordinatesystem") return StringAnswer(out, db.coordinateSystem);
+    return false;
+  }
+  if (category == "identifier" && rest == "name") return StringAnswer(out, a.Identifier());
+  return ParameterAnswer(a.user.Find(category, rest), out);
+}
+
 bool SceneServices::Option(std::string_view name, slvm::vm::QueryValue& out) {
   const Options& o = scene_.options;
-  if (name == "Format") {
-    out.type = slvm::Type(BaseType::Float, 3);
-    out.floats = {static_cast<float>(o.xResolution), static_cast<float>(o.yResolution),
-                  static_cast<float>(o.pixelAspectRatio)};
-    return true;
-  }
-  return false;
+  if (name == "Format")
+    return FloatAnswer(out, {static_cast<float>(o.xResolution), static_cast<float>(o.yResolution), o.pixelAspectRatio});
+  if (name == "FrameAspectRatio") return FloatAnswer(out, {static_cast<float>(o.FrameAspect())});
+  if (name == "CropWindow")
+    return FloatAnswer(out, {static_cast<float>(o.cropWindow.xMin), static_cast<float>(o.cropWindow.xMax),
+                             static_cast<float>(o.cropWindow.yMin), static_cast<float>(o.cropWindow.yMax)});
+  if (name == "DepthOfField") return FloatAnswer(out, {o.fStop, o.focalLength, o.focalDistance});
+  if (name == "Shutter") return FloatAnswer(out, {o.shutterOpen, o.shutterClose});
+  if (name == "Clipping") return FloatAnswer(out, {o.nearClip, o.farClip});
+  std::string_view category, rest;
+  if (!SplitQuery(name, &category, &rest)) return false;
+  return ParameterAnswer(o.user.Find(category, rest), out);
 }
 
 void SceneServices::Print(std::string_view text) {
@@ -264,18 +351,23 @@ void SceneServices::Warning(std::string_view text) { report_.Warning(scene_.worl
 
 namespace {
 
-/// N = dP/di ^ dP/dj by differences over the grid (one-sided at the edges),
-/// flipped when the orientation says so.
-void NormalsByDifferences(const float* P, int nu, int nv, bool flip, float* N) {
+/// dP/du ^ dP/dv of the grid's P by differences (central inside, one-sided
+/// at the edges, as the interpreter's Du/Dv and calculatenormal take them),
+/// with the parametric spacings du and dv of the grid (1 when not diced),
+/// negated when the orientation says so.
+void NormalsByDifferences(const float* P, int nu, int nv, float du, float dv, bool flip, float* N) {
   const int row = nu + 1, n = (nu + 1) * (nv + 1);
+  const float su = du > 0.0f ? du : 1.0f, sv = dv > 0.0f ? dv : 1.0f;
   for (int j = 0; j <= nv; ++j)
     for (int i = 0; i <= nu; ++i) {
       const int i0 = std::max(0, i - 1), i1 = std::min(nu, i + 1);
       const int j0 = std::max(0, j - 1), j1 = std::min(nv, j + 1);
+      const float ku = i1 > i0 ? 1.0f / (static_cast<float>(i1 - i0) * su) : 0.0f;
+      const float kv = j1 > j0 ? 1.0f / (static_cast<float>(j1 - j0) * sv) : 0.0f;
       float a[3], b[3];
       for (int c = 0; c < 3; ++c) {
-        a[c] = P[c * n + j * row + i1] - P[c * n + j * row + i0];
-        b[c] = P[c * n + j1 * row + i] - P[c * n + j0 * row + i];
+        a[c] = (P[c * n + j * row + i1] - P[c * n + j * row + i0]) * ku;
+        b[c] = (P[c * n + j1 * row + i] - P[c * n + j0 * row + i]) * kv;
       }
       float x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
       if (flip) {
@@ -338,6 +430,7 @@ bool GridShader::Shade(Grid& grid, const PrimitiveShading& ps, bool perspective,
   services_.local.cameraFromObject = ps.cameraFromObject;
   services_.local.scoped = ps.scoped;
   services_.local.cameraFromShader = ps.cameraFromObject;  // "shader" space is the interpreter's
+  services_.attributes = ps.attributes;
   g.Begin(grid.nu + 1, grid.nv + 1);
   g.options.flipNormals = ps.flipNormals;
   auto copy1 = [&](const char* name, const std::vector<float>& src) {
@@ -402,8 +495,16 @@ bool GridShader::Shade(Grid& grid, const PrimitiveShading& ps, bool perspective,
       }
     }
     if (grid.P.size() >= static_cast<size_t>(3 * n)) std::memcpy(grid.P.data(), Pd, bytes3);
-    if (Writes(*ps.displacement, "P") && !Writes(*ps.displacement, "N"))
-      NormalsByDifferences(Pd, grid.nu, grid.nv, ps.flipNormals, g.Global("N"));
+    if (Writes(*ps.displacement, "P")) {
+      // The displaced surface has its own geometric normal: Ng from the
+      // derivatives of the new P, oriented like the undisplaced one; N
+      // follows it unless the shader set N itself.
+      const float du = grid.du.empty() ? 0.0f : grid.du[0], dv = grid.dv.empty() ? 0.0f : grid.dv[0];
+      float* Ng = g.Global("Ng");
+      NormalsByDifferences(Pd, grid.nu, grid.nv, du, dv, ps.flipNormals, Ng);
+      if (!Writes(*ps.displacement, "N")) std::memcpy(g.Global("N"), Ng, bytes3);
+      if (grid.Ng.size() >= static_cast<size_t>(3 * n)) std::memcpy(grid.Ng.data(), Ng, bytes3);
+    }
     if (grid.N.size() >= static_cast<size_t>(3 * n)) std::memcpy(grid.N.data(), g.Global("N"), bytes3);
     if (perspective) {
       std::memcpy(I, Pd, bytes3);

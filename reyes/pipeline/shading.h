@@ -66,6 +66,7 @@ struct PrimitiveShading {
   std::vector<std::unique_ptr<slvm::vm::ShaderInstance>> owned;  ///< surface/displacement/atmosphere
   Matrix4 cameraFromObject;
   const NamedSpaces* scoped = nullptr;
+  const Attributes* attributes = nullptr;  ///< answers attribute() (the scene outlives the render)
   bool flipNormals = false;
   bool readsDerivatives = false;
   /// Adds the grid fields (and primitive variables) the shaders read.
@@ -81,6 +82,7 @@ class SceneServices : public slvm::vm::RendererServices {
   SceneServices(const Scene& scene, OnceReporter& report, slvm::texture::TextureSystem* textures = nullptr)
       : scene_(scene), report_(report), textures_(textures) {}
   LocalSpaces local;  ///< the primitive (and surface shader) being shaded
+  const Attributes* attributes = nullptr;  ///< the attributes of the primitive being shaded
 
   bool CurrentToSpace(std::string_view space, float time, slvm::vm::Mat4& m) override;
   void Clipping(float& hither, float& yon) override;
@@ -91,6 +93,12 @@ class SceneServices : public slvm::vm::RendererServices {
   bool Shadow(std::string_view name, const slvm::vm::TextureParams& params, const float pts[12],
               int nchannels, float* out) override;
   bool TextureInfo(std::string_view name, std::string_view dataname, slvm::vm::QueryValue& out) override;
+  /// attribute(): "ShadingRate", "Sides", "Matte", "GeometricApproximation"
+  /// (flatness) and "GeometricApproximation:TYPE", "identifier:name",
+  /// "displacementbound:sphere" / ":coordinatesystem", "user:NAME".
+  bool Attribute(std::string_view name, slvm::vm::QueryValue& out) override;
+  /// option(): "Format", "FrameAspectRatio", "CropWindow", "DepthOfField",
+  /// "Shutter", "Clipping", "user:NAME".
   bool Option(std::string_view name, slvm::vm::QueryValue& out) override;
   void Print(std::string_view text) override;
   void Warning(std::string_view text) override;
@@ -118,6 +126,8 @@ class GridShader {
   /// displacement shader, else a global the shading grid holds. False when
   /// there is none.
   bool FetchAov(const std::string& name, int components, const PrimitiveShading& ps, float* dst);
+  /// Counts the interpreter's work into profile from now on (null: stop counting).
+  void SetProfile(slvm::vm::Profile* profile) { grid_.options.profile = profile; }
 
  private:
   SceneServices services_;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <deque>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace slvm {
@@ -29,8 +30,11 @@ struct InstructionCounters {
 /// Counters of one shader program.
 struct ShaderProfile {
     std::string name;                           ///< shader name
-    const Program* program = nullptr;           ///< the program counted
+    std::string file;                           ///< its main source file ("" when unknown)
+    const Program* program = nullptr;           ///< the program counted (may be gone after a merge)
     std::vector<InstructionCounters> instructions; ///< indexed like Program::code
+    std::vector<int> lines;                     ///< source line of each instruction
+    std::vector<std::string_view> ops;          ///< mnemonic of each instruction (static strings)
     /// Counters summed per source line (line, counters), by line.
     std::vector<std::pair<int, InstructionCounters>> ByLine() const;
 };
@@ -44,6 +48,14 @@ struct Profile {
     std::string ToText() const;
     /// JSON document {"shaders":[{"name":..,"instructions":[..],"lines":[..]}]}.
     std::string ToJson() const;
+    /// Adds the counters of other (one thread's profile) into this one. A
+    /// shader is matched by name, file and code, never by address, so
+    /// profiles outlive their programs; the result is kept sorted by
+    /// (name, file), which makes it independent of the order of merges.
+    void Merge(const Profile& other);
+    /// The n source lines with the most time, all shaders together, one line
+    /// of text each ("shader file:line  time  executions  active%").
+    std::string TopLines(size_t n) const;
 };
 
 } // namespace slvm::vm

@@ -5,21 +5,24 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
-#include "tests/pipeline/render_rib.h"
+#include "tests/pipeline/render_util.h"
 
 namespace {
 
-using Image = pipelinetest::RenderedImage;
+using reyes::testing::Image;
 
-/// Renders every world block of `rib` with `threads` workers (last one kept),
-/// expecting no error and one frame.
+/// Renders rib with `threads` workers; the scene must render without errors, once.
 Image Render(const std::string& rib, int threads = 2) {
-  Image image = pipelinetest::RenderRib(rib, threads);
-  EXPECT_EQ(image.errors, 0) << (image.lines.empty() ? "" : image.lines.front());
+  reyes::testing::RenderOptions how;
+  how.threads = threads;
+  Image image = reyes::testing::Render(rib, how);
+  EXPECT_EQ(image.errors, 0) << image.FirstLine();
   EXPECT_EQ(image.renders, 1);
   return image;
 }
@@ -116,7 +119,21 @@ TEST(Pipeline, OrthographicDiskCoverageMatchesItsArea) {
   EXPECT_NEAR(image.AlphaSum(), expected, 0.005 * expected);
 }
 
-using pipelinetest::HolesInside;
+/// Every pixel whose centre is at least `margin` inside the silhouette
+/// (inside(x, y) on the pixel's centre and its four corners pushed by margin)
+/// must be fully covered.
+template <class Inside>
+int HolesInside(const Image& image, double margin, Inside inside) {
+  int holes = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      double cx = x + 0.5, cy = y + 0.5;
+      bool deep = inside(cx, cy) && inside(cx - margin, cy - margin) && inside(cx + margin, cy - margin) &&
+                  inside(cx - margin, cy + margin) && inside(cx + margin, cy + margin);
+      if (deep && image.Alpha(x, y) < 1.0f) ++holes;
+    }
+  return holes;
+}
 
 // Small grids and a fine shading rate make many grid boundaries.
 const std::string kCrackOptions =
@@ -193,6 +210,242 @@ TEST(Pipeline, MatteOccludesWithoutColourOrAlpha) {
   EXPECT_EQ(image.Alpha(16, 16), 0.0f);
   EXPECT_EQ(image.Red(16, 16), 0.0f);
   EXPECT_EQ(image.Alpha(1, 1), 1.0f);
+}
+
+TEST(Pipeline, EveryPrimitiveRendersWithItsProjectedArea) {
+  // Orthographic, screen window [-1,1]^2 over 128 pixels: one unit^2 is 4096
+  // pixels. Each primitive alone, its silhouette area in closed form.
+  struct Case {
+    const char* name;
+    std::string rib;
+    double area;  // in screen units^2
+  };
+  const std::string square = "-0.5 -0.5 0  0.5 -0.5 0  0.5 0.5 0  -0.5 0.5 0";
+  const std::string hole = "-0.25 -0.25 0  -0.25 0.25 0  0.25 0.25 0  0.25 -0.25 0";
+  const std::vector<Case> cases = {
+      {"Sphere", "Sphere 0.5 -0.5 0.5 360", kPi * 0.25},
+      {"Disk", "Disk 0 0.5 360", kPi * 0.25},
+      {"Cylinder", "Rotate 90 1 0 0 Cylinder 0.5 -0.5 0.5 360", 1.0},
+      {"Cone", "Rotate -90 1 0 0 Translate 0 0 -0.5 Cone 1 0.5 360", 0.5},
+      {"Hyperboloid", "Rotate 90 1 0 0 Hyperboloid 0.5 0 -0.5  0.5 0 0.5 360", 1.0},
+      {"Paraboloid", "Rotate -90 1 0 0 Translate 0 0 -0.5 Paraboloid 0.5 0 1 360", 2.0 / 3.0},
+      {"Torus", "Torus 0.5 0.2 0 360 360", kPi * (0.49 - 0.09)},
+      {"Patch bilinear", "Patch \"bilinear\" \"P\" [-0.5 -0.5 0  0.5 -0.5 0  -0.5 0.5 0  0.5 0.5 0]", 1.0},
+      {"Patch bicubic", "", 1.0},
+      {"PatchMesh", "PatchMesh \"bilinear\" 3 \"nonperiodic\" 3 \"nonperiodic\" \"P\" [-0.5 -0.5 0 0 -0.5 0 0.5 -0.5 0 "
+                    "-0.5 0 0 0 0 0 0.5 0 0  -0.5 0.5 0 0 0.5 0 0.5 0.5 0]", 1.0},
+      {"Polygon", "Polygon \"P\" [" + square + "]", 1.0},
+      {"GeneralPolygon", "GeneralPolygon [4 4] \"P\" [" + square + " " + hole + "]", 0.75},
+      {"PointsPolygons", "PointsPolygons [3 3] [0 1 2 0 2 3] \"P\" [" + square + "]", 1.0},
+      {"PointsGeneralPolygons", "PointsGeneralPolygons [2] [4 4] [0 1 2 3 4 5 6 7] \"P\" [" + square + " " + hole + "]",
+       0.75},
+  };
+  for (Case c : cases) {
+    if (std::string(c.name) == "Patch bicubic") {
+      // Evenly spaced Bezier control points: the patch is the square itself.
+      c.rib = "Patch \"bicubic\" \"P\" [";
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) c.rib += std::to_string(-0.5 + i / 3.0) + " " + std::to_string(-0.5 + j / 3.0) + " 0 ";
+      c.rib += "]";
+    }
+    Image image = Render("Format 128 128 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                         "WorldBegin\nSurface \"constant\"\nTranslate 0 0 3\n" + c.rib + "\nWorldEnd\n");
+    EXPECT_GT(image.stats.grids, 0u) << c.name;
+    EXPECT_NEAR(image.AlphaSum(), c.area * 4096.0, 0.01 * c.area * 4096.0) << c.name;
+  }
+}
+
+TEST(Pipeline, MirroringTransformKeepsNormalsOutwardAndReverseOrientationFlipsThem) {
+  // A Disk's outside faces +z, away from the camera: Sides 1 culls it. A
+  // mirror (Scale -1 1 1) reverses dPdu ^ dPdv, but RI 3.2 flips the current
+  // orientation with the coordinate system's handedness, so the outside stays
+  // +z; ReverseOrientation turns it toward the camera, mirrored or not.
+  auto render = [](const std::string& state) {
+    return Render(Header(32) + "WorldBegin\nSides 1\n" + state + "\nTranslate 0 0 5\nDisk 0 1 360\nWorldEnd\n");
+  };
+  EXPECT_EQ(render("").AlphaSum(), 0.0);
+  EXPECT_EQ(render("Scale -1 1 1").AlphaSum(), 0.0);
+  const double reversed = render("ReverseOrientation").AlphaSum();
+  EXPECT_GT(reversed, 100.0);
+  EXPECT_EQ(render("Scale -1 1 1 ReverseOrientation").AlphaSum(), reversed);
+}
+
+// ---- seams: grids of one primitive meet exactly ----
+
+/// The grids a render diced (camera-space P after displacement), and its image.
+struct DicedGrids {
+  std::vector<reyes::Grid> grids;
+  Image image;
+};
+
+/// Renders rib and keeps every grid.
+DicedGrids RenderGrids(const std::string& rib, const std::string& shaderPath = "") {
+  DicedGrids out;
+  reyes::testing::RenderOptions how;
+  how.shaderPath = shaderPath;
+  how.onGrid = [&](const reyes::Grid& g) { out.grids.push_back(g); };
+  out.image = reyes::testing::Render(rib, how);
+  EXPECT_EQ(out.image.errors, 0) << out.image.FirstLine();
+  return out;
+}
+
+/// Boundary vertices of the grids whose position occurs on the boundary of
+/// no other grid (a T-junction or a gap), except where skip(x, y, z) says
+/// the vertex lies on the primitive's own outline, and vertices outside the
+/// viewing frustum of half-width tanHalfFov (or behind the eye): a piece
+/// beyond them is culled, so they have no neighbour there.
+template <class Skip>
+int UnsharedEdgeVertices(const DicedGrids& d, Skip skip, int* checked, double tanHalfFov) {
+  std::map<std::tuple<float, float, float>, std::vector<size_t>> owners;
+  auto boundary = [](const reyes::Grid& g, auto f) {
+    for (int j = 0; j <= g.nv; ++j)
+      for (int i = 0; i <= g.nu; ++i)
+        if (i == 0 || j == 0 || i == g.nu || j == g.nv) f(j * (g.nu + 1) + i);
+  };
+  for (size_t k = 0; k < d.grids.size(); ++k) {
+    const reyes::Grid& g = d.grids[k];
+    const size_t n = size_t(g.VertexCount());
+    boundary(g, [&](int i) {
+      auto key = std::make_tuple(g.P[size_t(i)], g.P[n + size_t(i)], g.P[2 * n + size_t(i)]);
+      std::vector<size_t>& list = owners[key];
+      if (list.empty() || list.back() != k) list.push_back(k);
+    });
+  }
+  int unshared = 0;
+  *checked = 0;
+  for (const auto& [p, list] : owners) {
+    const float x = std::get<0>(p), y = std::get<1>(p), z = std::get<2>(p);
+    const double limit = 0.98 * tanHalfFov * z;
+    if (skip(x, y, z) || z < 1e-3f || std::abs(x) > limit || std::abs(y) > limit) continue;
+    ++*checked;
+    if (list.size() < 2) ++unshared;
+  }
+  return unshared;
+}
+
+/// A displacement shader of its own in a temporary directory (returns the directory).
+std::string NoiseDisplacementDir() {
+  return reyes::testing::ShaderDir(
+      "seams", {{"bumps.sl",
+                 "displacement bumps(float amount = 0.05;) { P += amount * (noise(4 * P) - 0.5) * normalize(N); }\n"}});
+}
+
+const auto kNoOutline = [](float, float, float) { return false; };
+
+const double kTan45 = std::tan(22.5 * kPi / 180.0);  // kSeamOptions' fov 45
+const double kTan90 = 1.0;
+
+const std::string kSeamOptions =
+    "Format 96 96 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" [45]\n"
+    "Option \"limits\" \"gridsize\" [16]\nShadingRate 1\n";
+
+TEST(Seams, SphereGridsShareEdgesExactlyWithAndWithoutDisplacement) {
+  const std::string dir = NoiseDisplacementDir();
+  for (bool displaced : {false, true}) {
+    std::string rib = kSeamOptions + "WorldBegin\n" +
+                      (displaced ? "Attribute \"displacementbound\" \"sphere\" [0.05]\nDisplacement \"bumps\"\n" : "") +
+                      "Translate 0 0 4\nRotate 30 1 1 0\nSphere 1 -1 1 360\nWorldEnd\n";
+    DicedGrids d = RenderGrids(rib, dir);
+    EXPECT_GT(d.grids.size(), 20u);
+    int checked = 0;
+    EXPECT_EQ(UnsharedEdgeVertices(d, kNoOutline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_GT(checked, 200);
+  }
+}
+
+TEST(Seams, TorusAndPatchMeshGridsShareEdgesExactly) {
+  const std::string dir = NoiseDisplacementDir();
+  std::string points;
+  for (int j = 0; j < 7; ++j)
+    for (int i = 0; i < 7; ++i) {
+      double x = -0.75 + 0.25 * i, y = -0.75 + 0.25 * j;
+      double z = 0.4 * std::sin(1.7 * i) * std::cos(2.3 * j);
+      points += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + " ";
+    }
+  for (bool displaced : {false, true}) {
+    const std::string disp =
+        displaced ? "Attribute \"displacementbound\" \"sphere\" [0.05]\nDisplacement \"bumps\"\n" : "";
+    DicedGrids torus = RenderGrids(kSeamOptions + "WorldBegin\n" + disp +
+                                   "Translate 0 0 4\nRotate 50 1 0 0\nTorus 1 0.3 0 360 360\nWorldEnd\n", dir);
+    int checked = 0;
+    EXPECT_EQ(UnsharedEdgeVertices(torus, kNoOutline, &checked, kTan45), 0);
+    EXPECT_GT(checked, 200);
+    // The mesh's own outline (x or y at +-0.75 before the camera move) is skipped.
+    DicedGrids mesh = RenderGrids(kSeamOptions + "WorldBegin\n" + disp +
+                                  "Translate 0 0 2.5\nPatchMesh \"bicubic\" 7 \"nonperiodic\" 7 \"nonperiodic\" \"P\" [" +
+                                  points + "]\nWorldEnd\n", dir);
+    EXPECT_GT(mesh.grids.size(), 8u);
+    auto outline = [&](float x, float y, float) {
+      const float r = displaced ? 0.06f : 1e-5f;
+      return std::abs(std::abs(x) - 0.75f) < r || std::abs(std::abs(y) - 0.75f) < r;
+    };
+    EXPECT_EQ(UnsharedEdgeVertices(mesh, outline, &checked, kTan45), 0);
+    EXPECT_GT(checked, 100);
+  }
+}
+
+TEST(Seams, EyeSplitPiecesShareEdgesExactly) {
+  // A ground plane y = -1 from z = -10 (behind the eye) to z = 10: eye
+  // splits cut it; the parts in front must still meet exactly.
+  const std::string dir = NoiseDisplacementDir();
+  for (bool displaced : {false, true}) {
+    std::string rib =
+        "Format 64 64 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" [90]\n"
+        "Option \"limits\" \"gridsize\" [64]\nWorldBegin\n" +
+        std::string(displaced ? "Attribute \"displacementbound\" \"sphere\" [0.05]\nDisplacement \"bumps\"\n" : "") +
+        "Surface \"constant\"\nPatch \"bilinear\" \"P\" [-10 -1 -10  10 -1 -10  -10 -1 10  10 -1 10]\nWorldEnd\n";
+    DicedGrids d = RenderGrids(rib, dir);
+    // The visible part is there (see PrimitiveCrossingTheEyePlane...).
+    for (int y = 40; y < 64; ++y) EXPECT_EQ(d.image.Alpha(32, y), 1.0f) << y;
+    EXPECT_GT(d.image.stats.eyeSplits, 0u);
+    auto skip = [](float x, float, float z) {
+      // The plane's outline.
+      return std::abs(std::abs(x) - 10.0f) < 1e-3f || std::abs(std::abs(z) - 10.0f) < 1e-3f;
+    };
+    int checked = 0;
+    EXPECT_EQ(UnsharedEdgeVertices(d, skip, &checked, kTan90), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_GT(checked, 50);
+  }
+}
+
+TEST(Seams, PolygonMeshFacesOfDifferentSizesShareEdgesExactly) {
+  // A floor y = -1 of quads and triangles whose sizes differ by 8x, seen in
+  // perspective, so each face alone would want its own rate.
+  std::string P, nverts, verts;
+  const double xs[] = {-4, -3.5, -3, -2, 0, 4};
+  const double zs[] = {1.5, 2, 3, 5, 9};
+  const int nx = 6, nz = 5;
+  for (int j = 0; j < nz; ++j)
+    for (int i = 0; i < nx; ++i) P += std::to_string(xs[i]) + " -1 " + std::to_string(zs[j]) + " ";
+  auto at = [&](int i, int j) { return std::to_string(j * nx + i) + " "; };
+  for (int j = 0; j + 1 < nz; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      if ((i + j) % 2 == 0) {
+        nverts += "4 ";
+        verts += at(i, j) + at(i, j + 1) + at(i + 1, j + 1) + at(i + 1, j);
+      } else {
+        nverts += "3 3 ";
+        verts += at(i, j) + at(i, j + 1) + at(i + 1, j + 1) + at(i, j) + at(i + 1, j + 1) + at(i + 1, j);
+      }
+    }
+  const std::string dir = NoiseDisplacementDir();
+  for (bool displaced : {false, true}) {
+    // Coarser than kSeamOptions: one density for the whole mesh over-dices its big far faces.
+    DicedGrids d = RenderGrids(
+        std::string("Format 48 48 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" [45]\n"
+        "Option \"limits\" \"gridsize\" [16]\nShadingRate 4\nWorldBegin\n") +
+            (displaced ? "Attribute \"displacementbound\" \"sphere\" [0.05]\nDisplacement \"bumps\"\n" : "") +
+            "PointsPolygons [" + nverts + "] [" + verts + "] \"P\" [" + P + "]\nWorldEnd\n",
+        dir);
+    EXPECT_GT(d.grids.size(), 20u);
+    auto outline = [&](float x, float, float z) {
+      return std::abs(x + 4.0f) < 1e-4f || std::abs(x - 4.0f) < 1e-4f || std::abs(z - 1.5f) < 1e-4f ||
+             std::abs(z - 9.0f) < 1e-4f;
+    };
+    int checked = 0;
+    EXPECT_EQ(UnsharedEdgeVertices(d, outline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_GT(checked, 100);
+  }
 }
 
 }  // namespace
