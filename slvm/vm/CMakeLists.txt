@@ -23,6 +23,12 @@ add_library(slvm_vm STATIC
 )
 target_include_directories(slvm_vm PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(slvm_vm PUBLIC slvm_program)
+# The per-point loops over component planes are the interpreter's hot code:
+# -O3 lets gcc vectorise them with run-time alias checks (-O2's very cheap
+# cost model refuses any loop that needs one); without errno, sqrt is one
+# instruction that vectorises, and without FP traps selects between computed
+# values (x > 0 ? a / b : 0) if-convert.
+target_compile_options(slvm_vm PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3> -fno-math-errno -fno-trapping-math)
 
 # slshade: run one shader on a synthetic grid.
 add_executable(slshade_vm slshade.cpp)

@@ -20,15 +20,18 @@ struct RunRecord {
 
 /// What one light left for the grid: per point L (from the light towards
 /// the surface, as the light shader computed it) and Cl, and which points
-/// its illuminate/solar bodies reached.
+/// its illuminate/solar bodies reached, and Ol.
 struct LightResult {
     const ShaderInstance* inst = nullptr;
     RunRecord* run = nullptr;
     float* L = nullptr;   ///< 3 planes
     float* Cl = nullptr;  ///< 3 planes
+    float* Ol = nullptr;  ///< 3 planes
     std::vector<uint8_t> lit;
     bool ambient = false;     ///< no illuminate/solar statement
     bool omni = false;        ///< solar() without an axis: light from every direction
+    bool positional = false;  ///< illuminate(): the light sits at a point (illuminance's position applies)
+    std::vector<float> spread; ///< solar(axis, angle): the cone's half-angle per point (empty: none)
     std::vector<std::string> categories;
     bool nondiffuse = false;
     bool nonspecular = false;

@@ -51,10 +51,30 @@ bool BeginIlluminance(Exec& ex, int pc) {
     return NextIlluminance(ex);
 }
 
+Vec3 TowardsLight(const LightResult& l, int n, int i, Vec3 axis) {
+    if (l.omni) return axis;
+    Vec3 D(-l.L[i], -l.L[n + i], -l.L[2 * n + i]);
+    if (l.spread.empty()) return D;
+    float spread = l.spread[size_t(i)];
+    if (!(spread > 0)) return D;
+    float len = Length(D), al = Length(axis);
+    if (len == 0 || al == 0) return D;
+    Vec3 d = D * (1 / len), a = axis * (1 / al);
+    float c = std::fmax(-1.0f, std::fmin(1.0f, Dot(d, a)));
+    float theta = std::acos(c);
+    if (theta <= spread) return a * len;
+    // Rotate d towards a by the cone's half-angle.
+    Vec3 t = a - d * c;
+    float tl = Length(t);
+    if (tl == 0) return D; // a opposite d: every direction of the cone is as near
+    return (d * std::cos(spread) + t * (std::sin(spread) / tl)) * len;
+}
+
 bool NextIlluminance(Exec& ex) {
     Frame& f = ex.frames.back();
     const Instruction& ins = ex.prog.code[size_t(f.begin)];
     const int32_t* a = ins.args.data();
+    const ValueView* pos = a[1] >= 0 ? &ex.regs[a[1]] : nullptr;
     const ValueView* axis = a[2] >= 0 ? &ex.regs[a[2]] : nullptr;
     const ValueView* angle = a[3] >= 0 ? &ex.regs[a[3]] : nullptr;
     std::string cat = a[0] >= 0 ? ex.regs[a[0]].s[0] : std::string();
@@ -62,7 +82,9 @@ bool NextIlluminance(Exec& ex) {
     const int n = ex.n;
     float* Lg = g.Global("L");
     float* Clg = g.Global("Cl");
+    float* Olg = g.HasGlobal("Ol") ? g.Global("Ol") : nullptr;
     const float* Ng = axis ? nullptr : g.Global("N");
+    const float* P = pos ? g.Global("P") : nullptr;
     for (size_t k = f.light; k < g.LightCount(); ++k) {
         const LightResult& l = g.Light(k);
         if (l.ambient || !CategoryMatches(l, cat)) continue;
@@ -70,21 +92,22 @@ bool NextIlluminance(Exec& ex) {
         for (int i = 0; i < n; ++i) {
             uint8_t m = f.parent[i] && l.lit[size_t(i)];
             if (m) {
-                Vec3 Ls;
-                if (l.omni) Ls = axis ? Get3(*axis, i) : Vec3(Ng[i], Ng[n + i], Ng[2 * n + i]);
-                else Ls = Vec3(-l.L[i], -l.L[n + i], -l.L[2 * n + i]);
+                Vec3 ax = axis ? Get3(*axis, i) : Vec3(Ng[i], Ng[n + i], Ng[2 * n + i]);
+                Vec3 Ls = TowardsLight(l, n, i, ax);
+                // A light at a point is seen from position, not from Ps.
+                if (pos && l.positional && !l.omni)
+                    Ls = Ls + Vec3(P[i], P[n + i], P[2 * n + i]) - Get3(*pos, i);
                 if (axis) {
                     float ang = angle ? Get(*angle, i) : kPi;
-                    if (ang < kPi) {
-                        Vec3 ax = Get3(*axis, i);
-                        m = Dot(Ls, ax) >= std::cos(ang) * Length(Ls) * Length(ax);
-                    }
+                    if (ang < kPi) m = Dot(Ls, ax) >= std::cos(ang) * Length(Ls) * Length(ax);
                 }
                 if (m) {
                     Lg[i] = Ls.x;
                     Lg[n + i] = Ls.y;
                     Lg[2 * n + i] = Ls.z;
                     for (int c = 0; c < 3; ++c) Clg[c * n + i] = l.Cl[c * n + i];
+                    if (Olg)
+                        for (int c = 0; c < 3; ++c) Olg[c * n + i] = l.Ol[c * n + i];
                 }
             }
             f.mask[i] = m;
@@ -107,7 +130,7 @@ bool BeginIlluminate(Exec& ex, int pc) {
     const int32_t* a = ins.args.data();
     ShadingGrid& g = ex.grid;
     const int n = ex.n;
-    float* L = g.Global("L");
+    float* L = ex.light ? ex.light->L : g.Global("L");
     const float* P = g.Global("P");
     Frame f;
     f.kind = ins.op == Opcode::solar_ ? Frame::Solar : Frame::Illuminate;
@@ -120,6 +143,7 @@ bool BeginIlluminate(Exec& ex, int pc) {
         const ValueView& pos = ex.regs[a[0]];
         const ValueView* axis = a[1] >= 0 ? &ex.regs[a[1]] : nullptr;
         const ValueView* angle = a[2] >= 0 ? &ex.regs[a[2]] : nullptr;
+        if (ex.light) ex.light->positional = true;
         for (int i = 0; i < n; ++i) {
             uint8_t m = ex.mask[i];
             if (m) {
@@ -138,7 +162,11 @@ bool BeginIlluminate(Exec& ex, int pc) {
         }
     } else {
         const ValueView* axis = a[0] >= 0 ? &ex.regs[a[0]] : nullptr;
+        const ValueView* angle = a[1] >= 0 ? &ex.regs[a[1]] : nullptr;
         if (!axis && ex.light) ex.light->omni = true;
+        // A cone of directions: remember its half-angle per point.
+        bool cone = axis && angle && (angle->varying || angle->f[0] > 0);
+        if (cone && ex.light && ex.light->spread.empty()) ex.light->spread.assign(size_t(n), 0.0f);
         for (int i = 0; i < n; ++i) {
             uint8_t m = ex.mask[i];
             if (m) {
@@ -146,6 +174,7 @@ bool BeginIlluminate(Exec& ex, int pc) {
                 L[i] = Lv.x;
                 L[n + i] = Lv.y;
                 L[2 * n + i] = Lv.z;
+                if (cone && ex.light) ex.light->spread[size_t(i)] = std::fmin(std::fmax(Get(*angle, i), 0.0f), kPi);
             }
             f.mask[i] = m;
             cnt += m;

@@ -15,6 +15,11 @@ bool BeginIlluminance(Exec& ex, int pc);
 bool NextIlluminance(Exec& ex);
 /// Opens an illuminate or solar body at pc; false when no point is inside.
 bool BeginIlluminate(Exec& ex, int pc);
+/// The direction from the surface towards light l at point i as seen
+/// along axis (the illuminance axis, or N for diffuse() and specular()):
+/// the light's own direction; for solar() with a cone, the direction of
+/// the cone nearest the axis; for solar() without an axis, the axis.
+Vec3 TowardsLight(const LightResult& l, int n, int i, Vec3 axis);
 /// Reads the light's __category, __nondiffuse and __nonspecular after its run.
 void FinishLightResult(ShadingGrid& grid, LightResult& light);
 

@@ -171,24 +171,37 @@ ValueView ShadingGrid::Parameter(const ShaderInstance& inst, std::string_view na
 void ShadingGrid::RunLights() {
     if (lightsDone_) return;
     lightsDone_ = true;
+    const size_t plane3 = size_t(3 * n_);
     for (const ShaderInstance* li : lightInstances_) {
         if (!li || !li->shader) continue;
         auto res = std::make_unique<LightResult>();
         res->inst = li;
-        // The light writes the grid's L, Cl and Ol; start them from zero.
-        for (const char* g : {"L", "Cl", "Ol"}) std::memset(Global(g), 0, size_t(3 * n_) * sizeof(float));
+        // The light's L, Cl and Ol live in the light's own buffers (its
+        // global registers point there), so nothing is copied afterwards.
+        // Cl and Ol start from zero; L is set by illuminate/solar wherever
+        // it is used, so it is cleared only where the light reads it first.
+        const Program& lp = li->shader->program();
+        auto reads = [&](const char* g) {
+            return std::binary_search(lp.globalsRead.begin(), lp.globalsRead.end(), std::string(g));
+        };
+        res->L = AllocFloats(plane3);
+        res->Cl = AllocFloats(plane3);
+        res->Ol = AllocFloats(plane3);
+        std::memset(res->Cl, 0, plane3 * sizeof(float));
+        std::memset(res->Ol, 0, plane3 * sizeof(float));
+        if (reads("L")) std::memset(res->L, 0, plane3 * sizeof(float));
         res->lit.assign(size_t(n_), 0);
         runningLight = res.get();
         std::string error;
         RunSimd(*li, &error);
         runningLight = nullptr;
         res->run = FindRun(li);
-        res->L = AllocFloats(size_t(3 * n_));
-        res->Cl = AllocFloats(size_t(3 * n_));
-        std::memcpy(res->L, Global("L"), size_t(3 * n_) * sizeof(float));
-        std::memcpy(res->Cl, Global("Cl"), size_t(3 * n_) * sizeof(float));
         res->ambient = li->shader->isAmbientLight();
         if (res->ambient) std::fill(res->lit.begin(), res->lit.end(), 1);
+        // Unlit points keep no stale direction.
+        for (int i = 0; i < n_; ++i)
+            if (!res->lit[size_t(i)])
+                for (int c = 0; c < 3; ++c) res->L[size_t(c * n_ + i)] = 0;
         FinishLightResult(*this, *res);
         lights_.push_back(std::move(res));
     }
@@ -248,6 +261,12 @@ bool ShadingGrid::RunSimd(const ShaderInstance& inst, std::string* error) {
         int len = reg.type.arrayLen > 0 ? reg.type.arrayLen : 1;
         if (reg.kind == RegisterKind::Global) {
             ValueView g = GlobalView(reg.name);
+            if (runningLight && g.f) {
+                // A light's L, Cl and Ol are its own (see RunLights).
+                if (reg.name == "L") g.f = runningLight->L;
+                else if (reg.name == "Cl") g.f = runningLight->Cl;
+                else if (reg.name == "Ol") g.f = runningLight->Ol;
+            }
             if (!g.f) {
                 if (error) *error = "unknown global '" + reg.name + "'";
                 return false;
