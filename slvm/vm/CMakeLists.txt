@@ -19,6 +19,7 @@ add_library(slvm_vm STATIC
   renderer_services.cpp
   shader.cpp
   shading_grid.cpp
+  test_grid.cpp
   vmmath.cpp
 )
 target_include_directories(slvm_vm PUBLIC ${CMAKE_SOURCE_DIR})

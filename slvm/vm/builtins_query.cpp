@@ -52,7 +52,14 @@ void Message(CallContext& c) {
     case 1: run = g.FindRun(g.Bound("displacement")); break;
     case 2: run = g.FindRun(g.Bound("atmosphere")); break;
     case 3: run = g.currentLight ? g.currentLight->run : nullptr; break;
-    default: break; // incident/opposite: no interior or exterior volumes in this renderer
+    case 4:
+        // incident(): in a volume shader, the surface at the end of the ray
+        // being attenuated. Without ray tracing the only volume is the
+        // atmosphere between the shaded surface and the eye, so that is the
+        // surface of this grid; elsewhere there is no incident side.
+        if (c.ex.prog.type == ShaderType::Volume) run = g.FindRun(g.Bound("surface"));
+        break;
+    default: break; // opposite(): the eye's end of the atmosphere's ray has no shader
     }
     SetResult(c, ReadParameter(c, run));
 }

@@ -95,7 +95,12 @@ int FirstActive(const CallContext& c) {
     return 0;
 }
 
-void Format(CallContext& c) { c.dest->s[0] = FormatCall(c, 0, FirstActive(c)); }
+// Strings are uniform: a varying argument is formatted at the first active point.
+void Format(CallContext& c) {
+    if (!c.uniform)
+        c.grid().WarnOnce("format(): varying argument; the (uniform) string holds the first active point's value");
+    c.dest->s[0] = FormatCall(c, 0, FirstActive(c));
+}
 
 void Concat(CallContext& c) {
     std::string r;

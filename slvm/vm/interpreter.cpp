@@ -74,9 +74,17 @@ void CopyValue(const Exec& ex, const ValueView& d, const ValueView& s) {
     Map1(ex, d, s, Planes(d), [](float x) { return x; });
 }
 
-int ClampIndex(float x, int len) {
-    int i = std::isfinite(x) ? int(std::trunc(std::fmax(std::fmin(x, 1e9f), -1e9f))) : 0;
+int ClampIndex(float x, int len, bool& outOfRange) {
+    int i = std::isfinite(x) ? int(std::trunc(std::fmax(std::fmin(x, 1e9f), -1e9f))) : -1;
+    if (i < 0 || i >= len) outOfRange = true;
     return i < 0 ? 0 : (i >= len ? len - 1 : i);
+}
+
+// Reports (once per place) an array index that was clamped at run time.
+void ReportIndex(Exec& ex, const Instruction& ins, int len) {
+    std::string file = ins.file >= 0 && size_t(ins.file) < ex.prog.files.size() ? ex.prog.files[size_t(ins.file)] : ex.prog.name;
+    ex.grid.WarnOnce(file + ":" + std::to_string(ins.line) + ":" + std::to_string(ins.col) +
+                     ": warning: array index out of range [0, " + std::to_string(len - 1) + "]; clamped");
 }
 
 bool EqualAt(const ValueView& a, const ValueView& b, int i) {
@@ -205,29 +213,33 @@ static void ExecData(Exec& ex, const Instruction& ins, int pc) {
     case Opcode::aref_: {
         const ValueView &d = r[a[0]], &arr = r[a[1]], &idx = r[a[2]];
         int len = arr.type.arrayLen > 0 ? arr.type.arrayLen : 1;
+        bool bad = false;
         if (!idx.varying || d.type.base == BaseType::String) {
-            CopyValue(ex, d, Element(arr, ClampIndex(idx.f[0], len)));
+            CopyValue(ex, d, Element(arr, ClampIndex(idx.f[0], len, bad)));
         } else {
             int comps = d.type.Components();
             PerPoint(ex, d, [&](int i) {
-                ValueView e = Element(arr, ClampIndex(Get(idx, i), len));
+                ValueView e = Element(arr, ClampIndex(Get(idx, i), len, bad));
                 for (int c = 0; c < comps; ++c) Ref(d, i, c) = Get(e, i, c);
             });
         }
+        if (bad) ReportIndex(ex, ins, len);
         break;
     }
     case Opcode::aset_: {
         const ValueView &arr = r[a[0]], &idx = r[a[1]], &v = r[a[2]];
         int len = arr.type.arrayLen > 0 ? arr.type.arrayLen : 1;
+        bool bad = false;
         if (!idx.varying || arr.type.base == BaseType::String) {
-            CopyValue(ex, Element(arr, ClampIndex(idx.f[0], len)), v);
+            CopyValue(ex, Element(arr, ClampIndex(idx.f[0], len, bad)), v);
         } else {
             int comps = arr.type.Components();
             PerPoint(ex, arr, [&](int i) {
-                ValueView e = Element(arr, ClampIndex(Get(idx, i), len));
+                ValueView e = Element(arr, ClampIndex(Get(idx, i), len, bad));
                 for (int c = 0; c < comps; ++c) Ref(e, i, c) = Get(v, i, c);
             });
         }
+        if (bad) ReportIndex(ex, ins, len);
         break;
     }
     case Opcode::triple_:

@@ -139,6 +139,20 @@ void ShadingGrid::SetLights(std::vector<const ShaderInstance*> lights) {
 size_t ShadingGrid::LightCount() const { return lights_.size(); }
 const LightResult& ShadingGrid::Light(size_t k) const { return *lights_[k]; }
 
+ValueView ShadingGrid::LightGlobal(size_t k, std::string_view name) const {
+    ValueView v;
+    if (k >= lights_.size()) return v;
+    const LightResult& l = *lights_[k];
+    if (name == "L") v.f = l.L, v.type = Type(BaseType::Vector);
+    else if (name == "Cl") v.f = l.Cl, v.type = Type(BaseType::Color);
+    else if (name == "Ol") v.f = l.Ol, v.type = Type(BaseType::Color);
+    else return v;
+    v.varying = true;
+    v.compStride = n_;
+    v.pointStride = 1;
+    return v;
+}
+
 const ShaderInstance* ShadingGrid::Bound(std::string_view role) const {
     if (role == "surface") return surface_;
     if (role == "displacement") return displacement_;
@@ -216,9 +230,64 @@ bool ShadingGrid::Run(const ShaderInstance& inst, std::string* error) {
     return RunSimd(inst, error);
 }
 
+namespace {
+
+// Number of float planes of a numeric register view (0 for strings).
+int ViewPlanes(const ValueView& v) {
+    int comps = v.type.base == BaseType::Bool ? 1 : v.type.Components();
+    return comps * (v.type.arrayLen > 0 ? v.type.arrayLen : 1);
+}
+
+// Copies the non-global registers of src at point si to dst at point di
+// (uniform registers: their one value).
+void CopyRegisters(const Program& prog, RunRecord& dst, int di, const RunRecord& src, int si) {
+    for (size_t k = 0; k < prog.registers.size(); ++k) {
+        if (prog.registers[k].kind == RegisterKind::Global) continue;
+        const ValueView& s = src.regs[k];
+        ValueView& d = dst.regs[k];
+        if (s.type.base == BaseType::String) {
+            int len = s.type.arrayLen > 0 ? s.type.arrayLen : 1;
+            for (int e = 0; e < len; ++e) d.s[e] = s.s[e];
+            continue;
+        }
+        int planes = ViewPlanes(s);
+        for (int c = 0; c < planes; ++c)
+            d.f[c * d.compStride + di * d.pointStride] = s.f[c * s.compStride + si * s.pointStride];
+    }
+}
+
+// The instance with per-point (varying) parameter values cut to point i
+// of a grid of n points.
+ShaderInstance PointInstance(const ShaderInstance& inst, int i, int n) {
+    ShaderInstance r = inst;
+    const Program& prog = inst.shader->program();
+    for (auto& [name, pv] : r.params) {
+        int k = prog.FindParameter(name);
+        if (k < 0 || pv.floats.empty()) continue;
+        const Register& reg = prog.registers[size_t(prog.parameters[size_t(k)].reg)];
+        int planes = reg.type.Components() * (reg.type.arrayLen > 0 ? reg.type.arrayLen : 1);
+        if (!reg.varying || n <= 1 || pv.floats.size() != size_t(planes) * size_t(n)) continue;
+        std::vector<float> one(static_cast<size_t>(planes));
+        for (int c = 0; c < planes; ++c) one[size_t(c)] = pv.floats[size_t(c) * size_t(n) + size_t(i)];
+        pv.floats = std::move(one);
+    }
+    return r;
+}
+
+} // namespace
+
+// The reference path: every point runs alone on a one-point grid holding
+// that point's globals, parameter values and the runs of the shaders that
+// ran before on this grid (message passing); afterwards the point's
+// registers and light results are gathered back, so outputs, later message
+// passing and the light caches read exactly as after a SIMD run.
 bool ShadingGrid::RunScalar(const ShaderInstance& inst, std::string* error) {
     if (!scalarChild_) scalarChild_ = std::make_unique<ShadingGrid>(services_);
     ShadingGrid& child = *scalarChild_;
+    const size_t earlierRuns = runsUsed_;
+    RunRecord* whole = BindRun(inst, error);
+    if (!whole) return false;
+    const bool lightsBefore = lightsDone_;
     for (int i = 0; i < n_; ++i) {
         child.Begin(1, 1);
         child.options = options;
@@ -228,11 +297,20 @@ bool ShadingGrid::RunScalar(const ShaderInstance& inst, std::string* error) {
             float* dst = child.Global(g.name);
             for (int c = 0; c < g.comps; ++c) dst[c] = g.varying ? g.data[c * n_ + i] : g.data[c];
         }
+        // The shaders that ran before, cut to this point.
+        for (size_t r = 0; r < earlierRuns; ++r) {
+            const RunRecord& src = *runs_[r];
+            RunRecord* cr = child.BindRun(*src.inst, error);
+            if (!cr) return false;
+            CopyRegisters(src.shader->program(), *cr, 0, src, i);
+        }
         child.SetSurface(surface_);
         child.SetDisplacement(displacement_);
         child.SetAtmosphere(atmosphere_);
         child.SetLights(lightInstances_);
-        if (!child.RunSimd(inst, error)) return false;
+        ShaderInstance pi = PointInstance(inst, i, n_);
+        if (!child.RunSimd(pi, error)) return false;
+        CopyRegisters(inst.shader->program(), *whole, i, *child.FindRun(&pi), 0);
         for (const GlobalBuffer& g : child.globals_) {
             float* dst = Global(g.name);
             if (!dst) continue;
@@ -242,11 +320,50 @@ bool ShadingGrid::RunScalar(const ShaderInstance& inst, std::string* error) {
                 else if (i == 0) dst[c] = g.data[c];
             }
         }
+        // Lights the point evaluated: gather them into this grid's cache.
+        if (!lightsBefore && child.lightsDone_) {
+            if (i == 0) {
+                lightsDone_ = true;
+                lights_.clear();
+                for (const auto& cl : child.lights_) {
+                    auto res = std::make_unique<LightResult>();
+                    res->inst = cl->inst;
+                    res->L = AllocFloats(size_t(3 * n_));
+                    res->Cl = AllocFloats(size_t(3 * n_));
+                    res->Ol = AllocFloats(size_t(3 * n_));
+                    res->lit.assign(size_t(n_), 0);
+                    res->ambient = cl->ambient;
+                    res->omni = cl->omni;
+                    res->categories = cl->categories;
+                    res->nondiffuse = cl->nondiffuse;
+                    res->nonspecular = cl->nonspecular;
+                    res->run = BindRun(*cl->inst, error);
+                    if (!res->run) return false;
+                    lights_.push_back(std::move(res));
+                }
+            }
+            for (size_t k = 0; k < lights_.size() && k < child.lights_.size(); ++k) {
+                LightResult& d = *lights_[k];
+                const LightResult& sl = *child.lights_[k];
+                for (int c = 0; c < 3; ++c) {
+                    d.L[c * n_ + i] = sl.L[c];
+                    d.Cl[c * n_ + i] = sl.Cl[c];
+                    d.Ol[c * n_ + i] = sl.Ol[c];
+                }
+                d.lit[size_t(i)] = sl.lit[0];
+                d.positional |= sl.positional;
+                if (!sl.spread.empty()) {
+                    if (d.spread.empty()) d.spread.assign(size_t(n_), 0.0f);
+                    d.spread[size_t(i)] = sl.spread[0];
+                }
+                if (sl.run) CopyRegisters(sl.inst->shader->program(), *d.run, i, *sl.run, 0);
+            }
+        }
     }
     return true;
 }
 
-bool ShadingGrid::RunSimd(const ShaderInstance& inst, std::string* error) {
+RunRecord* ShadingGrid::BindRun(const ShaderInstance& inst, std::string* error) {
     const Shader& sh = *inst.shader;
     const Program& prog = sh.program();
     if (runsUsed_ == runs_.size()) runs_.push_back(std::make_unique<RunRecord>());
@@ -261,15 +378,16 @@ bool ShadingGrid::RunSimd(const ShaderInstance& inst, std::string* error) {
         int len = reg.type.arrayLen > 0 ? reg.type.arrayLen : 1;
         if (reg.kind == RegisterKind::Global) {
             ValueView g = GlobalView(reg.name);
-            if (runningLight && g.f) {
+            if (!g.f) {
+                if (error) *error = "unknown global '" + reg.name + "'";
+                --runsUsed_;
+                return nullptr;
+            }
+            if (runningLight) {
                 // A light's L, Cl and Ol are its own (see RunLights).
                 if (reg.name == "L") g.f = runningLight->L;
                 else if (reg.name == "Cl") g.f = runningLight->Cl;
                 else if (reg.name == "Ol") g.f = runningLight->Ol;
-            }
-            if (!g.f) {
-                if (error) *error = "unknown global '" + reg.name + "'";
-                return false;
             }
             g.type = reg.type;
             v = g;
@@ -299,6 +417,15 @@ bool ShadingGrid::RunSimd(const ShaderInstance& inst, std::string* error) {
             std::memset(v.f, 0, size * sizeof(float));
         }
     }
+    return &rec;
+}
+
+bool ShadingGrid::RunSimd(const ShaderInstance& inst, std::string* error) {
+    const Shader& sh = *inst.shader;
+    const Program& prog = sh.program();
+    RunRecord* recp = BindRun(inst, error);
+    if (!recp) return false;
+    RunRecord& rec = *recp;
     Exec ex(*this, sh, inst, rec);
     ex.profile = options.profile ? &options.profile->For(prog) : nullptr;
     ex.fullMask = ex.masks.Alloc(n_);

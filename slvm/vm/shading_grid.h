@@ -92,6 +92,9 @@ public:
     void RunLights();
     /// Number of lights evaluated on this grid.
     size_t LightCount() const;
+    /// L, Cl or Ol as light k left them (L from the light towards the
+    /// surface); type Error for another name or k out of range.
+    ValueView LightGlobal(size_t k, std::string_view name) const;
     /// A view of a parameter (or output parameter) of inst after it ran on
     /// this grid; type Error when unknown or not run.
     ValueView Parameter(const ShaderInstance& inst, std::string_view name);
@@ -123,6 +126,9 @@ public:
 
 private:
     bool RunScalar(const ShaderInstance& inst, std::string* error);
+    /// A run record of inst with storage for every register (globals bound,
+    /// constants set); nullptr (and a message) on an unknown global.
+    RunRecord* BindRun(const ShaderInstance& inst, std::string* error);
     bool RunSimd(const ShaderInstance& inst, std::string* error);
 
     RendererServices& services_;

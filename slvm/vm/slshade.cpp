@@ -6,6 +6,7 @@
 #include "slvm/slo.h"
 #include "slvm/texture/texture_system.h"
 #include "slvm/vm/shading_grid.h"
+#include "slvm/vm/test_grid.h"
 
 #include <CLI/CLI.hpp>
 
@@ -93,52 +94,6 @@ bool ApplyParam(ShaderInstance& inst, const std::string& assignment, std::string
     return true;
 }
 
-void SetupGrid(ShadingGrid& g, int w, int h) {
-    g.Begin(w, h);
-    int n = w * h;
-    float* P = g.Global("P");
-    float* N = g.Global("N");
-    float* Ng = g.Global("Ng");
-    float* I = g.Global("I");
-    float* u = g.Global("u");
-    float* v = g.Global("v");
-    float* s = g.Global("s");
-    float* t = g.Global("t");
-    float* du = g.Global("du");
-    float* dv = g.Global("dv");
-    float* dPdu = g.Global("dPdu");
-    float* dPdv = g.Global("dPdv");
-    float* Cs = g.Global("Cs");
-    float* Os = g.Global("Os");
-    g.Global("E");
-    g.Global("time");
-    g.Global("Ci");
-    g.Global("Oi");
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            int k = j * w + i;
-            float uu = w > 1 ? float(i) / float(w - 1) : 0.0f;
-            float vv = h > 1 ? float(j) / float(h - 1) : 0.0f;
-            u[k] = s[k] = uu;
-            v[k] = t[k] = vv;
-            du[k] = w > 1 ? 1.0f / float(w - 1) : 1.0f;
-            dv[k] = h > 1 ? 1.0f / float(h - 1) : 1.0f;
-            P[k] = I[k] = uu;
-            P[n + k] = I[n + k] = vv;
-            P[2 * n + k] = I[2 * n + k] = 1;
-            N[k] = Ng[k] = 0;
-            N[n + k] = Ng[n + k] = 0;
-            N[2 * n + k] = Ng[2 * n + k] = -1;
-            dPdu[k] = 1;
-            dPdu[n + k] = dPdu[2 * n + k] = 0;
-            dPdv[n + k] = 1;
-            dPdv[k] = dPdv[2 * n + k] = 0;
-            for (int c = 0; c < 3; ++c) Cs[c * n + k] = Os[c * n + k] = 1;
-        }
-    // Du(P) ^ Dv(P) is (0,0,1) here; flip so calculatenormal agrees with N.
-    g.options.flipNormals = true;
-}
-
 std::string FormatValue(const ValueView& v, int i) {
     std::string out;
     char buf[64];
@@ -223,7 +178,7 @@ int main(int argc, char** argv) {
     ShadingGrid grid(services);
     Profile prof;
     auto runOnce = [&]() -> bool {
-        SetupGrid(grid, w, h);
+        SetupTestGrid(grid, w, h);
         grid.options.profile = profile ? &prof : nullptr;
         if (shader->program().type == ShaderType::Surface) grid.SetSurface(&inst);
         if (shader->program().type == ShaderType::Displacement) grid.SetDisplacement(&inst);
@@ -242,6 +197,8 @@ int main(int argc, char** argv) {
     }
     for (const std::string& var : prints) {
         ValueView v = grid.Parameter(inst, var);
+        if (v.type.base == BaseType::Error && shader->program().type == ShaderType::Light)
+            v = grid.LightGlobal(0, var);
         if (v.type.base == BaseType::Error) v = grid.GlobalView(var);
         if (v.type.base == BaseType::Error) {
             std::fprintf(stderr, "slshade: no variable '%s'\n", var.c_str());

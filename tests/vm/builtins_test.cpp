@@ -458,6 +458,7 @@ TEST(Builtins, PrintfOncePerGridOrPerPoint) {
     svc.printed.clear();
     Eval("float", "printf(\"%c|%p|%f\", color(1, .5, 0), point(1, 2, 3));", 1, 1, &svc);
     EXPECT_EQ(svc.printed, "1.000000 0.500000 0.000000|1.000000 2.000000 3.000000|");
+
 }
 
 TEST(Builtins, ArrayIndexClamps) {
@@ -466,6 +467,16 @@ TEST(Builtins, ArrayIndexClamps) {
         int k = int(std::trunc(float(U(i)) * 10.0f - 5.0f));
         EXPECT_EQ(g.At(i), 1 + std::min(std::max(k, 0), 2));
     }
+    // Clamped at run time and reported once, naming the place.
+    DefaultRendererServices svc;
+    svc.capture = true;
+    Eval("float", "float a[3] = {1, 2, 3}; r = a[u * 10 - 5];", 4, 3, &svc);
+    ASSERT_EQ(svc.warnings.size(), 1u);
+    EXPECT_NE(svc.warnings[0].find("array index out of range [0, 2]; clamped"), std::string::npos) << svc.warnings[0];
+    EXPECT_NE(svc.warnings[0].find("test.sl:"), std::string::npos) << svc.warnings[0];
+    svc.warnings.clear();
+    Eval("float", "float a[3] = {1, 2, 3}; r = a[u * 2];", 4, 3, &svc);
+    EXPECT_TRUE(svc.warnings.empty()); // 0 <= u * 2 <= 2: in range
     Result r = Eval("float", "float a[3] = {1, 2, 3}; a[u * 10 - 5] = 9; r = a[0] + a[1] * 10 + a[2] * 100;");
     for (int i = 0; i < r.n; ++i) {
         int k = std::min(std::max(int(std::trunc(float(U(i)) * 10.0f - 5.0f)), 0), 2);

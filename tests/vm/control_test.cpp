@@ -3,6 +3,7 @@
 
 #include "vm_test_util.h"
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -62,6 +63,51 @@ surface t() {
   Oi = color(i, j, k);
 }
 )");
+}
+
+// printf under nested varying loops with partial break/continue prints
+// the same lines, in the same order, as the point-by-point reference.
+TEST(Control, PrintfInVaryingLoopsMatchesScalar) {
+    auto sh = Compile(R"(
+surface t() {
+  float i, j;
+  printf("grid\n");
+  for (i = 0; i < 3; i += 1) {
+    for (j = 0; j < 3; j += 1) {
+      if (j > u * 3) continue 2;
+      if (i + j > v * 4 + 1) break 2;
+      if (j == 1) printf("%g %g %g\n", i, j, u + v);
+    }
+  }
+  Ci = i;
+}
+)");
+    ASSERT_TRUE(sh);
+    std::string simd, scalar;
+    RunCi(sh, 4, 3, false, nullptr, &simd);
+    RunCi(sh, 4, 3, true, nullptr, &scalar);
+    EXPECT_FALSE(simd.empty());
+    // The SIMD path prints per instruction, point order within it; the
+    // scalar path point by point. Same lines, grouped differently: compare
+    // the multisets, and the uniform line once per grid vs once per point.
+    auto lines = [](const std::string& t) {
+        std::vector<std::string> v;
+        size_t a = 0;
+        while (a < t.size()) {
+            size_t b = t.find('\n', a);
+            v.push_back(t.substr(a, b - a));
+            a = b + 1;
+        }
+        return v;
+    };
+    std::vector<std::string> a = lines(simd), b = lines(scalar);
+    EXPECT_EQ(std::count(a.begin(), a.end(), "grid"), 1);
+    EXPECT_EQ(std::count(b.begin(), b.end(), "grid"), 12); // every one-point grid prints it
+    a.erase(std::remove(a.begin(), a.end(), "grid"), a.end());
+    b.erase(std::remove(b.begin(), b.end(), "grid"), b.end());
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b);
 }
 
 TEST(Control, WhileLoopsTernaryAndEarlyReturn) {

@@ -208,6 +208,106 @@ surface t() {
     EXPECT_NEAR(G(sc.grid, "Oi", 0), 1 + 10 * 0.5, 1e-5);
 }
 
+// solar(axis, angle) emits a cone of directions: the surface sees the
+// direction of the cone nearest its axis (N for diffuse()).
+TEST(Lights, SolarConeOfDirections) {
+    auto cone = Compile(R"(light c(vector dir = vector(0, 0, 1); float spread = 0;) { solar(dir, spread) { Cl = 1; } })");
+    auto surf = Compile(R"(
+surface t() {
+  color narrow = 0;
+  illuminance(P, N, radians(20)) { narrow += Cl * (normalize(L) . N); }
+  Ci = diffuse(N);
+  Oi = narrow;
+}
+)");
+    // The light travels 60 degrees off -N, so the centre of the cone is 60
+    // degrees from N.
+    const float dir[3] = {float(std::sin(M_PI / 3)), 0, float(std::cos(M_PI / 3))};
+    struct Case {
+        double spread, diffuse, narrow;
+    } cases[] = {
+        {0, 0.5, 0},                                            // a single direction: cos 60
+        {M_PI / 6, std::cos(M_PI / 6), 0},                      // nearest at 30 degrees: outside the 20-degree cone
+        {M_PI / 4, std::cos(M_PI / 12), std::cos(M_PI / 12)},   // nearest at 15 degrees
+        {M_PI / 2, 1, 1},                                       // the cone holds N itself
+    };
+    for (const Case& k : cases) {
+        Scene sc(2, 1);
+        ShaderInstance& l = sc.AddLight(cone);
+        l.Set("dir", {dir[0], dir[1], dir[2]});
+        l.Set("spread", {float(k.spread)});
+        ShaderInstance s(surf);
+        sc.Run(s);
+        for (int i = 0; i < 2; ++i) {
+            EXPECT_NEAR(sc.Ci(i), k.diffuse, 1e-5) << "spread " << k.spread;
+            EXPECT_NEAR(G(sc.grid, "Oi", i), k.narrow, 1e-5) << "spread " << k.spread;
+        }
+    }
+}
+
+// illuminance(position): a light at a point is seen from position, so L is
+// the light's position minus position; a distant light keeps its direction.
+TEST(Lights, IlluminancePositionMovesTheViewpoint) {
+    Scene sc(3, 2);
+    ShaderInstance& pl = sc.AddLight(CompileStd("pointlight"));
+    pl.Set("from", {1, 2, 3});
+    auto surf = Compile(R"(
+surface t() {
+  color a = 0, b = 0;
+  illuminance(point(0, 0, 5)) { a += color(xcomp(L), ycomp(L), zcomp(L)); }
+  illuminance(P) { b += color(xcomp(L), ycomp(L), zcomp(L)); }
+  Ci = a;
+  Oi = b;
+}
+)");
+    ShaderInstance s(surf);
+    sc.Run(s);
+    for (int i = 0; i < 6; ++i) {
+        D3 P = sc.P(i);
+        EXPECT_NEAR(sc.Ci(i, 0), 1, 1e-5);
+        EXPECT_NEAR(sc.Ci(i, 1), 2, 1e-5);
+        EXPECT_NEAR(sc.Ci(i, 2), -2, 1e-5);
+        EXPECT_NEAR(G(sc.grid, "Oi", i, 0), 1 - P.x, 1e-5);
+        EXPECT_NEAR(G(sc.grid, "Oi", i, 1), 2 - P.y, 1e-5);
+        EXPECT_NEAR(G(sc.grid, "Oi", i, 2), 3 - P.z, 1e-5);
+    }
+    Scene sd(2, 1);
+    ShaderInstance& dl = sd.AddLight(CompileStd("distantlight"));
+    dl.Set("to", {0.5f, 0, 1});
+    ShaderInstance s2(surf);
+    sd.Run(s2);
+    for (int i = 0; i < 2; ++i) {
+        EXPECT_NEAR(sd.Ci(i, 0), -0.5, 1e-5);
+        EXPECT_NEAR(sd.Ci(i, 2), -1, 1e-5);
+    }
+}
+
+// Ol is kept per light with Cl and L.
+TEST(Lights, OlIsCachedPerLight) {
+    Scene sc(2, 1);
+    auto src = Compile(R"(light o(float k = 1;) { solar(vector(0, 0, 1), 0) { Cl = k; Ol = color(k, 2 * k, 3 * k); } })");
+    sc.AddLight(src).Set("k", {1});
+    sc.AddLight(src).Set("k", {10});
+    auto surf = Compile(R"(
+surface t() {
+  color o = 0, c = 0;
+  illuminance(P) { o += Ol; c += Cl; }
+  Ci = o;
+  Oi = c;
+}
+)");
+    ShaderInstance s(surf);
+    sc.Run(s);
+    for (int i = 0; i < 2; ++i) {
+        EXPECT_FLOAT_EQ(sc.Ci(i, 0), 11);
+        EXPECT_FLOAT_EQ(sc.Ci(i, 1), 22);
+        EXPECT_FLOAT_EQ(sc.Ci(i, 2), 33);
+        EXPECT_FLOAT_EQ(G(sc.grid, "Oi", i), 11);
+    }
+    EXPECT_FLOAT_EQ(sc.grid.LightGlobal(1, "Ol").At(1, 2), 30);
+    EXPECT_FLOAT_EQ(sc.grid.LightGlobal(0, "Cl").At(0, 0), 1);
+}
+
 TEST(Lights, LightsRunOncePerGridAndAreCached) {
     Scene sc(8, 8);
     sc.AddLight(CompileStd("pointlight"));
@@ -278,6 +378,80 @@ TEST(Lights, StandardShadersMatchScalarPath) {
         b.Run(s, true);
         for (int i = 0; i < 30; ++i)
             for (int c = 0; c < 3; ++c) EXPECT_EQ(a.Ci(i, c), b.Ci(i, c)) << name << " " << i;
+    }
+}
+
+// The scalar reference mode is complete: per-point parameter values,
+// outputs, message passing between shaders run in that mode, and the light
+// caches all read as after a SIMD run, for every standard shader.
+TEST(Lights, ScalarReferenceIsComplete) {
+    auto surf = Compile(R"(
+surface t(varying float k = 0; output varying color glow = 0; output uniform float seen = 0;) {
+  glow = color(k, u, 0) + diffuse(N);
+  seen = 7;
+  Ci = glow * k;
+  Oi = 1;
+}
+)");
+    auto atmo = Compile(R"(
+volume a() {
+  color g = 0;
+  float ok = surface("glow", g);
+  color h = 0;
+  float inc = incident("glow", h), opp = opposite("glow", h);
+  Ci = g + color(ok * 100, inc * 10, opp);
+}
+)");
+    Scene a(5, 3), b(5, 3);
+    for (Scene* sc : {&a, &b}) {
+        ShaderInstance& dl = sc->AddLight(CompileStd("distantlight"));
+        dl.Set("to", {0.4f, 0, 1});
+        sc->AddLight(CompileStd("pointlight")).Set("from", {0.5f, 0.5f, 0});
+    }
+    ShaderInstance s(surf), at(atmo);
+    std::vector<float> k(15);
+    for (int i = 0; i < 15; ++i) k[size_t(i)] = float(i) * 0.25f;
+    s.Set("k", k);
+    for (Scene* sc : {&a, &b}) {
+        bool scalar = sc == &b;
+        sc->Run(s, scalar);
+        sc->grid.SetAtmosphere(&at);
+        sc->grid.options.scalarReference = scalar;
+        std::string error;
+        ASSERT_TRUE(sc->grid.Run(at, &error)) << error;
+    }
+    ASSERT_EQ(b.grid.LightCount(), 2u);
+    for (int i = 0; i < 15; ++i) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(a.grid.Parameter(s, "glow").At(i, c), b.grid.Parameter(s, "glow").At(i, c)) << i;
+            EXPECT_EQ(a.Ci(i, c), b.Ci(i, c)) << i;
+            for (size_t l = 0; l < 2; ++l)
+                for (const char* g : {"L", "Cl", "Ol"})
+                    EXPECT_EQ(a.grid.LightGlobal(l, g).At(i, c), b.grid.LightGlobal(l, g).At(i, c)) << g << " " << i;
+        }
+        // The varying parameter reached each point: glow = (k, u, 0) + diffuse.
+        EXPECT_NEAR(b.grid.Parameter(s, "glow").At(i, 0) - b.grid.Parameter(s, "glow").At(i, 2), k[size_t(i)], 1e-5);
+        // The atmosphere found the surface's output and incident() = the surface.
+        EXPECT_NEAR(b.Ci(i, 0), b.grid.Parameter(s, "glow").At(i, 0) + 100, 1e-4);
+        EXPECT_NEAR(b.Ci(i, 1), b.grid.Parameter(s, "glow").At(i, 1) + 10, 1e-4);
+        EXPECT_NEAR(b.Ci(i, 2), b.grid.Parameter(s, "glow").At(i, 2), 1e-4);
+    }
+    EXPECT_EQ(b.grid.Parameter(s, "seen").At(0), 7);
+
+    // Every standard shader, SIMD against scalar, bit for bit.
+    for (const char* name : {"plastic", "matte", "metal", "shinymetal", "paintedplastic", "constant", "defaultsurface",
+                             "bumpy", "null", "fog", "depthcue"}) {
+        Scene x(6, 5), y(6, 5);
+        for (Scene* sc : {&x, &y}) {
+            sc->AddLight(CompileStd("spotlight")).Set("coneangle", {0.6f});
+            sc->AddLight(CompileStd("ambientlight"));
+        }
+        ShaderInstance sh(CompileStd(name));
+        x.Run(sh, false);
+        y.Run(sh, true);
+        for (const char* g : {"Ci", "Oi", "P", "N"})
+            for (int i = 0; i < 30; ++i)
+                for (int c = 0; c < 3; ++c) EXPECT_EQ(G(x.grid, g, i, c), G(y.grid, g, i, c)) << name << " " << g << " " << i;
     }
 }
 

@@ -4,6 +4,7 @@
 
 #include "slvm/compiler/compiler.h"
 #include "slvm/vm/shading_grid.h"
+#include "slvm/vm/test_grid.h"
 
 #include <gtest/gtest.h>
 
@@ -35,48 +36,11 @@ inline std::shared_ptr<const Shader> CompileStd(const std::string& name) {
     return s;
 }
 
-/// The slshade grid: W x H vertices, P = (u, v, 1), N = Ng = (0, 0, -1),
-/// I = P, dPdu = (1,0,0), dPdv = (0,1,0), Cs = Os = 1.
+/// The slshade grid (see slvm/vm/test_grid.h), without the normal flip
+/// slshade sets for calculatenormal.
 inline void SetupGrid(ShadingGrid& g, int w, int h) {
-    g.Begin(w, h);
-    int n = w * h;
-    float* P = g.Global("P");
-    float* N = g.Global("N");
-    float* Ng = g.Global("Ng");
-    float* I = g.Global("I");
-    float* u = g.Global("u");
-    float* v = g.Global("v");
-    float* s = g.Global("s");
-    float* t = g.Global("t");
-    float* du = g.Global("du");
-    float* dv = g.Global("dv");
-    float* dPdu = g.Global("dPdu");
-    float* dPdv = g.Global("dPdv");
-    float* Cs = g.Global("Cs");
-    float* Os = g.Global("Os");
-    g.Global("E");
-    g.Global("Ci");
-    g.Global("Oi");
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            int k = j * w + i;
-            float uu = w > 1 ? float(i) / float(w - 1) : 0.0f;
-            float vv = h > 1 ? float(j) / float(h - 1) : 0.0f;
-            u[k] = s[k] = uu;
-            v[k] = t[k] = vv;
-            du[k] = w > 1 ? 1.0f / float(w - 1) : 1.0f;
-            dv[k] = h > 1 ? 1.0f / float(h - 1) : 1.0f;
-            P[k] = I[k] = uu;
-            P[n + k] = I[n + k] = vv;
-            P[2 * n + k] = I[2 * n + k] = 1;
-            N[k] = Ng[k] = N[n + k] = Ng[n + k] = 0;
-            N[2 * n + k] = Ng[2 * n + k] = -1;
-            dPdu[k] = 1;
-            dPdu[n + k] = dPdu[2 * n + k] = 0;
-            dPdv[n + k] = 1;
-            dPdv[k] = dPdv[2 * n + k] = 0;
-            for (int c = 0; c < 3; ++c) Cs[c * n + k] = Os[c * n + k] = 1;
-        }
+    SetupTestGrid(g, w, h);
+    g.options.flipNormals = false;
 }
 
 /// Component c of global name at point i.
