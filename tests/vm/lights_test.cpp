@@ -98,6 +98,65 @@ TEST(Lights, MetalAndConstant) {
     EXPECT_EQ(sc.Ci(4, 1), 1);
 }
 
+// The rest of the standard library against closed forms on the slshade
+// grid (P = (u, v, 1), N = (0, 0, -1), I = P, Cs = Os = 1).
+TEST(Lights, RemainingStandardShadersByHand) {
+    // defaultsurface: Ka + Kd * |normalize(I) . N| = .2 + .8 / |P|.
+    Scene sc(3, 3);
+    ShaderInstance ds(CompileStd("defaultsurface"));
+    sc.Run(ds);
+    for (int i = 0; i < 9; ++i) {
+        D3 P = sc.P(i);
+        EXPECT_NEAR(sc.Ci(i), 0.2 + 0.8 / std::sqrt(Dot(P, P)), 1e-5) << i;
+    }
+    // shinymetal without a map is metal with Ks: ambient 0.5 (Ka 1) plus the
+    // highlight of a light along +z.
+    Scene sm(3, 3);
+    sm.AddLight(CompileStd("distantlight"));
+    sm.AddLight(CompileStd("ambientlight")).Set("intensity", {0.5f});
+    ShaderInstance shiny(CompileStd("shinymetal"));
+    shiny.Set("Ks", {2});
+    sm.Run(shiny);
+    for (int i = 0; i < 9; ++i) {
+        D3 V = Norm(Sub({0, 0, 0}, sm.P(i)));
+        D3 H = Norm(Add({0, 0, -1}, V));
+        EXPECT_NEAR(sm.Ci(i), 0.5 + 2 * std::pow(Dot({0, 0, -1}, H), 10), 5e-5) << i;
+    }
+    // paintedplastic without a map is plastic: Ka*0.5 + Kd*1 + Ks*spec.
+    ShaderInstance painted(CompileStd("paintedplastic"));
+    sm.Run(painted);
+    for (int i = 0; i < 9; ++i) {
+        D3 V = Norm(Sub({0, 0, 0}, sm.P(i)));
+        D3 H = Norm(Add({0, 0, -1}, V));
+        EXPECT_NEAR(sm.Ci(i), 0.5 + 0.5 + 0.5 * std::pow(Dot({0, 0, -1}, H), 10), 5e-5) << i;
+    }
+    // null leaves Ci and Oi as they were.
+    Scene sn(2, 1);
+    ShaderInstance nul(CompileStd("null"));
+    SetupGrid(sn.grid, 2, 1);
+    for (int k = 0; k < 6; ++k) sn.grid.Global("Ci")[k] = 0.25f * float(k);
+    ASSERT_TRUE(sn.grid.Run(nul));
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(sn.grid.Global("Ci")[k], 0.25f * float(k));
+    // depthcue: depth(P) = (z - near) / (far - near) with the default
+    // clipping 0.01 .. 1e4; P.z = 1 everywhere, so d = clamp((depth - min) /
+    // (max - min)) and Ci = mix(Ci, background, d).
+    DefaultRendererServices svc;
+    ShadingGrid g(svc);
+    SetupGrid(g, 2, 1);
+    for (int k = 0; k < 6; ++k) g.Global("Ci")[k] = 1;
+    ShaderInstance dc(CompileStd("depthcue"));
+    double depth = (1 - 0.01) / (1e4 - 0.01);
+    dc.Set("mindistance", {0});
+    dc.Set("maxdistance", {float(4 * depth)});
+    dc.Set("background", {0.5f, 0, 1});
+    ASSERT_TRUE(g.Run(dc));
+    for (int i = 0; i < 2; ++i) {
+        EXPECT_NEAR(G(g, "Ci", i, 0), 1 + (0.5 - 1) * 0.25, 1e-4);
+        EXPECT_NEAR(G(g, "Ci", i, 1), 1 + (0 - 1) * 0.25, 1e-4);
+        EXPECT_NEAR(G(g, "Ci", i, 2), 1, 1e-4);
+    }
+}
+
 TEST(Lights, PointLightFallsOffWithDistance) {
     Scene sc(4, 4);
     ShaderInstance& pl = sc.AddLight(CompileStd("pointlight"));
