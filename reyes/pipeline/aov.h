@@ -22,7 +22,8 @@
 // opacity. A primitive that has none of these leaves the AOV at 0, as does
 // every sample no surface covers. Points, vectors and normals are in camera
 // ("current") space, the space the shaders compute in; they are not
-// normalised.
+// normalised. No display parameter changes the space: a shader that wants
+// another one writes an output variable (transform("world", P)).
 //
 // Compositing (hider/bucket.h): an AOV is composited like Ci, weighted by
 // opacity: each visible point adds value * (its mean opacity) * (the

@@ -478,4 +478,34 @@ TEST(RenderChecks, ExposureAndQuantizeFromRib) {
   EXPECT_NEAR(sum / double(bytes.size()), 127.5, 0.1);
 }
 
+// The atmosphere runs after the surface: its output variables are AOVs
+// too, and the Ci AOV is the colour after it. A name typed differently by
+// two displays refuses the second.
+TEST(RenderDisplays, AtmosphereOutputsAndConflictingTypes) {
+  const ScopedDir dir("render_atmosphere");
+  std::ofstream(dir.path / "fogout.sl") << "volume fogout(output varying float fogamount = 0;) {\n"
+                                           "  fogamount = zcomp(P) / 10;\n"
+                                           "  Ci = Ci * 0.5;\n"
+                                           "}\n";
+  const auto out = dir.path / "fog.exr", clash = dir.path / "clash.exr";
+  const std::string rib =
+      Camera(8) + "Option \"searchpath\" \"shader\" [\"" + dir.path.string() + ":&\"]\n" +
+      "Display " + Quote(out) + " \"openexr\" \"fogamount,Ci\" \"string type\" [\"float\"]\n" +
+      "Display \"+" + clash.string() + "\" \"openexr\" \"color fogamount\"\n" +
+      "WorldBegin\nAtmosphere \"fogout\"\nSurface \"constant\"\nColor [1 0.5 0.25]\n" +
+      ScreenPatch(4.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  EXPECT_EQ(r->sink.ErrorCount(), 1) << r->Messages();
+  EXPECT_NE(r->Messages().find("fogamount"), std::string::npos) << r->Messages();
+  EXPECT_FALSE(std::filesystem::exists(clash));
+  const ReadImage img = Read(out.string());
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      EXPECT_NEAR(img.At(x, y, "fogamount"), 0.4f, 1e-6f);
+      EXPECT_NEAR(img.At(x, y, "Ci.r"), 0.5f, 1e-6f);
+      EXPECT_NEAR(img.At(x, y, "Ci.g"), 0.25f, 1e-6f);
+      EXPECT_NEAR(img.At(x, y, "Ci.b"), 0.125f, 1e-6f);
+    }
+}
+
 }  // namespace
