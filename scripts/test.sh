@@ -19,6 +19,9 @@ CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
 cmake --build build-asan -j"$jobs"
 # libmcpp (a system library) leaks small blocks inside its own calls; only
 # those leaks are suppressed.
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+# OpenImageIO 2.4's own TextureSystem::destroy (a system library) frees its
+# implementation object through a base-sized delete, which ASan reports as a
+# new-delete type mismatch inside libOpenImageIO; that one check is off.
+ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/slvm/lsan_mcpp.supp":print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
