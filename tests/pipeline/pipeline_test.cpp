@@ -11,17 +11,18 @@
 #include <tuple>
 #include <vector>
 
-#include "tests/pipeline/render_util.h"
+#include "tests/pipeline/render_rib.h"
 
 namespace {
 
-using reyes::testing::Image;
+using Image = pipelinetest::RenderedImage;
+using pipelinetest::HolesInside;
 
 /// Renders rib with `threads` workers; the scene must render without errors, once.
 Image Render(const std::string& rib, int threads = 2) {
-  reyes::testing::RenderOptions how;
+  pipelinetest::RenderOptions how;
   how.threads = threads;
-  Image image = reyes::testing::Render(rib, how);
+  Image image = pipelinetest::Render(rib, how);
   EXPECT_EQ(image.errors, 0) << image.FirstLine();
   EXPECT_EQ(image.renders, 1);
   return image;
@@ -117,22 +118,6 @@ TEST(Pipeline, OrthographicDiskCoverageMatchesItsArea) {
       "WorldBegin\nSurface \"constant\"\nTranslate 0 0 3\nReverseOrientation\nDisk 0 0.6 360\nWorldEnd\n");
   double expected = kPi * 30.0 * 30.0;
   EXPECT_NEAR(image.AlphaSum(), expected, 0.005 * expected);
-}
-
-/// Every pixel whose centre is at least `margin` inside the silhouette
-/// (inside(x, y) on the pixel's centre and its four corners pushed by margin)
-/// must be fully covered.
-template <class Inside>
-int HolesInside(const Image& image, double margin, Inside inside) {
-  int holes = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      double cx = x + 0.5, cy = y + 0.5;
-      bool deep = inside(cx, cy) && inside(cx - margin, cy - margin) && inside(cx + margin, cy - margin) &&
-                  inside(cx - margin, cy + margin) && inside(cx + margin, cy + margin);
-      if (deep && image.Alpha(x, y) < 1.0f) ++holes;
-    }
-  return holes;
 }
 
 // Small grids and a fine shading rate make many grid boundaries.
@@ -281,10 +266,10 @@ struct DicedGrids {
 /// Renders rib and keeps every grid.
 DicedGrids RenderGrids(const std::string& rib, const std::string& shaderPath = "") {
   DicedGrids out;
-  reyes::testing::RenderOptions how;
+  pipelinetest::RenderOptions how;
   how.shaderPath = shaderPath;
   how.onGrid = [&](const reyes::Grid& g) { out.grids.push_back(g); };
-  out.image = reyes::testing::Render(rib, how);
+  out.image = pipelinetest::Render(rib, how);
   EXPECT_EQ(out.image.errors, 0) << out.image.FirstLine();
   return out;
 }
@@ -325,7 +310,7 @@ int UnsharedEdgeVertices(const DicedGrids& d, Skip skip, int* checked, double ta
 
 /// A displacement shader of its own in a temporary directory (returns the directory).
 std::string NoiseDisplacementDir() {
-  return reyes::testing::ShaderDir(
+  return pipelinetest::ShaderDir(
       "seams", {{"bumps.sl",
                  "displacement bumps(float amount = 0.05;) { P += amount * (noise(4 * P) - 0.5) * normalize(N); }\n"}});
 }

@@ -4,6 +4,8 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "reyes/context.h"
@@ -24,14 +26,15 @@ int RenderedImage::Mentions(const std::string& text) const {
   return n;
 }
 
-RenderedImage RenderRib(const std::string& rib, int threads) {
+RenderedImage Render(const std::string& rib, const RenderOptions& how) {
   RenderedImage image;
   rib::CollectingSink sink;
   // Allow more workers than cores so that 8 threads really run 8 ways.
-  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  tbb::task_arena arena(threads);
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(how.threads));
+  tbb::task_arena arena(how.threads);
   reyes::ContextOptions options;  // the standard shaders, as the reyes command finds them
-  options.defaultSearchPaths["shader"] = REYES_SHADER_DIR;
+  options.defaultSearchPaths["shader"] =
+      how.shaderPath.empty() ? std::string(REYES_SHADER_DIR) : how.shaderPath + ":" + REYES_SHADER_DIR;
   reyes::Context context(
       sink,
       [&](std::shared_ptr<const reyes::Scene> scene) {
@@ -40,7 +43,9 @@ RenderedImage RenderRib(const std::string& rib, int threads) {
         image.rgba.assign(size_t(image.width) * size_t(image.height) * 4, 0.0f);
         image.depth.assign(size_t(image.width) * size_t(image.height), 0.0f);
         reyes::RenderSettings settings;
-        settings.writeDisplays = false;
+        settings.writeDisplays = how.writeDisplays;
+        settings.profile = how.profile;
+        settings.onGrid = how.onGrid;
         settings.onBlock = [&](const hider::PixelBlock& block) {
           for (int y = block.rect.y0; y < block.rect.y1; ++y)
             for (int x = block.rect.x0; x < block.rect.x1; ++x) {
@@ -58,6 +63,15 @@ RenderedImage RenderRib(const std::string& rib, int threads) {
   image.lines = sink.lines;
   image.errors = sink.ErrorCount();
   return image;
+}
+
+std::string ShaderDir(const std::string& name, const std::vector<std::pair<std::string, std::string>>& files) {
+  const std::string dir = ::testing::TempDir() + "/" + name;
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  EXPECT_FALSE(error) << dir << ": " << error.message();
+  for (const auto& [file, text] : files) std::ofstream(dir + "/" + file) << text;
+  return dir;
 }
 
 }  // namespace pipelinetest

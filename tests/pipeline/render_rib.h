@@ -3,7 +3,9 @@
 // pipeline into an image buffer (no display is opened), with the render's
 // statistics and diagnostics. Shared by tests/pipeline and tests/stability.
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reyes/pipeline/pipeline.h"
@@ -28,12 +30,33 @@ struct RenderedImage {
   double AlphaSum() const;
   /// The number of diagnostics containing `text`.
   int Mentions(const std::string& text) const;
+  /// The first diagnostic, or "".
+  std::string FirstLine() const { return lines.empty() ? std::string() : lines.front(); }
 };
 
-/// Renders every world block of `rib` (file name "test.rib") with `threads`
-/// TBB workers and the standard shaders on the default search path; the last
-/// frame is kept.
-RenderedImage RenderRib(const std::string& rib, int threads = 2);
+/// How to render.
+struct RenderOptions {
+  int threads = 2;                                 ///< TBB workers (more than the cores is allowed)
+  std::string shaderPath;                          ///< searched before the standard shaders
+  slvm::vm::Profile* profile = nullptr;            ///< RenderSettings::profile
+  std::function<void(const reyes::Grid&)> onGrid;  ///< RenderSettings::onGrid
+  bool writeDisplays = false;                      ///< also write the RIB's Displays (shadow passes)
+};
+
+/// Renders every world block of `rib` (file name "test.rib") with the
+/// standard shaders on the default search path; the last frame is kept.
+RenderedImage Render(const std::string& rib, const RenderOptions& how = {});
+
+/// Render() with `threads` TBB workers and nothing else changed.
+inline RenderedImage RenderRib(const std::string& rib, int threads = 2) {
+  RenderOptions how;
+  how.threads = threads;
+  return Render(rib, how);
+}
+
+/// Writes SL sources (file name, text) into the directory `name` under the
+/// test's temporary directory; returns that directory (for RenderOptions::shaderPath).
+std::string ShaderDir(const std::string& name, const std::vector<std::pair<std::string, std::string>>& files);
 
 /// The pixels whose centre and four corners pushed out by `margin` pixels
 /// all satisfy region(x, y) (raster coordinates) and whose alpha satisfies

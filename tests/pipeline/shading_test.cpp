@@ -9,16 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "tests/pipeline/render_util.h"
+#include "tests/pipeline/render_rib.h"
 
 namespace {
 
-using Shot = reyes::testing::Image;
-using reyes::testing::Render;
-using reyes::testing::ShaderDir;
+using Shot = pipelinetest::RenderedImage;
+using pipelinetest::Render;
+using pipelinetest::ShaderDir;
 
-reyes::testing::RenderOptions WithShaders(const std::string& dir) {
-  reyes::testing::RenderOptions how;
+pipelinetest::RenderOptions WithShaders(const std::string& dir) {
+  pipelinetest::RenderOptions how;
   how.shaderPath = dir;
   return how;
 }
@@ -256,7 +256,7 @@ TEST(PipelineShading, ProfileCountsPerLineAndIsTheSameForAnyThreadCount) {
                           "WorldBegin\nLightSource \"distantlight\" 1\nSurface \"plastic\"\n"
                           "Translate 0 0 5\nSphere 0.8 -0.8 0.8 360\nWorldEnd\n";
   slvm::vm::Profile one, two;
-  reyes::testing::RenderOptions how;
+  pipelinetest::RenderOptions how;
   how.threads = 1;
   how.profile = &one;
   Shot a = Render(rib, how);

@@ -5,8 +5,7 @@ target_compile_definitions(texture_tests PRIVATE REYES_SOURCE_DIR="${CMAKE_SOURC
 gtest_discover_tests(texture_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(texture_render_tests render_test.cpp)
-target_link_libraries(texture_render_tests PRIVATE reyes_pipeline reyes_state rib OpenImageIO::OpenImageIO
-                      OpenImageIO::OpenImageIO_Util TBB::tbb GTest::gtest_main)
-target_compile_definitions(texture_render_tests PRIVATE REYES_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders"
-                           REYES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(texture_render_tests PRIVATE pipeline_test_render OpenImageIO::OpenImageIO
+                      OpenImageIO::OpenImageIO_Util GTest::gtest_main)
+target_compile_definitions(texture_render_tests PRIVATE REYES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(texture_render_tests DISCOVERY_TIMEOUT 60)

@@ -8,14 +8,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
-#include "reyes/context.h"
-#include "reyes/pipeline/pipeline.h"
-#include "rib/parser.h"
+#include "tests/pipeline/render_rib.h"
 
 namespace {
 
@@ -30,44 +27,13 @@ std::string Dir() {
     return dir;
 }
 
-/// The last frame rendered (r g b a per pixel) and the diagnostics.
-struct Shot {
-    int width = 0, height = 0, frames = 0;
-    std::vector<float> rgba;
-    std::vector<std::string> lines;
-    int errors = 0;
-    float At(int x, int y, int c) const { return rgba[(size_t(y) * size_t(width) + size_t(x)) * 4 + size_t(c)]; }
-};
+using Shot = pipelinetest::RenderedImage;
 
+/// Renders rib writing its Displays (the shadow pass's depth file is read back).
 Shot Render(const std::string& rib) {
-    Shot shot;
-    rib::CollectingSink sink;
-    reyes::ContextOptions options;
-    options.defaultSearchPaths["shader"] = REYES_SHADER_DIR;
-    reyes::Context context(
-        sink,
-        [&](std::shared_ptr<const reyes::Scene> scene) {
-            ++shot.frames;
-            shot.width = scene->options.xResolution;
-            shot.height = scene->options.yResolution;
-            shot.rgba.assign(size_t(shot.width) * size_t(shot.height) * 4, 0.0f);
-            reyes::RenderSettings settings;
-            settings.onBlock = [&](const hider::PixelBlock& block) {
-                for (int y = block.rect.y0; y < block.rect.y1; ++y)
-                    for (int x = block.rect.x0; x < block.rect.x1; ++x)
-                        for (int c = 0; c < 4; ++c)
-                            shot.rgba[(size_t(y) * size_t(shot.width) + size_t(x)) * 4 + size_t(c)] =
-                                block.At(x, y, c);
-            };
-            reyes::RenderStats stats;
-            EXPECT_TRUE(reyes::RenderScene(*scene, settings, sink, &stats));
-        },
-        options);
-    rib::Parser parser(context, sink);
-    parser.ParseString(rib, "test.rib");
-    shot.lines = sink.lines;
-    shot.errors = sink.ErrorCount();
-    return shot;
+    pipelinetest::RenderOptions how;
+    how.writeDisplays = true;
+    return pipelinetest::Render(rib, how);
 }
 
 // The camera at height h above the origin looking down -y (world z is the
@@ -100,7 +66,7 @@ TEST(ShadowRender, TwoPassesShadowTheGroundUnderTheOccluder) {
                       "Surface \"matte\" \"Ka\" [0] \"Kd\" [1]\n" + kWorld + "WorldEnd\nFrameEnd\n";
     Shot shot = Render(rib);
     ASSERT_EQ(shot.errors, 0) << (shot.lines.empty() ? "" : shot.lines.front());
-    ASSERT_EQ(shot.frames, 2);
+    ASSERT_EQ(shot.renders, 2);
     ASSERT_TRUE(fs::exists(map));
     // The depth file holds the ground's camera depth, 5, where nothing hides
     // it (pixel 60 looks at x = (60.5 / 128 - 1) * 5 = -2.64), nothing
