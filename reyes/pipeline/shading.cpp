@@ -73,7 +73,11 @@ std::shared_ptr<const slvm::vm::Shader> ShaderLibrary::Load(const std::string& n
         return nullptr;
       }
     } else if (IsFile(base + ".sl")) {
-      slvm::compiler::CompileResult r = slvm::compiler::CompileFile(base + ".sl");
+      // #include searches next to the file (the preprocessor's own rule),
+      // then the shader search path, as slc -I would.
+      slvm::compiler::CompileOptions compile;
+      compile.preprocess.includeDirs = dirs_;
+      slvm::compiler::CompileResult r = slvm::compiler::CompileFile(base + ".sl", compile);
       if (!r.ok || r.programs.empty()) {
         *error = "cannot compile " + base + ".sl:\n" + r.diagnostics.Format();
         return nullptr;

@@ -136,6 +136,29 @@ TEST(PipelineShading, DisplacementBoundIsMeasuredInItsCoordinateSystem) {
   EXPECT_GT(world.stats.grids, 0u);
 }
 
+TEST(PipelineShading, ShaderSourcesIncludeFromTheShaderSearchPath) {
+  // The shader's directory does not hold its header; a second directory of
+  // the search path does. The included function gives the colour.
+  const std::string shaders = ShaderDir(
+      "include_main", {{"uses_header.sl", "#include \"half_green.h\"\nsurface uses_header() { Ci = half_green(); Oi = 1; }\n"}});
+  const std::string headers =
+      ShaderDir("include_headers", {{"half_green.h", "color half_green() { return color(0, 0.5, 0); }\n"}});
+  Shot shot = Render(OrthoHeader() + "WorldBegin\nSurface \"uses_header\"\n"
+                     "Patch \"bilinear\" \"P\" [-1 -1 5  1 -1 5  -1 1 5  1 1 5]\nWorldEnd\n",
+                     WithShaders(shaders + ":" + headers));
+  ASSERT_EQ(shot.errors, 0) << shot.FirstLine();
+  EXPECT_NEAR(shot.At(64, 64, 0), 0.0f, 1e-6f);
+  EXPECT_NEAR(shot.At(64, 64, 1), 0.5f, 1e-6f);
+  // Without the header's directory the shader does not compile, and the
+  // error names the missing header.
+  Shot missing = Render(OrthoHeader() + "WorldBegin\nSurface \"uses_header\"\n"
+                        "Patch \"bilinear\" \"P\" [-1 -1 5  1 -1 5  -1 1 5  1 1 5]\nWorldEnd\n",
+                        WithShaders(shaders));
+  bool named = false;
+  for (const std::string& line : missing.lines) named |= line.find("half_green.h") != std::string::npos;
+  EXPECT_TRUE(named) << missing.FirstLine();
+}
+
 TEST(PipelineShading, NgIsTheNormalOfTheDisplacedSurface) {
   // A square z = 5 facing the camera, displaced to z = 5 + u (u runs along x
   // from -1 to 1): the displaced plane z = 5.5 + x / 2 has geometric normal
