@@ -31,6 +31,19 @@ find_package(glm CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO package names /usr/include/opencv4 among its include
+# directories without depending on OpenCV; drop include directories that do
+# not exist so that the generate step does not fail.
+get_target_property(_oiioIncludes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_oiioIncludes)
+  set(_oiioExisting "")
+  foreach(_dir IN LISTS _oiioIncludes)
+    if(EXISTS "${_dir}")
+      list(APPEND _oiioExisting "${_dir}")
+    endif()
+  endforeach()
+  set_property(TARGET OpenImageIO::OpenImageIO PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${_oiioExisting}")
+endif()
 find_path(MCPP_INCLUDE_DIR mcpp_lib.h REQUIRED)
 find_library(MCPP_LIBRARY mcpp REQUIRED)
 find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/version.h REQUIRED)
@@ -45,6 +58,8 @@ add_subdirectory(slvm)
 if(EXISTS ${CMAKE_SOURCE_DIR}/slvm/vm/CMakeLists.txt)
   add_subdirectory(slvm/vm)
 endif()
+# OpenImageIO, in a module loaded on first use (oiio/module.h).
+add_subdirectory(oiio)
 # Texture, environment and shadow maps through OpenImageIO.
 add_subdirectory(slvm/texture)
 add_subdirectory(reyes)

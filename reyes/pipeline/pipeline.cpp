@@ -527,7 +527,11 @@ void Renderer::Prepare() {
   records_.resize(scene.primitives.size());
   report_ = std::make_unique<OnceReporter>(sink_);
   if (!library_) library_ = std::make_unique<ShaderLibrary>(scene.options, sink_);
-  textures_ = std::make_unique<slvm::texture::TextureSystem>(scene.options.SearchPath("texture"));
+  // OpenImageIO is loaded when the first map file is opened; if it cannot
+  // be, the render says so once and every map reads as missing.
+  textures_ = std::make_unique<slvm::texture::TextureSystem>(
+      scene.options.SearchPath("texture"),
+      [this](const std::string& message) { report_->Error(scene_.worldBegin, message); });
   lightInstances_.resize(scene.lights.size());
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& light = scene.lights[i];

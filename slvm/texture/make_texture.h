@@ -2,18 +2,17 @@
 // Making texture files (the RI MakeTexture, MakeLatLongEnvironment,
 // MakeCubeFaceEnvironment and MakeShadow requests) with OpenImageIO's
 // make_texture: tiled, MIP-mapped files the TextureSystem reads quickly.
+// OpenImageIO is the module of oiio/module.h, loaded by the first call; when
+// it cannot be loaded every function fails with *error saying so.
 
 #include <string>
+
+#include "oiio/module.h"
 
 namespace slvm::texture {
 
 /// How a texture file is made.
-struct MakeSettings {
-    std::string swrap = "black";  ///< "periodic", "clamp" or "black"
-    std::string twrap = "black";
-    std::string filter = "gaussian";  ///< RI filter name for the MIP levels
-    float swidth = 2, twidth = 2;     ///< RI filter widths (see the README)
-};
+using MakeSettings = reyes_oiio::MakeSettings;
 
 /// Makes a texture map of image `in` at `out`; false with *error set on failure.
 bool MakeTextureFile(const std::string& in, const std::string& out, const MakeSettings& settings,

@@ -1,17 +1,16 @@
 #include "slvm/texture/texture_system.h"
 
-#include <OpenImageIO/Imath.h>
-#include <OpenImageIO/imagecache.h>
-#include <OpenImageIO/texture.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <shared_mutex>
+
+#include "oiio/loader.h"
 
 namespace slvm::texture {
 
@@ -22,15 +21,10 @@ enum class MapType { Texture, Shadow, Environment };
 // What is known of one name: resolved once, shared read-only afterwards.
 struct Entry {
     bool found = false;
-    OIIO::ustring path;
-    OIIO::TextureSystem::TextureHandle* handle = nullptr;
+    std::string path;
+    const reyes_oiio::Map* map = nullptr;
     MapType type = MapType::Texture;
-    int channels = 0;
-    int fullX = 0, fullY = 0, fullWidth = 0, fullHeight = 0;  // the image (display window)
-    int dataX = 0, dataY = 0, dataWidth = 0, dataHeight = 0;  // the pixels stored
-    bool hasMatrices = false;
-    float worldToCamera[16] = {};
-    float worldToScreen[16] = {};
+    reyes_oiio::MapInfo info;
 };
 
 std::vector<std::string> SplitPath(const std::string& path) {
@@ -57,27 +51,18 @@ void QuadFrame(const float* corners, int n, float* centre, float* du, float* dv)
 }
 
 // The OpenImageIO filtering chosen by the RI "filter" name.
-void ApplyFilter(const std::string& filter, OIIO::TextureOpt& opt) {
-    if (filter == "box" || filter == "triangle") {
-        opt.mipmode = OIIO::TextureOpt::MipModeTrilinear;
-        opt.interpmode = OIIO::TextureOpt::InterpBilinear;
-    } else if (filter == "point" || filter == "closest") {
-        opt.mipmode = OIIO::TextureOpt::MipModeOneLevel;
-        opt.interpmode = OIIO::TextureOpt::InterpClosest;
-    }
+reyes_oiio::LookupOptions MakeOptions(const vm::TextureParams& p) {
+    reyes_oiio::LookupOptions o;
+    o.firstChannel = p.firstChannel;
+    o.sblur = p.sblur;
+    o.tblur = p.tblur;
+    o.swidth = p.swidth;
+    o.twidth = p.twidth;
+    o.fill = p.fill;
+    if (p.filter == "box" || p.filter == "triangle") o.filter = reyes_oiio::LookupOptions::Filter::Trilinear;
+    else if (p.filter == "point" || p.filter == "closest") o.filter = reyes_oiio::LookupOptions::Filter::Closest;
     // Anything else ("gaussian", the default): anisotropic, smart bicubic.
-}
-
-OIIO::TextureOpt MakeOpt(const vm::TextureParams& p) {
-    OIIO::TextureOpt opt;
-    opt.firstchannel = std::max(0, p.firstChannel);
-    opt.sblur = std::max(0.0f, p.sblur);
-    opt.tblur = std::max(0.0f, p.tblur);
-    opt.swidth = std::max(0.0f, p.swidth);
-    opt.twidth = std::max(0.0f, p.twidth);
-    opt.fill = p.fill;
-    ApplyFilter(p.filter, opt);
-    return opt;
+    return o;
 }
 
 void Fill(float* out, int n, float v) {
@@ -117,8 +102,10 @@ uint32_t SeedOf(const float* v, int n) {
 } // namespace
 
 struct TextureSystem::Impl {
-    OIIO::TextureSystem* ts = nullptr;
     std::vector<std::string> dirs;
+    ErrorHandler onError;
+    std::once_flag cacheOnce;
+    std::unique_ptr<reyes_oiio::TextureCache> cache;  // null until a map is opened; null if unloadable
     std::shared_mutex mutex;
     std::map<std::string, Entry, std::less<>> entries;
 
@@ -136,6 +123,20 @@ struct TextureSystem::Impl {
         return {};
     }
 
+    // The OpenImageIO texture cache, made (and the module loaded) when the
+    // first map file is opened; null when the module cannot be loaded,
+    // which is reported once.
+    reyes_oiio::TextureCache* Cache() {
+        std::call_once(cacheOnce, [this] {
+            std::string error;
+            const reyes_oiio::Module* m = reyes_oiio::Load(&error);
+            if (m) cache = m->createTextureCache();
+            else if (onError) onError("texture maps: " + error);
+            else std::fprintf(stderr, "error: texture maps: %s\n", error.c_str());
+        });
+        return cache.get();
+    }
+
     const Entry& Find(std::string_view name) {
         {
             std::shared_lock lock(mutex);
@@ -149,78 +150,46 @@ struct TextureSystem::Impl {
 
     Entry Load(std::string_view name) {
         Entry e;
-        std::string path = ResolvePath(name);
-        if (path.empty()) return e;
-        e.path = OIIO::ustring(path);
-        OIIO::ImageSpec spec;
-        if (!ts->get_imagespec(e.path, 0, spec)) {
-            (void)ts->geterror();
-            return e;
-        }
-        e.handle = ts->get_texture_handle(e.path);
-        if (!e.handle) {
-            (void)ts->geterror();
-            return e;
-        }
+        e.path = ResolvePath(name);
+        if (e.path.empty()) return e;  // no file: OpenImageIO is not needed
+        reyes_oiio::TextureCache* c = Cache();
+        if (!c) return e;
+        e.map = c->Open(e.path, &e.info);
+        if (!e.map) return e;
         e.found = true;
-        e.channels = spec.nchannels;
-        e.dataX = spec.x;
-        e.dataY = spec.y;
-        e.dataWidth = spec.width;
-        e.dataHeight = spec.height;
-        e.fullX = spec.full_x;
-        e.fullY = spec.full_y;
-        e.fullWidth = spec.full_width > 0 ? spec.full_width : spec.width;
-        e.fullHeight = spec.full_height > 0 ? spec.full_height : spec.height;
-        std::string format = spec.get_string_attribute("textureformat");
-        if (format == "Shadow") e.type = MapType::Shadow;
-        else if (format.find("Environment") != std::string::npos) e.type = MapType::Environment;
-        e.hasMatrices = spec.getattribute("worldtocamera", OIIO::TypeMatrix, e.worldToCamera) &&
-                        spec.getattribute("worldtoscreen", OIIO::TypeMatrix, e.worldToScreen);
+        if (e.info.textureFormat == "Shadow") e.type = MapType::Shadow;
+        else if (e.info.textureFormat.find("Environment") != std::string::npos) e.type = MapType::Environment;
         return e;
-    }
-
-    // Depth texels [x0,x1) x [y0,y1) (data-window coordinates) of channel ch.
-    bool Texels(const Entry& e, int ch, int x0, int x1, int y0, int y1, float* out) {
-        bool ok = ts->imagecache()->get_pixels(e.path, 0, 0, x0, x1, y0, y1, 0, 1, ch, ch + 1, OIIO::TypeFloat, out);
-        if (!ok) (void)ts->imagecache()->geterror();
-        return ok;
     }
 };
 
-TextureSystem::TextureSystem(const std::string& searchPath) : impl_(std::make_unique<Impl>()) {
-    impl_->ts = OIIO::TextureSystem::create(false);
+TextureSystem::TextureSystem(const std::string& searchPath, ErrorHandler onError)
+    : impl_(std::make_unique<Impl>()) {
     impl_->dirs = SplitPath(searchPath);
-    // Maps that were not made by MakeTexture still work, untiled and unmipped.
-    impl_->ts->attribute("automip", 1);
-    impl_->ts->attribute("autotile", 64);
-    // Lat-long maps follow RenderMan: +z is up (OpenImageIO defaults to +y).
-    impl_->ts->attribute("latlong_up", "z");
+    impl_->onError = std::move(onError);
 }
 
-TextureSystem::~TextureSystem() { OIIO::TextureSystem::destroy(impl_->ts); }
+TextureSystem::~TextureSystem() = default;
 
 std::string TextureSystem::Resolve(std::string_view name) {
     const Entry& e = impl_->Find(name);
-    return e.found ? e.path.string() : std::string();
+    return e.found ? e.path : std::string();
 }
 
 namespace {
 
-// One OpenImageIO lookup of n-component coordinates: lookup(handle,
-// thread, opt, centre, du, dv) runs it; a missing map or a failed lookup
-// gives the fill value and false.
+// One filtered lookup of n-component coordinates over a quadrilateral:
+// lookup(cache, map, options, centre, du, dv) runs it; a missing map or a
+// failed lookup gives the fill value and false.
 template <int N, class F>
 bool FilteredLookup(TextureSystem::Impl& impl, std::string_view name, const vm::TextureParams& params,
                     const float* corners, int nchannels, float* out, F lookup) {
     const Entry& e = impl.Find(name);
     bool ok = e.found;
     if (ok) {
-        OIIO::TextureOpt opt = MakeOpt(params);
         float c[N], du[N], dv[N];
         QuadFrame(corners, N, c, du, dv);
-        ok = lookup(e.handle, impl.ts->get_perthread_info(), opt, c, du, dv);
-        if (!ok) (void)impl.ts->geterror();
+        ok = lookup(*impl.cache, e.map, MakeOptions(params), c, du, dv);
     }
     if (!ok) Fill(out, nchannels, params.fill);
     return ok;
@@ -230,38 +199,34 @@ bool FilteredLookup(TextureSystem::Impl& impl, std::string_view name, const vm::
 
 bool TextureSystem::Texture(std::string_view name, const vm::TextureParams& params, const float st[8], int nchannels,
                             float* out) {
-    OIIO::TextureSystem* ts = impl_->ts;
     return FilteredLookup<2>(*impl_, name, params, st, nchannels, out,
-                             [&](auto* handle, auto* thread, OIIO::TextureOpt& opt, float* c, float* du, float* dv) {
-                                 return ts->texture(handle, thread, opt, c[0], c[1], du[0], du[1], dv[0], dv[1],
-                                                    nchannels, out);
-                             });
+                             [&](reyes_oiio::TextureCache& cache, const reyes_oiio::Map* map,
+                                 const reyes_oiio::LookupOptions& o, const float* c, const float* du,
+                                 const float* dv) { return cache.Texture(map, o, c, du, dv, nchannels, out); });
 }
 
 bool TextureSystem::Environment(std::string_view name, const vm::TextureParams& params, const float dirs[12],
                                 int nchannels, float* out) {
-    OIIO::TextureSystem* ts = impl_->ts;
     return FilteredLookup<3>(*impl_, name, params, dirs, nchannels, out,
-                             [&](auto* handle, auto* thread, OIIO::TextureOpt& opt, float* c, float* du, float* dv) {
-                                 return ts->environment(handle, thread, opt, Imath::V3f(c[0], c[1], c[2]),
-                                                        Imath::V3f(du[0], du[1], du[2]),
-                                                        Imath::V3f(dv[0], dv[1], dv[2]), nchannels, out);
-                             });
+                             [&](reyes_oiio::TextureCache& cache, const reyes_oiio::Map* map,
+                                 const reyes_oiio::LookupOptions& o, const float* c, const float* du,
+                                 const float* dv) { return cache.Environment(map, o, c, du, dv, nchannels, out); });
 }
 
 bool TextureSystem::Shadow(std::string_view name, const vm::TextureParams& params, const float worldPoints[12],
                            int nchannels, float* out) {
     Fill(out, nchannels, 0.0f);
     const Entry& e = impl_->Find(name);
-    if (!e.found || !e.hasMatrices || e.dataWidth <= 0 || e.dataHeight <= 0) return false;
+    if (!e.found || !e.info.hasMatrices || e.info.dataWidth <= 0 || e.info.dataHeight <= 0) return false;
     // Each corner in texel coordinates of the map and its depth in the map's camera.
     float corner[4][3];
     for (int k = 0; k < 4; ++k) {
         const float* p = &worldPoints[3 * k];
         float cam[3], screen[3];
-        if (!Project(e.worldToCamera, p, cam) || !Project(e.worldToScreen, p, screen) || !(cam[2] > 0)) return true;
-        corner[k][0] = float(e.fullX) + 0.5f * (screen[0] + 1.0f) * float(e.fullWidth);
-        corner[k][1] = float(e.fullY) + 0.5f * (1.0f - screen[1]) * float(e.fullHeight);
+        if (!Project(e.info.worldToCamera, p, cam) || !Project(e.info.worldToScreen, p, screen) || !(cam[2] > 0))
+            return true;
+        corner[k][0] = float(e.info.fullX) + 0.5f * (screen[0] + 1.0f) * float(e.info.fullWidth);
+        corner[k][1] = float(e.info.fullY) + 0.5f * (1.0f - screen[1]) * float(e.info.fullHeight);
         corner[k][2] = cam[2];
     }
     // Filter widths scale the quadrilateral about its centre; blur widens it
@@ -269,8 +234,8 @@ bool TextureSystem::Shadow(std::string_view name, const vm::TextureParams& param
     float c[3], du[3], dv[3];
     QuadFrame(&corner[0][0], 3, c, du, dv);
     const float sw = std::max(0.0f, params.swidth), tw = std::max(0.0f, params.twidth);
-    const float blurX = std::max(0.0f, params.sblur) * float(e.fullWidth);
-    const float blurY = std::max(0.0f, params.tblur) * float(e.fullHeight);
+    const float blurX = std::max(0.0f, params.sblur) * float(e.info.fullWidth);
+    const float blurY = std::max(0.0f, params.tblur) * float(e.info.fullHeight);
     const int n = std::clamp(int(std::lround(params.samples)), 1, 1024);
     const int side = std::max(1, int(std::ceil(std::sqrt(float(n)))));
     const uint32_t seed = SeedOf(&corner[0][0], 12);
@@ -295,26 +260,26 @@ bool TextureSystem::Shadow(std::string_view name, const vm::TextureParams& param
         y1 = std::max(y1, s.y + 1);
     }
     // Only texels inside the stored pixels can shadow.
-    x0 = std::max(x0, e.dataX);
-    y0 = std::max(y0, e.dataY);
-    x1 = std::min(x1, e.dataX + e.dataWidth);
-    y1 = std::min(y1, e.dataY + e.dataHeight);
+    x0 = std::max(x0, e.info.dataX);
+    y0 = std::max(y0, e.info.dataY);
+    x1 = std::min(x1, e.info.dataX + e.info.dataWidth);
+    y1 = std::min(y1, e.info.dataY + e.info.dataHeight);
     if (x0 >= x1 || y0 >= y1) return true;
     const float bias = params.hasBias ? params.bias : 0.0f;
-    const int ch = std::clamp(params.firstChannel, 0, std::max(0, e.channels - 1));
+    const int ch = std::clamp(params.firstChannel, 0, std::max(0, e.info.channels - 1));
     const int64_t area = int64_t(x1 - x0) * int64_t(y1 - y0);
     thread_local std::vector<float> block;
     const bool useBlock = area <= 4096;
     if (useBlock) {
         block.resize(size_t(area));
-        if (!impl_->Texels(e, ch, x0, x1, y0, y1, block.data())) return false;
+        if (!impl_->cache->Texels(e.map, ch, x0, x1, y0, y1, block.data())) return false;
     }
     int shadowed = 0;
     for (const Sample& s : samples) {
         if (s.x < x0 || s.x >= x1 || s.y < y0 || s.y >= y1) continue;
         float depth;
         if (useBlock) depth = block[size_t(s.y - y0) * size_t(x1 - x0) + size_t(s.x - x0)];
-        else if (!impl_->Texels(e, ch, s.x, s.x + 1, s.y, s.y + 1, &depth)) return false;
+        else if (!impl_->cache->Texels(e.map, ch, s.x, s.x + 1, s.y, s.y + 1, &depth)) return false;
         if (s.z - bias > depth) ++shadowed;
     }
     Fill(out, nchannels, float(shadowed) / float(n));
@@ -331,7 +296,7 @@ bool TextureSystem::TextureInfo(std::string_view name, std::string_view dataname
     if (!e.found) return false;
     if (dataname == "resolution") {
         out.type = Type(BaseType::Float, 2);
-        out.floats = {float(e.fullWidth), float(e.fullHeight)};
+        out.floats = {float(e.info.fullWidth), float(e.info.fullHeight)};
         return true;
     }
     if (dataname == "type") {
@@ -341,11 +306,11 @@ bool TextureSystem::TextureInfo(std::string_view name, std::string_view dataname
     }
     if (dataname == "channels") {
         out.type = Type(BaseType::Float);
-        out.floats = {float(e.channels)};
+        out.floats = {float(e.info.channels)};
         return true;
     }
-    if ((dataname == "viewingmatrix" || dataname == "projectionmatrix") && e.hasMatrices) {
-        const float* m = dataname == "viewingmatrix" ? e.worldToCamera : e.worldToScreen;
+    if ((dataname == "viewingmatrix" || dataname == "projectionmatrix") && e.info.hasMatrices) {
+        const float* m = dataname == "viewingmatrix" ? e.info.worldToCamera : e.info.worldToScreen;
         out.type = Type(BaseType::Matrix);
         out.floats.assign(m, m + 16);
         return true;

@@ -5,9 +5,12 @@
 // class turns it into OpenImageIO's filter footprint (texture, environment)
 // or filters a depth map itself (shadow: OpenImageIO has no shadow lookup).
 // It is thread-safe: every thread may call every method at once.
+// OpenImageIO is the module of oiio/module.h, loaded when the first map file
+// is opened (a render that reads no map never loads it).
 
 #include "slvm/vm/renderer_services.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -19,9 +22,14 @@ namespace slvm::texture {
 /// path, files opened once and shared by all threads.
 class TextureSystem {
 public:
+    /// Receives the message saying why OpenImageIO cannot be loaded, once.
+    using ErrorHandler = std::function<void(const std::string&)>;
     /// searchPath: colon-separated directories tried, in order, for a name
-    /// that is not found as given ("" = only as given).
-    explicit TextureSystem(const std::string& searchPath = "");
+    /// that is not found as given ("" = only as given). onError is called
+    /// (from the thread that first opens a map) when OpenImageIO cannot be
+    /// loaded; without it the message goes to stderr. Every map then reads
+    /// as missing.
+    explicit TextureSystem(const std::string& searchPath = "", ErrorHandler onError = {});
     ~TextureSystem();
     TextureSystem(const TextureSystem&) = delete;
     TextureSystem& operator=(const TextureSystem&) = delete;
@@ -53,7 +61,7 @@ public:
     /// The file a name resolves to, or "" when none is found.
     std::string Resolve(std::string_view name);
 
-    struct Impl;  ///< the OpenImageIO system and the resolved names
+    struct Impl;  ///< the OpenImageIO texture cache and the resolved names
 
 private:
     std::unique_ptr<Impl> impl_;
