@@ -11,18 +11,5 @@ add_library(hider
 )
 target_link_libraries(hider
   PUBLIC reyes_core
-  PRIVATE OpenEXR::OpenEXR Imath::Imath OpenImageIO::OpenImageIO TBB::tbb)
+  PRIVATE OpenEXR::OpenEXR Imath::Imath reyes_oiio_loader TBB::tbb)
 
-# Debian's OpenImageIO package names /usr/include/opencv4 among its include
-# directories without depending on OpenCV; drop include directories that do
-# not exist so that the generate step does not fail.
-get_target_property(_oiioIncludes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-if(_oiioIncludes)
-  set(_oiioExisting "")
-  foreach(_dir IN LISTS _oiioIncludes)
-    if(EXISTS "${_dir}")
-      list(APPEND _oiioExisting "${_dir}")
-    endif()
-  endforeach()
-  set_property(TARGET OpenImageIO::OpenImageIO PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${_oiioExisting}")
-endif()

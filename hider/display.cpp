@@ -7,12 +7,14 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfTiledOutputFile.h>
-#include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+
+#include "oiio/loader.h"
 
 namespace hider {
 namespace {
@@ -169,12 +171,19 @@ class ExrDisplay final : public Display {
 
 // ---------------------------------------------------------- OpenImageIO
 
+// Buffers the image and writes it at Close through the OpenImageIO module,
+// which it loads when it is created (so that a display that cannot be
+// written is rejected before the render).
 class OiioDisplay final : public Display {
  public:
   OiioDisplay(const DisplaySpec& spec, std::string format, std::string path, bool announce,
               bool depthMap = false)
       : spec_(spec), format_(std::move(format)), path_(std::move(path)), announce_(announce),
-        depthMap_(depthMap) {}
+        depthMap_(depthMap) {
+    std::string error;
+    module_ = reyes_oiio::Load(&error);
+    if (!module_) throw std::runtime_error(error);
+  }
 
   void Open(const Frame& frame) override {
     channels_ = SelectChannels(frame, spec_.mode);
@@ -203,38 +212,29 @@ class OiioDisplay final : public Display {
     if (!open_) return;
     open_ = false;
     const int nc = int(channels_.size());
-    OIIO::TypeDesc type = OIIO::TypeDesc::FLOAT;
-    if (!quantize_.IsFloat())
-      type = quantize_.IntegerBytes() == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
-    OIIO::ImageSpec spec(crop_.Width(), crop_.Height(), nc, type);
-    spec.x = crop_.x0;
-    spec.y = crop_.y0;
-    spec.full_x = 0;
-    spec.full_y = 0;
-    spec.full_width = xRes_;
-    spec.full_height = yRes_;
-    spec.channelnames.clear();
-    spec.alpha_channel = -1;
-    spec.z_channel = -1;
+    reyes_oiio::ImageFile image;
+    image.format = format_;
+    image.width = crop_.Width();
+    image.height = crop_.Height();
+    image.x = crop_.x0;
+    image.y = crop_.y0;
+    image.fullWidth = xRes_;
+    image.fullHeight = yRes_;
     for (int c = 0; c < nc; ++c) {
-      spec.channelnames.push_back(channels_[std::size_t(c)].name);
-      if (channels_[std::size_t(c)].name == "A") spec.alpha_channel = c;
-      if (channels_[std::size_t(c)].depth) spec.z_channel = c;
+      image.channels.push_back(channels_[std::size_t(c)].name);
+      if (channels_[std::size_t(c)].name == "A") image.alphaChannel = c;
+      if (channels_[std::size_t(c)].depth) image.zChannel = c;
     }
     if (depthMap_) {
-      spec.attribute("worldtocamera", OIIO::TypeMatrix, spec_.worldToCamera.data());
-      spec.attribute("worldtoscreen", OIIO::TypeMatrix, spec_.worldToScreen.data());
+      image.hasMatrices = true;
+      image.worldToCamera = spec_.worldToCamera.data();
+      image.worldToScreen = spec_.worldToScreen.data();
     }
-    const std::string temp = TemporaryPathFor(path_);
-    auto out = OIIO::ImageOutput::create(format_);
-    if (!out) throw std::runtime_error("display " + path_ + ": no " + format_ + " writer");
-    if (!out->open(temp, spec)) {
-      RemoveQuietly(temp);
-      throw std::runtime_error("display " + path_ + ": " + out->geterror());
-    }
-    bool ok;
+    std::vector<unsigned char> bytes;
+    std::vector<unsigned short> shorts;
     if (quantize_.IsFloat()) {
-      ok = out->write_image(OIIO::TypeDesc::FLOAT, image_.data());
+      image.pixel = reyes_oiio::ImageFile::Pixel::Float;
+      image.pixels = image_.data();
     } else {
       const std::size_t count = image_.size();
       const int w = crop_.Width();
@@ -244,20 +244,24 @@ class OiioDisplay final : public Display {
         const int px = crop_.x0 + int(pixel % std::size_t(w)), py = crop_.y0 + int(pixel / std::size_t(w));
         return QuantizeValue(image_[i], quantize_, DitherOffset(px, py, c, quantize_.ditherAmplitude));
       };
-      if (type == OIIO::TypeDesc::UINT8) {
-        std::vector<unsigned char> codes(count);
-        for (std::size_t i = 0; i < count; ++i) codes[i] = (unsigned char)std::clamp(code(i), 0, 255);
-        ok = out->write_image(OIIO::TypeDesc::UINT8, codes.data());
+      if (quantize_.IntegerBytes() == 1) {
+        bytes.resize(count);
+        for (std::size_t i = 0; i < count; ++i) bytes[i] = (unsigned char)std::clamp(code(i), 0, 255);
+        image.pixel = reyes_oiio::ImageFile::Pixel::UInt8;
+        image.pixels = bytes.data();
       } else {
-        std::vector<unsigned short> codes(count);
-        for (std::size_t i = 0; i < count; ++i) codes[i] = (unsigned short)std::clamp(code(i), 0, 65535);
-        ok = out->write_image(OIIO::TypeDesc::UINT16, codes.data());
+        shorts.resize(count);
+        for (std::size_t i = 0; i < count; ++i) shorts[i] = (unsigned short)std::clamp(code(i), 0, 65535);
+        image.pixel = reyes_oiio::ImageFile::Pixel::UInt16;
+        image.pixels = shorts.data();
       }
     }
-    ok = out->close() && ok;
-    if (!ok) {
+    const std::string temp = TemporaryPathFor(path_);
+    image.path = temp;
+    std::string error;
+    if (!module_->writeImage(image, &error)) {
       RemoveQuietly(temp);
-      throw std::runtime_error("display " + path_ + ": " + out->geterror());
+      throw std::runtime_error("display " + path_ + ": " + error);
     }
     RenameOrThrow(temp, path_);
     if (announce_) std::printf("framebuffer display: wrote %s\n", path_.c_str());
@@ -275,6 +279,7 @@ class OiioDisplay final : public Display {
   std::string format_, path_;
   bool announce_;
   bool depthMap_;
+  const reyes_oiio::Module* module_ = nullptr;
   bool open_ = false;
   std::vector<OutputChannel> channels_;
   PixelRect crop_;
