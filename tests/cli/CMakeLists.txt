@@ -4,3 +4,4 @@ add_test(NAME cli.catrib_roundtrip
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/catrib_roundtrip.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.misc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/misc.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.slshade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slshade.sh $<TARGET_FILE:slshade_vm> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.oiio_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oiio_module.sh $<TARGET_FILE:reyes_cmd>)
