@@ -41,4 +41,28 @@ inline std::string DenseSphereRib(double shadingRate) {
   return rib;
 }
 
+/// `frames` 640x480 frames stacked into one image 640 wide and 480 * frames
+/// high, each holding a 4 x 3 lattice of spheres (orthographic, so every
+/// frame projects alike): the micropolygons per bucket stay the same while the
+/// scene grows with `frames`.
+inline std::string SphereColumnRib(int frames, double shadingRate) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "Format 640 %d 1\nPixelSamples 2 2\nShadingRate %g\nProjection \"orthographic\"\n"
+                "ScreenWindow -1.3333333 1.3333333 %d %d\nWorldBegin\nSurface \"constant\"\nTranslate 0 0 5\n",
+                480 * frames, shadingRate, -frames, frames);
+  std::string rib = line;
+  for (int f = 0; f < frames; ++f) {
+    const double centre = -frames + 1 + 2 * f;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 3; ++j) {
+        std::snprintf(line, sizeof line, "AttributeBegin Translate %.4f %.4f 0 Sphere 0.3 -0.3 0.3 360 AttributeEnd\n",
+                      -1.0 + i * 0.6667, centre - 0.6667 + j * 0.6667);
+        rib += line;
+      }
+  }
+  rib += "WorldEnd\n";
+  return rib;
+}
+
 }  // namespace bench

@@ -164,8 +164,9 @@ bool Render(const Config& cfg, const fs::path& body, const fs::path& image, Run*
   std::ifstream in(log);
   std::string line;
   while (std::getline(in, line)) {
-    std::size_t at = line.find("micropolygons");
-    if (at != std::string::npos) run->micropolygons = std::strtoull(line.c_str() + at + 13, nullptr, 10);
+    // "  micropolygons   N (...)": the diced count, not the other lines naming micropolygons.
+    const std::string key = "  micropolygons ";
+    if (line.compare(0, key.size(), key) == 0) run->micropolygons = std::strtoull(line.c_str() + key.size(), nullptr, 10);
   }
   fs::remove(header);
   return true;

@@ -447,7 +447,7 @@ class Renderer {
     regionY1_ = crop.y1 + marginY_ + 1.0;
     maxEdge_ = 2.0 * (o.xResolution + o.yResolution);
     int threads = tbb::this_task_arena::max_concurrency();
-    window_ = bucketsX_ + 2 * threads + 2;
+    window_ = 2 * threads + 2;
     slots_ = std::make_unique<BucketSlot[]>(static_cast<size_t>(bucketsX_) * bucketsY_ + 1);
   }
 
@@ -471,6 +471,8 @@ class Renderer {
   std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly = false);
   std::shared_ptr<const RootDensity> MeasureAggregate(const Piece& piece);
   void Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range, int firstBucket);
+  /// The shaded grid, counted in held_ (and peakHeld_) until its last bucket releases it.
+  std::shared_ptr<const hider::ShadedGridStorage> Held(std::shared_ptr<const hider::ShadedGridStorage> grid);
   void Release(int k);
   void Hide(int k);
   void Fail();
@@ -520,6 +522,7 @@ class Renderer {
       gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0},
       nonFinitePoints_{0}, nonFiniteMicropolygons_{0};
   std::atomic<int64_t> boundNs_{0}, diceNs_{0}, shadeNs_{0}, hideNs_{0};
+  std::atomic<int64_t> held_{0}, peakHeld_{0};  // micropolygons in shaded grids not yet released
 };
 
 void Renderer::Prepare() {
@@ -993,20 +996,36 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
     }
   }
   piece.prim.reset();
+  std::vector<std::shared_ptr<const hider::ShadedGridStorage>> held;  // what the buckets will sample
+  if (storage) {
+    if (parts.empty()) held.push_back(Held(std::move(storage)));
+    for (auto& part : parts) held.push_back(Held(std::move(part)));
+  }
   for (int by = range.by0; by <= range.by1; ++by)
     for (int bx = range.bx0; bx <= range.bx1; ++bx) {
       const int k = by * bucketsX_ + bx;
       if (k < firstBucket) continue;
-      if (storage && bx >= actual.bx0 && bx <= actual.bx1 && by >= actual.by0 && by <= actual.by1) {
+      if (!held.empty() && bx >= actual.bx0 && bx <= actual.bx1 && by >= actual.by0 && by <= actual.by1) {
         std::lock_guard<std::mutex> lock(slots_[k].mutex);
-        if (parts.empty()) {
-          slots_[k].grids.emplace_back(id, storage);
-        } else {
-          for (const auto& part : parts) slots_[k].grids.emplace_back(id, part);
-        }
+        for (const auto& grid : held) slots_[k].grids.emplace_back(id, grid);
       }
       Release(k);
     }
+}
+
+std::shared_ptr<const hider::ShadedGridStorage> Renderer::Held(std::shared_ptr<const hider::ShadedGridStorage> grid) {
+  const int64_t n = static_cast<int64_t>(grid->nu) * grid->nv;
+  const int64_t now = held_ += n;
+  int64_t peak = peakHeld_.load();
+  while (now > peak && !peakHeld_.compare_exchange_weak(peak, now)) {
+  }
+  const hider::ShadedGridStorage* raw = grid.get();
+  // Aliasing owner: the count drops when the last bucket lets the grid go.
+  return std::shared_ptr<const hider::ShadedGridStorage>(
+      raw, [this, n, owner = std::move(grid)](const hider::ShadedGridStorage*) mutable {
+        held_ -= n;
+        owner.reset();
+      });
 }
 
 void Renderer::Release(int k) {
@@ -1165,6 +1184,7 @@ bool Renderer::Run(RenderStats* stats) {
     stats->grids = gridCount_;
     stats->micropolygons = micropolygons_;
     stats->shadedPoints = shadedPoints_;
+    stats->peakHeldMicropolygons = static_cast<uint64_t>(peakHeld_.load());
     stats->displacementViolations = violations_;
     stats->nonFinitePoints = nonFinitePoints_;
     stats->nonFiniteMicropolygons = nonFiniteMicropolygons_;
@@ -1280,7 +1300,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 "  culled                   %llu\n"
                 "  diced across eye plane   %llu (only what lies in front of the eye kept)\n"
                 "  grids                    %llu\n"
-                "  micropolygons            %llu\n"
+                "  micropolygons            %llu (at most %llu held at once, in buckets in flight)\n"
                 "  shaded points            %llu\n"
                 "  displacement violations  %llu\n"
                 "  non-finite shaded points %llu (micropolygons left out %llu)\n"
@@ -1295,6 +1315,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 static_cast<unsigned long long>(s.eyeSplits), static_cast<unsigned long long>(s.culled),
                 static_cast<unsigned long long>(s.eyeClipped), static_cast<unsigned long long>(s.grids),
                 static_cast<unsigned long long>(s.micropolygons),
+                static_cast<unsigned long long>(s.peakHeldMicropolygons),
                 static_cast<unsigned long long>(s.shadedPoints),
                 static_cast<unsigned long long>(s.displacementViolations),
                 static_cast<unsigned long long>(s.nonFinitePoints),

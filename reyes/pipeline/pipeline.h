@@ -52,8 +52,11 @@
 // overlapping it has finished; its grids are inserted in job order, so the
 // image does not depend on the thread count. A shaded grid is shared by all
 // the buckets it overlaps and freed when the last of them is done. The
-// geometry step stays at most a bounded window of buckets ahead of the
-// oldest unfinished bucket, so memory follows the buckets in flight.
+// geometry step stays at most 2 * threads + 2 buckets ahead of the oldest
+// unfinished bucket, so memory follows the buckets in flight: what is held
+// is those buckets' grids and the grids reaching from them into later
+// buckets (at most about one row of buckets), whatever the size of the
+// scene (RenderStats::peakHeldMicropolygons measures it).
 //
 // Shading (shading.h). Each shader name is found once per render in the
 // "shader" search path (NAME.slo, else NAME.sl compiled) and run by the SIMD
@@ -107,6 +110,9 @@ struct RenderStats {
   uint64_t grids = 0;            ///< grids diced
   uint64_t micropolygons = 0;    ///< micropolygons diced
   uint64_t shadedPoints = 0;     ///< grid vertices shaded
+  /// The most micropolygons held at once in shaded grids waiting for (or
+  /// being sampled by) their buckets: what the buckets in flight hold.
+  uint64_t peakHeldMicropolygons = 0;
   uint64_t displacementViolations = 0;  ///< grids displaced beyond their bound
   uint64_t nonFinitePoints = 0;         ///< shaded vertices with NaN/Inf colour, opacity or position
   uint64_t nonFiniteMicropolygons = 0;  ///< micropolygons left out because a vertex was non-finite

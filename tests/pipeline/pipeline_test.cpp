@@ -56,6 +56,37 @@ TEST(Pipeline, IdenticalPixelsForOneTwoAndEightThreads) {
   EXPECT_EQ(one.stats.grids, eight.stats.grids);
 }
 
+TEST(Pipeline, ASingleBucketHoldsEveryMicropolygonAtOnce) {
+  // One 16 x 16 bucket: every grid waits for it, so at its hide step all the
+  // micropolygons diced are held together.
+  Image image = Render("Format 16 16 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                       "Option \"limits\" \"gridsize\" [16]\nWorldBegin\nTranslate 0 0 5\n"
+                       "Patch \"bilinear\" \"P\" [-0.9 -0.9 0  0.9 -0.9 0  -0.9 0.9 0  0.9 0.9 0]\nWorldEnd\n");
+  EXPECT_EQ(image.stats.bucketsTotal, 1u);
+  EXPECT_GT(image.stats.grids, 4u);
+  EXPECT_EQ(image.stats.peakHeldMicropolygons, image.stats.micropolygons);
+}
+
+TEST(Pipeline, MicropolygonsHeldFollowTheBucketsInFlightNotTheScene) {
+  // 32 spheres stacked down a 32 x 1024 image, one per 32 x 32 block (2 x 2
+  // buckets): 64 bucket rows. At most a few buckets are in flight (the
+  // geometry step runs 2 * threads + 2 buckets ahead of the oldest unhidden
+  // one, and a grid lives until the last bucket it overlaps is hidden), so
+  // at any time only the spheres of about 3 bucket rows are held: at most 4
+  // of the 32, an eighth of the scene.
+  std::string rib = "Format 32 1024 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                    "ScreenWindow -1 1 -32 32\nShadingRate 0.25\nWorldBegin\nTranslate 0 0 5\n";
+  for (int i = 0; i < 32; ++i)
+    rib += "AttributeBegin Translate 0 " + std::to_string(31 - 2 * i) + " 0 Sphere 0.9 -0.9 0.9 360 AttributeEnd\n";
+  rib += "WorldEnd\n";
+  for (int threads : {1, 2}) {
+    Image image = Render(rib, threads);
+    EXPECT_EQ(image.stats.bucketsTotal, 128u);
+    EXPECT_GT(image.stats.peakHeldMicropolygons, 0u);
+    EXPECT_LE(image.stats.peakHeldMicropolygons * 8, image.stats.micropolygons) << threads << " threads";
+  }
+}
+
 TEST(Pipeline, PrimitiveCrossingTheEyePlaneTerminatesAndShowsItsVisiblePart) {
   // A ground plane y = -1 from z = -10 (behind the eye) to z = 10, fov 90.
   std::string rib =
