@@ -52,7 +52,8 @@ class OiioTextureCache final : public TextureCache {
     // Lat-long maps follow RenderMan: +z is up (OpenImageIO defaults to +y).
     ts_->attribute("latlong_up", "z");
   }
-  ~OiioTextureCache() override { OIIO::TextureSystem::destroy(ts_); }
+  // teardown_imagecache = true: the private ImageCache goes with the system.
+  ~OiioTextureCache() override { OIIO::TextureSystem::destroy(ts_, true); }
 
   const Map* Open(const std::string& file, MapInfo* info) override {
     OIIO::ustring path(file);
