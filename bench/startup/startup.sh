@@ -27,15 +27,18 @@ measure() {  # scene, directory, command...
     status=" (failed: $(tail -1 "$tmp/err"))"
   printf '%-8s %-45s %s%s\n' "$scene" "$1" "$(tail -1 "$tmp/time")" "$status"
 }
-mkdir -p "$tmp/shadows"
+# default.rib names its shader directories and its output relative to the
+# root: it runs in a directory that links them, writing there.
+mkdir -p "$tmp/shadows" "$tmp/default/out"
+ln -s "$root/shaders" "$tmp/default/shaders"
+ln -s "$root/scenes" "$tmp/default/scenes"
 for scene in version default shadows; do
   echo "== $scene"
   for ((r = 1; r <= runs; ++r)); do
     for exe in "${exes[@]}"; do
       case $scene in
         version) measure "$scene" "$tmp" "$exe" --version ;;
-        # default.rib names its shader directories relative to the root.
-        default) measure "$scene" "$root" "$exe" --quiet --threads 2 "$root/scenes/default.rib" ;;
+        default) measure "$scene" "$tmp/default" "$exe" --quiet --threads 2 "$root/scenes/default.rib" ;;
         shadows) measure "$scene" "$tmp/shadows" "$exe" --quiet --threads 2 "$root/scenes/shadows.rib" ;;
       esac
     done
