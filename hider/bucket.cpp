@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace hider {
@@ -9,16 +10,13 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// One triangle of a micropolygon, set up for exact edge tests.
-struct Triangle {
-  // Edge k is opposite vertex k: e0 = v1->v2, e1 = v2->v0, e2 = v0->v1.
-  double ax[3], ay[3];  // canonical start point of each edge
-  double dx[3], dy[3];  // canonical end minus start
-  double sigma[3];      // +1 / -1: sign that makes the inside positive
-  double travSign[3];   // canonical -> traversal direction
-  double invArea;
-  int vert[3];          // grid vertex indices
-  bool valid;
+// One edge of a micropolygon, canonical: from the lexicographically smaller
+// endpoint a to the larger one b. Evaluated at a point it gives the value
+// every triangle sharing the edge uses (bit-identical, whichever grid).
+struct Edge {
+  double ax, ay;  // canonical start point
+  double dx, dy;  // canonical end minus start
+  bool swapped;   // the edge was given as b -> a
 };
 
 // v clamped to [0, hi] before the conversion (huge raster values would
@@ -33,27 +31,49 @@ inline bool CanonicalLess(float px, float py, float qx, float qy) {
   return px < qx || (px == qx && py < qy);
 }
 
-// Sets up triangle (v0, v1, v2) from grid vertices.
-inline void SetupTriangle(const float* x, const float* y, int v0, int v1, int v2, Triangle& t) {
-  const int verts[3] = {v0, v1, v2};
-  for (int k = 0; k < 3; ++k) {
-    t.vert[k] = verts[k];
-    const int p = verts[(k + 1) % 3], q = verts[(k + 2) % 3];
-    int a = p, b = q;
-    t.travSign[k] = 1.0;
-    if (!CanonicalLess(x[p], y[p], x[q], y[q])) {
-      a = q;
-      b = p;
-      t.travSign[k] = -1.0;
-    }
-    t.ax[k] = double(x[a]);
-    t.ay[k] = double(y[a]);
-    t.dx[k] = double(x[b]) - double(x[a]);
-    t.dy[k] = double(y[b]) - double(y[a]);
+// Sets up the edge from grid vertex p to grid vertex q.
+inline void SetupEdge(const float* x, const float* y, int p, int q, Edge& e) {
+  int a = p, b = q;
+  e.swapped = !CanonicalLess(x[p], y[p], x[q], y[q]);
+  if (e.swapped) {
+    a = q;
+    b = p;
   }
+  e.ax = double(x[a]);
+  e.ay = double(y[a]);
+  e.dx = double(x[b]) - double(x[a]);
+  e.dy = double(y[b]) - double(y[a]);
+}
+
+// The edge function at (sx, sy).
+inline double EdgeValue(const Edge& e, double sx, double sy) {
+  return e.dx * (sy - e.ay) - e.dy * (sx - e.ax);
+}
+
+// One triangle of a micropolygon, set up for exact edge tests against
+// edge values computed once per sample for the whole micropolygon.
+struct Triangle {
+  // Edge k is opposite vertex k: e0 = v1->v2, e1 = v2->v0, e2 = v0->v1.
+  double sigma[3] = {1, 1, 1};     // +1 / -1: sign that makes the inside positive
+  double travSign[3] = {1, 1, 1};  // canonical -> traversal direction
+  double invArea = 0;
+  int vert[3] = {0, 0, 0};         // grid vertex indices
+  bool valid = false;
+};
+
+// Sets up triangle (v0, v1, v2) whose traversal edges v1->v2, v2->v0 and
+// v0->v1 run against their canonical direction when r0, r1, r2 are set;
+// e2 is the canonical edge v0-v1.
+inline void SetupTriangle(const float* x, const float* y, int v0, int v1, int v2, bool r0, bool r1,
+                          const Edge& e2, bool r2, Triangle& t) {
+  t.vert[0] = v0;
+  t.vert[1] = v1;
+  t.vert[2] = v2;
+  t.travSign[0] = r0 ? -1.0 : 1.0;
+  t.travSign[1] = r1 ? -1.0 : 1.0;
+  t.travSign[2] = r2 ? -1.0 : 1.0;
   // Twice the signed area: edge v0->v1 (edge 2) evaluated at v2.
-  const double e = t.dx[2] * (double(y[v2]) - t.ay[2]) - t.dy[2] * (double(x[v2]) - t.ax[2]);
-  const double area = t.travSign[2] * e;
+  const double area = t.travSign[2] * EdgeValue(e2, double(x[v2]), double(y[v2]));
   t.valid = area != 0.0 && std::isfinite(area);
   if (!t.valid) return;
   const double orient = area > 0 ? 1.0 : -1.0;
@@ -61,16 +81,21 @@ inline void SetupTriangle(const float* x, const float* y, int v0, int v1, int v2
   t.invArea = 1.0 / area;
 }
 
-// Tests sample (sx, sy); on a hit writes the barycentric coordinates.
-inline bool Inside(const Triangle& t, double sx, double sy, double* bary) {
-  double e[3];
-  for (int k = 0; k < 3; ++k) {
-    e[k] = t.dx[k] * (sy - t.ay[k]) - t.dy[k] * (sx - t.ax[k]);
-    const double s = t.sigma[k] * e[k];
-    if (s < 0.0 || (s == 0.0 && t.sigma[k] < 0.0)) return false;
-  }
+// Edge k of a triangle passes when the sample is on its inside, or exactly
+// on it and the edge's inside is its canonical positive side.
+inline bool EdgePasses(double sigma, double e) {
+  const double s = sigma * e;
+  return !(s < 0.0) & !((s == 0.0) & (sigma < 0.0));
+}
+
+// The triangle's test of edge values e[3]; evaluated without branches.
+inline bool Inside(const Triangle& t, const double* e) {
+  return t.valid & EdgePasses(t.sigma[0], e[0]) & EdgePasses(t.sigma[1], e[1]) & EdgePasses(t.sigma[2], e[2]);
+}
+
+// Barycentric coordinates from the triangle's edge values.
+inline void Barycentrics(const Triangle& t, const double* e, double* bary) {
   for (int k = 0; k < 3; ++k) bary[k] = t.travSign[k] * e[k] * t.invArea;
-  return true;
 }
 
 }  // namespace
@@ -91,13 +116,11 @@ void Bucket::Reset(int bx, int by) {
   const std::size_t n = std::size_t(strataW_) * std::size_t(strataH_);
   sampleX_.resize(n);
   sampleY_.resize(n);
-  sampleTime_.resize(n);
-  sampleLensU_.resize(n);
-  sampleLensV_.resize(n);
   pixelScratch_.resize(std::size_t(xs_ * ys_));
   for (int py = samplePixels_.y0; py < samplePixels_.y1; ++py) {
     for (int px = samplePixels_.x0; px < samplePixels_.x1; ++px) {
-      frame_.Sampler().Generate(px, py, pixelScratch_.data());
+      // No motion blur or depth of field here: positions only.
+      frame_.Sampler().GeneratePositions(px, py, pixelScratch_.data());
       const int row0 = (py - samplePixels_.y0) * ys_, col0 = (px - samplePixels_.x0) * xs_;
       for (int j = 0; j < ys_; ++j) {
         for (int i = 0; i < xs_; ++i) {
@@ -105,15 +128,13 @@ void Bucket::Reset(int bx, int by) {
           const std::size_t s = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0 + i);
           sampleX_[s] = ps.x;
           sampleY_[s] = ps.y;
-          sampleTime_[s] = ps.time;
-          sampleLensU_[s] = ps.lensU;
-          sampleLensV_[s] = ps.lensV;
         }
       }
     }
   }
   opaqueZ_.assign(n, kInfinity);
-  opaqueData_.assign(n * std::size_t(stride_), 0.0f);
+  // Read only where opaqueZ_ is finite, i.e. after a write.
+  opaqueData_.resize(n * std::size_t(stride_));
   opaqueMatte_.assign(n, 0);
   listHead_.assign(n, -1);
   nodes_.clear();
@@ -213,8 +234,49 @@ void Bucket::Insert(const ShadedGrid& grid) {
     }
   };
 
+  // Rows of micropolygons whose vertices' bound misses the sample region
+  // are skipped whole: each micropolygon's bound lies inside it. Vertex
+  // rows holding a non-finite coordinate get no bound (their micropolygons
+  // take the per-micropolygon tests, which handle them).
+  const int vertexRows = grid.nv + 1;
+  rowBound_.resize(std::size_t(vertexRows) * 4);
+  for (int j = 0; j < vertexRows; ++j) {
+    const float* rx = x + std::size_t(j) * std::size_t(rowStride);
+    const float* ry = y + std::size_t(j) * std::size_t(rowStride);
+    float bx0 = rx[0], bx1 = rx[0], by0 = ry[0], by1 = ry[0];
+    for (int i = 1; i < rowStride; ++i) {
+      bx0 = std::min(bx0, rx[i]);
+      bx1 = std::max(bx1, rx[i]);
+      by0 = std::min(by0, ry[i]);
+      by1 = std::max(by1, ry[i]);
+    }
+    float* rb = &rowBound_[std::size_t(j) * 4];
+    // Sums of +-inf or NaN are not finite: one test for the four values
+    // and every coordinate of the row.
+    float sum = 0.0f;
+    for (int i = 0; i < rowStride; ++i) sum += 0.0f * rx[i] + 0.0f * ry[i];
+    if (!(sum == 0.0f)) {
+      bx0 = by0 = -kInfinity;
+      bx1 = by1 = kInfinity;
+    }
+    rb[0] = bx0;
+    rb[1] = bx1;
+    rb[2] = by0;
+    rb[3] = by1;
+  }
+
   Triangle tri[2];
+  // The five edges of a micropolygon: 0 = v00->v10, 1 = v10->v11,
+  // 2 = v11->v01, 3 = v01->v00, 4 = the diagonal v00->v11.
+  Edge edge[5];
   for (int j = 0; j < grid.nv; ++j) {
+    {
+      const float* ra = &rowBound_[std::size_t(j) * 4];
+      const float* rb = ra + 4;
+      const float bx0 = std::min(ra[0], rb[0]), bx1 = std::max(ra[1], rb[1]);
+      const float by0 = std::min(ra[2], rb[2]), by1 = std::max(ra[3], rb[3]);
+      if (!(bx1 >= rx0 && bx0 < rx1 && by1 >= ry0 && by0 < ry1)) continue;
+    }
     for (int i = 0; i < grid.nu; ++i) {
       const int k00 = j * rowStride + i, k10 = k00 + 1, k01 = k00 + rowStride, k11 = k01 + 1;
       const float qx[4] = {x[k00], x[k10], x[k11], x[k01]};
@@ -234,24 +296,36 @@ void Bucket::Insert(const ShadedGrid& grid) {
       const float zmax = std::max(std::max(z[k00], z[k10]), std::max(z[k11], z[k01]));
       if (!(zmax >= nearClip && zmin <= farClip)) continue;
       ++micropolygons;
-      // Strata whose sample may lie in the bound.
-      const int c0 = ClampedIndex(std::floor((double(xmin) - rx0) * fxs) - padX, strataW_ - 1);
-      const int c1 = ClampedIndex(std::floor((double(xmax) - rx0) * fxs) + padX, strataW_ - 1);
-      const int r0 = ClampedIndex(std::floor((double(ymin) - ry0) * fys) - padY, strataH_ - 1);
-      const int r1 = ClampedIndex(std::floor((double(ymax) - ry0) * fys) + padY, strataH_ - 1);
+      // Strata whose sample may lie in the bound. The bound's lower corner
+      // may lie left of / above the region (the offset is then <= 0 and
+      // clamps to 0); its upper corner does not, so the offsets are >= 0
+      // and truncation is floor.
+      const int c0 = ClampedIndex((double(xmin) - rx0) * fxs - padX, strataW_ - 1);
+      const int c1 = ClampedIndex((double(xmax) - rx0) * fxs + padX, strataW_ - 1);
+      const int r0 = ClampedIndex((double(ymin) - ry0) * fys - padY, strataH_ - 1);
+      const int r1 = ClampedIndex((double(ymax) - ry0) * fys + padY, strataH_ - 1);
       if (c0 > c1 || r0 > r1) continue;
-      // Triangle setup and the opacity class wait for the first sample
-      // inside the bound (small micropolygons often hold none).
+      // Edge and triangle setup and the opacity class wait for the first
+      // sample inside the bound (small micropolygons often hold none).
       bool setUp = false, opaque = true;
       for (int r = r0; r <= r1; ++r) {
         std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
         for (int c = c0; c <= c1; ++c, ++s) {
           const float sxf = sampleX[s], syf = sampleY[s];
-          if (sxf < xmin || sxf > xmax || syf < ymin || syf > ymax) continue;
+          if ((sxf < xmin) | (sxf > xmax) | (syf < ymin) | (syf > ymax)) continue;
           if (!setUp) {
             setUp = true;
-            SetupTriangle(x, y, k00, k10, k11, tri[0]);
-            SetupTriangle(x, y, k00, k11, k01, tri[1]);
+            SetupEdge(x, y, k00, k10, edge[0]);
+            SetupEdge(x, y, k10, k11, edge[1]);
+            SetupEdge(x, y, k11, k01, edge[2]);
+            SetupEdge(x, y, k01, k00, edge[3]);
+            SetupEdge(x, y, k00, k11, edge[4]);
+            // (v00, v10, v11): v10->v11, v11->v00 (the diagonal reversed), v00->v10.
+            SetupTriangle(x, y, k00, k10, k11, edge[1].swapped, !edge[4].swapped, edge[0], edge[0].swapped,
+                          tri[0]);
+            // (v00, v11, v01): v11->v01, v01->v00, v00->v11.
+            SetupTriangle(x, y, k00, k11, k01, edge[2].swapped, edge[3].swapped, edge[4], edge[4].swapped,
+                          tri[1]);
             if (!tri[0].valid && !tri[1].valid) {
               r = r1;  // covers nothing: leave both loops
               break;
@@ -264,13 +338,21 @@ void Bucket::Insert(const ShadedGrid& grid) {
             if (!opaque) anyTransparent_ = true;
           }
           ++tested;
-          double bary[3];
-          const Triangle* hit = nullptr;
-          if (tri[0].valid && Inside(tri[0], double(sxf), double(syf), bary))
-            hit = &tri[0];
-          else if (tri[1].valid && Inside(tri[1], double(sxf), double(syf), bary))
+          const double sx = double(sxf), sy = double(syf);
+          // The first triangle, then the second; the diagonal's value
+          // serves both.
+          const double ediag = EdgeValue(edge[4], sx, sy);
+          double e[3] = {EdgeValue(edge[1], sx, sy), ediag, EdgeValue(edge[0], sx, sy)};
+          const Triangle* hit = &tri[0];
+          if (!Inside(tri[0], e)) {
+            e[0] = EdgeValue(edge[2], sx, sy);
+            e[1] = EdgeValue(edge[3], sx, sy);
+            e[2] = ediag;
+            if (!Inside(tri[1], e)) continue;
             hit = &tri[1];
-          if (!hit) continue;
+          }
+          double bary[3];
+          Barycentrics(*hit, e, bary);
           ++hits;
           const float sz = float(bary[0] * double(z[hit->vert[0]]) + bary[1] * double(z[hit->vert[1]]) +
                                  bary[2] * double(z[hit->vert[2]]));
@@ -397,11 +479,12 @@ void Bucket::Resolve(PixelBlock& block) {
   const float* sampleY = sampleY_.data();
   const float* sampleOut = sampleOut_.data();
   // Separable filters: each sample's weight along x for the 2*mx+1 pixel
-  // columns it can reach (and along y for the rows), computed once.
+  // columns it can reach (and along y for the rows), computed once, stored
+  // by reach so that a pixel reads its samples' weights contiguously.
   const bool separable = filter.Separable();
   const int spanX = 2 * mx + 1, spanY = 2 * my + 1;
+  const std::size_t n = sampleX_.size();
   if (separable) {
-    const std::size_t n = sampleX_.size();
     weightX_.resize(n * std::size_t(spanX));
     weightY_.resize(n * std::size_t(spanY));
     for (int r = 0; r < strataH_; ++r) {
@@ -411,17 +494,39 @@ void Bucket::Resolve(PixelBlock& block) {
         const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
         // Pixel qx - k (k = -mx..mx) has its centre at qx - k + 0.5.
         for (int k = -mx; k <= mx; ++k)
-          weightX_[s * std::size_t(spanX) + std::size_t(k + mx)] = filter.WeightX(sampleX[s] - (float(qx - k) + 0.5f));
+          weightX_[std::size_t(k + mx) * n + s] = filter.WeightX(sampleX[s] - (float(qx - k) + 0.5f));
         for (int k = -my; k <= my; ++k)
-          weightY_[s * std::size_t(spanY) + std::size_t(k + my)] = filter.WeightY(sampleY[s] - (float(qy - k) + 0.5f));
+          weightY_[std::size_t(k + my) * n + s] = filter.WeightY(sampleY[s] - (float(qy - k) + 0.5f));
       }
     }
   }
+  // r g b a of a sample as one vector: the four sums below are the scalar
+  // ones, lane by lane, in the same order.
+  typedef float Float4 __attribute__((vector_size(16)));
+  typedef std::int32_t Int4 __attribute__((vector_size(16)));
   for (int py = pixels_.y0; py < pixels_.y1; ++py) {
     for (int px = pixels_.x0; px < pixels_.x1; ++px) {
       const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
       std::fill(acc.begin(), acc.end(), 0.0f);
-      float wsum = 0, accR = 0, accG = 0, accB = 0, accA = 0;
+      float wsum = 0;
+      Float4 acc4 = {0, 0, 0, 0};
+      // One sample: a zero weight adds nothing (the sample's values are
+      // masked to 0 rather than branched around: adding +-0 leaves every
+      // sum as it was, since none of them is ever -0).
+      auto add = [&](float w, std::size_t s) {
+        const float* v = &sampleOut[s * std::size_t(os)];
+        Float4 v4;
+        std::memcpy(&v4, v, sizeof v4);
+        const Int4 keep = Int4{} + (w != 0.0f ? -1 : 0);
+        Int4 bits;
+        std::memcpy(&bits, &v4, sizeof bits);
+        bits &= keep;
+        std::memcpy(&v4, &bits, sizeof v4);
+        wsum += w;
+        acc4 += w * v4;
+        if (aovComps > 0 && w != 0.0f)
+          for (int c = 0; c < aovComps; ++c) acc[std::size_t(c)] += w * v[4 + c];
+      };
       for (int qy = py - my; qy <= py + my; ++qy) {
         const int row0 = (qy - samplePixels_.y0) * ys_;
         const std::size_t ky = std::size_t(qy - py + my);
@@ -429,28 +534,23 @@ void Bucket::Resolve(PixelBlock& block) {
           const int col0 = (qx - samplePixels_.x0) * xs_;
           const std::size_t kx = std::size_t(qx - px + mx);
           for (int j = 0; j < ys_; ++j) {
-            std::size_t s = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
-            for (int i = 0; i < xs_; ++i, ++s) {
-              float w;
-              if (separable) {
-                w = weightX_[s * std::size_t(spanX) + kx] * weightY_[s * std::size_t(spanY) + ky];
-              } else {
+            const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
+            if (separable) {
+              const float* wx = &weightX_[kx * n + s0];
+              const float* wy = &weightY_[ky * n + s0];
+              for (int i = 0; i < xs_; ++i) add(wx[i] * wy[i], s0 + std::size_t(i));
+            } else {
+              for (int i = 0; i < xs_; ++i) {
+                const std::size_t s = s0 + std::size_t(i);
                 const float dx = sampleX[s] - cx, dy = sampleY[s] - cy;
                 if (dx < -hx || dx >= hx || dy < -hy || dy >= hy) continue;
-                w = filter.Weight(dx, dy);
+                add(filter.Weight(dx, dy), s);
               }
-              if (w == 0.0f) continue;
-              wsum += w;
-              const float* v = &sampleOut[s * std::size_t(os)];
-              accR += w * v[0];
-              accG += w * v[1];
-              accB += w * v[2];
-              accA += w * v[3];
-              for (int c = 0; c < aovComps; ++c) acc[std::size_t(c)] += w * v[4 + c];
             }
           }
         }
       }
+      const float accR = acc4[0], accG = acc4[1], accB = acc4[2], accA = acc4[3];
       float* dst = &block.At(px, py, 0);
       if (wsum != 0.0f) {
         // A division (not a reciprocal) so that a constant image stays exact.

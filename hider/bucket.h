@@ -88,7 +88,7 @@ class Bucket {
   int xs_ = 1, ys_ = 1;
   int strataW_ = 0, strataH_ = 0;  // samples across / down the sample region
   int stride_ = 6;                 // floats per stored point: Ci Oi aovs
-  std::vector<float> sampleX_, sampleY_, sampleTime_, sampleLensU_, sampleLensV_;
+  std::vector<float> sampleX_, sampleY_;
   std::vector<float> opaqueZ_;
   std::vector<float> opaqueData_;
   std::vector<std::uint8_t> opaqueMatte_;
@@ -101,7 +101,8 @@ class Bucket {
   std::vector<float> sampleOut_, sampleDepth_;
   std::vector<float> weightX_, weightY_;  // separable filter weights per sample and reach
   std::vector<PixelSample> pixelScratch_;
-  std::vector<int> aovMap_;  // per frame AOV: index into grid.aovs or -1
+  std::vector<int> aovMap_;
+  std::vector<float> rowBound_;  // Insert scratch: per vertex row x0 x1 y0 y1  // per frame AOV: index into grid.aovs or -1
   BucketStats stats_;
 };
 

@@ -22,11 +22,21 @@ inline std::uint32_t HashU32(std::uint32_t a) {
   return a;
 }
 
+/// The three stages of HashPixel, for callers that hash many indices of
+/// one pixel and stream: the pixel's hash, then the stream's, then the index's.
+inline std::uint32_t HashPixelBase(int px, int py) {
+  return HashU32(std::uint32_t(px) * 0x9e3779b9U ^ HashU32(std::uint32_t(py) + 0x632be5abU));
+}
+inline std::uint32_t HashStream(std::uint32_t pixelHash, std::uint32_t stream) {
+  return HashU32(pixelHash ^ (stream * 0x85ebca6bU));
+}
+inline std::uint32_t HashIndex(std::uint32_t streamHash, std::uint32_t index) {
+  return HashU32(streamHash ^ (index * 0xc2b2ae35U + 0x27d4eb2fU));
+}
+
 /// Hash of a pixel, a stream number and an index.
 inline std::uint32_t HashPixel(int px, int py, std::uint32_t stream, std::uint32_t index) {
-  std::uint32_t h = HashU32(std::uint32_t(px) * 0x9e3779b9U ^ HashU32(std::uint32_t(py) + 0x632be5abU));
-  h = HashU32(h ^ (stream * 0x85ebca6bU));
-  return HashU32(h ^ (index * 0xc2b2ae35U + 0x27d4eb2fU));
+  return HashIndex(HashStream(HashPixelBase(px, py), stream), index);
 }
 
 /// A uniform float in [0, 1) from a hash (24 bits).
@@ -50,6 +60,9 @@ class PixelSampler {
   int YSamples() const { return ys_; }
   /// Writes the xs*ys samples of pixel (px, py) to out, stratum (i, j) at j*xs + i.
   void Generate(int px, int py, PixelSample* out) const;
+  /// The positions only (the x and y Generate writes), for a hider without
+  /// motion blur or depth of field; time and lens are left as they are.
+  void GeneratePositions(int px, int py, PixelSample* out) const;
 
  private:
   int xs_, ys_;

@@ -1,7 +1,8 @@
 // Hider throughput on synthetic grids: point-in-micropolygon tests per
 // second and filtered pixels per second, one core, for PixelSamples 1x1,
 // 2x2 and 4x4 (1, 4 and 16 samples per pixel), without and with AOVs
-// (N, P and s: 7 more floats per sample). peak_rss_MB is the process's
+// (N, P and s: 7 more floats per sample), micropolygons of 0.4 pixel, and
+// the per-bucket sample generation (Reset). peak_rss_MB is the process's
 // peak resident memory so far.
 //
 //   build/bin/hider_bench
@@ -74,15 +75,15 @@ hider::FrameOptions Options(int samples, bool aovs = false) {
   return o;
 }
 
-// Sampling: insert opaque grids (micropolygons ~1 pixel, shading rate 1)
-// into a 16x16 bucket, several layers deep.
-void BM_SampleOpaque(benchmark::State& state) {
+// Inserts kLayers grids of micropolygons `mpSize` pixels on a side and
+// opacity `opacity` into a 16x16 bucket (the timed part), several layers deep.
+void RunSampling(benchmark::State& state, float mpSize, float opacity, unsigned seed) {
   const int samples = int(state.range(0));
   const bool aovs = state.range(1) != 0;
   const hider::Frame frame(Options(samples, aovs));
   std::vector<hider::ShadedGridStorage> layers;
   for (int l = 0; l < kLayers; ++l) {
-    layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, 1.0f, 20.0f - float(l), 1.0f, 10u + unsigned(l)));
+    layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, mpSize, 20.0f - float(l), opacity, seed + unsigned(l)));
     if (aovs) AddAovs(layers.back());
   }
   std::vector<hider::ShadedGrid> views;
@@ -100,28 +101,29 @@ void BM_SampleOpaque(benchmark::State& state) {
   state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
-// Same with partly transparent grids (visible-point lists).
-void BM_SampleTransparent(benchmark::State& state) {
+// Sampling: opaque grids, micropolygons ~1 pixel (shading rate 1).
+void BM_SampleOpaque(benchmark::State& state) { RunSampling(state, 1.0f, 1.0f, 10u); }
+
+// Micropolygons of 0.4 pixel on a side (shading rate 0.16, as in dense
+// renders), opaque: most hold zero, one or two samples, so per-micropolygon
+// costs dominate.
+void BM_SampleSmallOpaque(benchmark::State& state) { RunSampling(state, 0.4f, 1.0f, 40u); }
+
+// Same as BM_SampleOpaque with partly transparent grids (visible-point lists).
+void BM_SampleTransparent(benchmark::State& state) { RunSampling(state, 1.0f, 0.4f, 20u); }
+
+// Reset: the samples of a bucket (16x16 pixels plus margin).
+void BM_Reset(benchmark::State& state) {
   const int samples = int(state.range(0));
-  const bool aovs = state.range(1) != 0;
-  const hider::Frame frame(Options(samples, aovs));
-  std::vector<hider::ShadedGridStorage> layers;
-  for (int l = 0; l < kLayers; ++l) {
-    layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, 1.0f, 20.0f - float(l), 0.4f, 20u + unsigned(l)));
-    if (aovs) AddAovs(layers.back());
-  }
-  std::vector<hider::ShadedGrid> views;
-  for (auto& l : layers) views.push_back(l.View());
+  const hider::Frame frame(Options(samples));
   hider::Bucket bucket(frame);
-  std::uint64_t tested = 0;
+  std::uint64_t buckets = 0;
   for (auto _ : state) {
-    state.PauseTiming();
     bucket.Reset(2, 2);
-    state.ResumeTiming();
-    for (const auto& v : views) bucket.Insert(v);
-    tested += bucket.Stats().samplesTested;
+    benchmark::ClobberMemory();
+    ++buckets;
   }
-  state.counters["samples_tested/s"] = benchmark::Counter(double(tested), benchmark::Counter::kIsRate);
+  state.counters["buckets/s"] = benchmark::Counter(double(buckets), benchmark::Counter::kIsRate);
   state.counters["peak_rss_MB"] = PeakRssMb();
 }
 
@@ -151,5 +153,7 @@ void BM_Resolve(benchmark::State& state) {
 // xy_samples 1, 2, 4: PixelSamples 1, 4, 16 per pixel; aovs 0 / 1.
 BENCHMARK(BM_SampleOpaque)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
 BENCHMARK(BM_SampleTransparent)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
+BENCHMARK(BM_SampleSmallOpaque)->ArgsProduct({{2, 4}, {0}})->ArgNames({"xy_samples", "aovs"});
+BENCHMARK(BM_Reset)->Arg(2)->Arg(4)->ArgName("xy_samples");
 BENCHMARK(BM_Resolve)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
 BENCHMARK_MAIN();

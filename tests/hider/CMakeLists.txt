@@ -6,6 +6,7 @@ add_executable(hider_test
   frame_test.cpp
   image_files.cpp
   quantize_test.cpp
+  reference_hider_test.cpp
   sampler_test.cpp
   test_scenes.cpp
   watertight_test.cpp

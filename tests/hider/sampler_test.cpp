@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace {
@@ -72,6 +74,54 @@ TEST(PixelSampler, TimeAndLensAreStratified) {
   int inOrder = 0;
   for (int k = 1; k < n; ++k) inOrder += s[std::size_t(k)].time > s[std::size_t(k - 1)].time ? 1 : 0;
   EXPECT_LT(inOrder, n - 1);
+}
+
+}  // namespace
+
+namespace {
+
+// The position rule of sampler.h computed from HashPixel directly: stratum
+// (i, j) of pixel (px, py) at px + (i + jitter) / xs, kept below the
+// stratum's upper edge.
+TEST(PixelSampler, PositionsFollowTheHashRuleAndGeneratePositionsAgrees) {
+  for (int xs : {1, 3, 4}) {
+    hider::PixelSampler sampler(xs, 2);
+    std::vector<hider::PixelSample> full(std::size_t(xs * 2)), pos(std::size_t(xs * 2));
+    for (int py = -40; py < 40; py += 7) {
+      for (int px = -1000; px < 1000; px += 93) {
+        sampler.Generate(px, py, full.data());
+        sampler.GeneratePositions(px, py, pos.data());
+        for (int j = 0; j < 2; ++j) {
+          for (int i = 0; i < xs; ++i) {
+            const std::uint32_t k = std::uint32_t(j * xs + i);
+            const float ex = std::min(float(px) + (float(i) + hider::UnitFloat(hider::HashPixel(px, py, 0, k))) / float(xs),
+                                      std::nextafter(float(px) + float(i + 1) / float(xs), -1e30f));
+            const float ey = std::min(float(py) + (float(j) + hider::UnitFloat(hider::HashPixel(px, py, 1, k))) / 2.0f,
+                                      std::nextafter(float(py) + float(j + 1) / 2.0f, -1e30f));
+            // invXs multiplication and division agree for xs = 1, 2, 4;
+            // for 3 allow the one rounding the two forms may differ by.
+            if (xs != 3) EXPECT_EQ(full[k].x, ex);
+            else EXPECT_NEAR(full[k].x, ex, 1e-4f * (1.0f + std::abs(ex)));
+            EXPECT_EQ(full[k].y, ey);
+            EXPECT_EQ(pos[k].x, full[k].x);
+            EXPECT_EQ(pos[k].y, full[k].y);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(PixelSampler, HashStagesComposeToHashPixel) {
+  for (int px : {-7, 0, 13, 100000})
+    for (int py : {-3, 0, 8})
+      for (std::uint32_t stream : {0u, 1u, 6u, 0x51u})
+        for (std::uint32_t index : {0u, 5u, 255u})
+          EXPECT_EQ(hider::HashIndex(hider::HashStream(hider::HashPixelBase(px, py), stream), index),
+                    hider::HashU32(hider::HashU32(hider::HashU32(std::uint32_t(px) * 0x9e3779b9U ^
+                                                                 hider::HashU32(std::uint32_t(py) + 0x632be5abU)) ^
+                                                  (stream * 0x85ebca6bU)) ^
+                                   (index * 0xc2b2ae35U + 0x27d4eb2fU)));
 }
 
 }  // namespace
