@@ -90,7 +90,8 @@ inline bool EdgePasses(double sigma, double e) {
 
 // The triangle's test of edge values e[3]; evaluated without branches.
 inline bool Inside(const Triangle& t, const double* e) {
-  return t.valid & EdgePasses(t.sigma[0], e[0]) & EdgePasses(t.sigma[1], e[1]) & EdgePasses(t.sigma[2], e[2]);
+  const bool p0 = EdgePasses(t.sigma[0], e[0]), p1 = EdgePasses(t.sigma[1], e[1]), p2 = EdgePasses(t.sigma[2], e[2]);
+  return t.valid & p0 & p1 & p2;
 }
 
 // Barycentric coordinates from the triangle's edge values.
