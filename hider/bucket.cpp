@@ -391,6 +391,28 @@ void Bucket::Insert(const ShadedGrid& grid) {
   stats_.samplesHit += hits;
 }
 
+bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) const {
+  if (strataW_ == 0 || strataH_ == 0) return true;
+  if (!(x1 >= x0) || !(y1 >= y0) || std::isnan(zmin)) return false;
+  const float rx0 = float(samplePixels_.x0), ry0 = float(samplePixels_.y0);
+  if (x1 < rx0 || y1 < ry0 || x0 >= float(samplePixels_.x1) || y0 >= float(samplePixels_.y1)) return true;
+  // Strata whose sample may lie in the rectangle, one stratum wider on each
+  // side (a sample may sit a rounding error across its stratum edge).
+  const int c0 = ClampedIndex(std::floor((double(x0) - rx0) * xs_) - 1.0, strataW_ - 1);
+  const int c1 = ClampedIndex(std::floor((double(x1) - rx0) * xs_) + 1.0, strataW_ - 1);
+  const int r0 = ClampedIndex(std::floor((double(y0) - ry0) * ys_) - 1.0, strataH_ - 1);
+  const int r1 = ClampedIndex(std::floor((double(y1) - ry0) * ys_) + 1.0, strataH_ - 1);
+  for (int r = r0; r <= r1; ++r) {
+    std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
+    for (int c = c0; c <= c1; ++c, ++s) {
+      const float sx = sampleX_[s], sy = sampleY_[s];
+      if (sx < x0 || sx > x1 || sy < y0 || sy > y1) continue;
+      if (!(opaqueZ_[s] < zmin)) return false;
+    }
+  }
+  return true;
+}
+
 void Bucket::ResolveSamples() {
   const std::size_t n = sampleX_.size();
   const int aovComps = frame_.AovComponents();

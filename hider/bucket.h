@@ -66,6 +66,13 @@ class Bucket {
   void SampleRegion(float* x0, float* y0, float* x1, float* y1) const;
   /// Samples and records the micropolygons of a grid that overlap the sample region.
   void Insert(const ShadedGrid& grid);
+  /// True when nothing lying in the raster rectangle [x0, x1] x [y0, y1] at
+  /// depth zmin or farther can show in this bucket: every sample of the
+  /// bucket (filter margin included) inside the rectangle already holds an
+  /// opaque point (opacity at or above the threshold, matte or not) strictly
+  /// nearer than zmin. Transparent points never occlude. A rectangle that
+  /// holds no sample of the bucket is occluded (it cannot reach a sample).
+  bool Occluded(float x0, float y0, float x1, float y1, float zmin) const;
   /// Filters the samples into the bucket's output pixels (block is resized).
   void Resolve(PixelBlock& block);
   /// Counters since the last Reset.

@@ -117,15 +117,39 @@ struct Piece {
 struct BucketRange {
   int bx0 = 0, by0 = 0, bx1 = -1, by1 = -1;
   bool Empty() const { return bx1 < bx0 || by1 < by0; }
+  bool Contains(int bx, int by) const { return bx >= bx0 && bx <= bx1 && by >= by0 && by <= by1; }
+};
+
+/// A piece split as far as it goes, with its dice rates: it waits in the
+/// ready list of a bucket of its range, whose hide step dices and shades it
+/// there unless that bucket's opaque depth hides it, and then passes it on.
+struct ReadyPiece {
+  Piece piece;
+  uint64_t id = 0;  ///< job number: the order of the geometry step (same for any thread count)
+  int nu = 1, nv = 1;
+  BucketRange range;  ///< the buckets it may reach (those before its geometry bucket excluded)
+  float zmin = 0.0f;  ///< nearest camera-space depth of its widened bound, a rounding error nearer
+  float x0 = 0.0f, y0 = 0.0f, x1 = 0.0f, y1 = 0.0f;  ///< raster bound of the widened bound, a little wider
+  bool occludable = false;  ///< false for pieces spanning the eye plane (no raster bound)
+};
+
+/// A diced and shaded piece, ready for the buckets it overlaps.
+struct ShadedPiece {
+  /// What the buckets sample: the grid, or its kept runs when micropolygons
+  /// are left out; empty when there is nothing to show (backfacing, failed).
+  std::vector<std::shared_ptr<const hider::ShadedGridStorage>> grids;
+  BucketRange actual;  ///< the buckets its projected vertices reach
 };
 
 /// Per-bucket state.
 struct BucketSlot {
   std::vector<Piece> queue;  ///< pieces whose raster bound starts here (geometry step only)
-  std::mutex mutex;          ///< guards grids
+  std::mutex mutex;          ///< guards grids and ready
   std::vector<std::pair<uint64_t, std::shared_ptr<const hider::ShadedGridStorage>>> grids;
-  std::atomic<int> pending{1};  ///< geometry step not run yet + unfinished jobs touching it
-  bool hidden = false;          ///< guarded by the scheduler mutex
+  std::vector<ReadyPiece> ready;  ///< pieces to dice here unless occluded
+  /// Geometry step not run yet + pieces and grids that may still be handed to it.
+  std::atomic<int> pending{1};
+  bool hidden = false;  ///< guarded by the scheduler mutex
 };
 
 /// Adds a duration to an atomic nanosecond counter.
@@ -470,7 +494,16 @@ class Renderer {
   /// on (or near) the screen only, null when there is none.
   std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly = false);
   std::shared_ptr<const RootDensity> MeasureAggregate(const Piece& piece);
-  void Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range, int firstBucket);
+  /// Dices, displaces, shades and projects a piece (thread-safe).
+  ShadedPiece DiceShade(ReadyPiece& ready);
+  /// Hands a shaded piece to the buckets of its range after bucket k and
+  /// releases them.
+  void Attach(uint64_t id, const ShadedPiece& shaded, const BucketRange& range, int k);
+  /// Moves a piece occluded in bucket k to the next bucket of its range, or
+  /// culls it when there is none.
+  void Defer(ReadyPiece& ready, int k);
+  /// The first bucket of `range` after k in scan order, -1 when none.
+  int NextInRange(const BucketRange& range, int k) const;
   /// The shaded grid, counted in held_ (and peakHeld_) until its last bucket releases it.
   std::shared_ptr<const hider::ShadedGridStorage> Held(std::shared_ptr<const hider::ShadedGridStorage> grid);
   void Release(int k);
@@ -519,7 +552,7 @@ class Renderer {
   std::atomic<bool> cancelled_{false};
 
   std::atomic<uint64_t> primitives_{0}, splits_{0}, eyeSplits_{0}, eyeClipped_{0}, culled_{0},
-      gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0},
+      gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0}, occluded_{0},
       nonFinitePoints_{0}, nonFiniteMicropolygons_{0};
   std::atomic<int64_t> boundNs_{0}, diceNs_{0}, shadeNs_{0}, hideNs_{0};
   std::atomic<int64_t> held_{0}, peakHeld_{0};  // micropolygons in shaded grids not yet released
@@ -854,8 +887,8 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
     }
   }
   BucketRange range;
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
   if (!spansEye) {
-    double x0, y0, x1, y1;
     if (!RasterBound(b, &x0, &y0, &x1, &y1)) {
       ++culled_;
       return;
@@ -921,21 +954,40 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
     exactSplit(false, piece.eyeSplits);
     return;
   }
-  const int nu = static_cast<int>(nuExact), nv = static_cast<int>(nvExact);
-  const uint64_t id = nextJob_++;
-  // Buckets before k have passed their geometry step: never reach back to them.
+  ReadyPiece ready;
+  ready.id = nextJob_++;
+  ready.nu = static_cast<int>(nuExact);
+  ready.nv = static_cast<int>(nvExact);
+  ready.range = range;
+  ready.occludable = !piece.spansEye;
+  if (ready.occludable) {
+    // Widened by more than the rounding of float projection and depth
+    // interpolation, so that the grid's samples lie inside for certain.
+    auto pad = [](double v) { return 1e-3 + 1e-5 * std::fabs(v); };
+    ready.x0 = static_cast<float>(x0 - pad(x0));
+    ready.y0 = static_cast<float>(y0 - pad(y0));
+    ready.x1 = static_cast<float>(x1 + pad(x1));
+    ready.y1 = static_cast<float>(y1 + pad(y1));
+    ready.zmin = static_cast<float>(b.min.z - (1e-6 + 1e-5 * std::fabs(b.min.z)));
+  }
+  // Bucket k waits for this geometry step; the later buckets of the range
+  // wait for the piece itself. Buckets before k have passed their geometry
+  // step: never reach back to them.
   for (int by = range.by0; by <= range.by1; ++by)
     for (int bx = range.bx0; bx <= range.bx1; ++bx)
-      if (by * bucketsX_ + bx >= k) ++slots_[by * bucketsX_ + bx].pending;
-  auto job = std::make_shared<Piece>(std::move(piece));
-  tasks_.run([this, id, job, nu, nv, range, k] { Job(id, *job, nu, nv, range, k); });
+      if (by * bucketsX_ + bx > k) ++slots_[by * bucketsX_ + bx].pending;
+  ready.piece = std::move(piece);
+  std::lock_guard<std::mutex> lock(slots_[k].mutex);
+  slots_[k].ready.push_back(std::move(ready));
 }
 
-void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range, int firstBucket) {
-  std::shared_ptr<hider::ShadedGridStorage> storage;
-  std::vector<std::shared_ptr<const hider::ShadedGridStorage>> parts;  // Sides 1: front-facing runs
-  BucketRange actual;
+ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
+  ShadedPiece out;
+  Piece& piece = ready.piece;
+  const uint64_t id = ready.id;
+  const int nu = ready.nu, nv = ready.nv;
   if (!failed_.load()) {
+    std::shared_ptr<hider::ShadedGridStorage> storage;
     try {
       Grid& grid = grids_.local();
       Clock::time_point t0 = Clock::now();
@@ -975,7 +1027,7 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
         shadedPoints_ += static_cast<uint64_t>(grid.VertexCount());
         storage->matte = piece.info->matte;
         storage->interpolation = piece.info->interpolation;
-        actual = RangeOf(x0, y0, x1, y1);
+        out.actual = RangeOf(x0, y0, x1, y1);
         DroppedMicropolygons dropped;
         if (piece.info->oneSided) DropBackfacing(grid, perspective_, dropped);
         if (piece.spansEye) DropBehindEye(grid, eyeEpsilon_, dropped);
@@ -985,31 +1037,34 @@ void Renderer::Job(uint64_t id, Piece& piece, int nu, int nv, BucketRange range,
           nonFiniteMicropolygons_ += dropped.count - droppedBefore;
           firstNonFinite_.Note(id, piece.info->record->Loc());
         }
-        if (dropped.count > 0) parts = KeptRuns(*storage, dropped);
+        if (dropped.count > 0) {
+          for (auto& part : KeptRuns(*storage, dropped)) out.grids.push_back(Held(std::move(part)));
+        } else {
+          out.grids.push_back(Held(std::move(storage)));
+        }
       }
       AddTime(shadeNs_, t1);
     } catch (...) {
       std::lock_guard<std::mutex> lock(failureMutex_);
       if (!failure_) failure_ = std::current_exception();
       failed_ = true;
-      storage.reset();
+      out = ShadedPiece();
     }
   }
   piece.prim.reset();
-  std::vector<std::shared_ptr<const hider::ShadedGridStorage>> held;  // what the buckets will sample
-  if (storage) {
-    if (parts.empty()) held.push_back(Held(std::move(storage)));
-    for (auto& part : parts) held.push_back(Held(std::move(part)));
-  }
+  return out;
+}
+
+void Renderer::Attach(uint64_t id, const ShadedPiece& shaded, const BucketRange& range, int k) {
   for (int by = range.by0; by <= range.by1; ++by)
     for (int bx = range.bx0; bx <= range.bx1; ++bx) {
-      const int k = by * bucketsX_ + bx;
-      if (k < firstBucket) continue;
-      if (!held.empty() && bx >= actual.bx0 && bx <= actual.bx1 && by >= actual.by0 && by <= actual.by1) {
-        std::lock_guard<std::mutex> lock(slots_[k].mutex);
-        for (const auto& grid : held) slots_[k].grids.emplace_back(id, grid);
+      const int b = by * bucketsX_ + bx;
+      if (b <= k) continue;
+      if (!shaded.grids.empty() && shaded.actual.Contains(bx, by)) {
+        std::lock_guard<std::mutex> lock(slots_[b].mutex);
+        for (const auto& grid : shaded.grids) slots_[b].grids.emplace_back(id, grid);
       }
-      Release(k);
+      Release(b);
     }
 }
 
@@ -1028,27 +1083,99 @@ std::shared_ptr<const hider::ShadedGridStorage> Renderer::Held(std::shared_ptr<c
       });
 }
 
+int Renderer::NextInRange(const BucketRange& r, int k) const {
+  if (r.Empty()) return -1;
+  const int bx = k % bucketsX_, by = k / bucketsX_;
+  if (by < r.by0) return r.by0 * bucketsX_ + r.bx0;
+  if (by > r.by1) return -1;
+  if (bx < r.bx0) return by * bucketsX_ + r.bx0;
+  if (bx < r.bx1) return k + 1;
+  return by < r.by1 ? (by + 1) * bucketsX_ + r.bx0 : -1;
+}
+
+void Renderer::Defer(ReadyPiece& ready, int k) {
+  const int next = NextInRange(ready.range, k);
+  if (next < 0) {
+    ++occluded_;
+    ready.piece.prim.reset();
+    return;
+  }
+  // Bucket `next` counts this piece in its pending count: it cannot have
+  // been hidden yet, and is released once the piece is in its list.
+  {
+    std::lock_guard<std::mutex> lock(slots_[next].mutex);
+    slots_[next].ready.push_back(std::move(ready));
+  }
+  Release(next);
+}
+
 void Renderer::Release(int k) {
   if (--slots_[k].pending == 0) tasks_.run([this, k] { Hide(k); });
 }
 
 void Renderer::Hide(int k) {
   Clock::time_point t0 = Clock::now();
+  int64_t shadingNs = 0;  // spent dicing and shading here: counted as dice and shade time
   BucketSlot& slot = slots_[k];
+  const int bx = k % bucketsX_, by = k / bucketsX_;
   std::vector<std::pair<uint64_t, std::shared_ptr<const hider::ShadedGridStorage>>> grids;
+  std::vector<ReadyPiece> ready;
   {
     std::lock_guard<std::mutex> lock(slot.mutex);
     grids.swap(slot.grids);
+    ready.swap(slot.ready);
   }
+  hider::Bucket* bucket = nullptr;
+  auto fail = [&] {
+    std::lock_guard<std::mutex> lock(failureMutex_);
+    if (!failure_) failure_ = std::current_exception();
+    failed_ = true;
+  };
   if (!failed_.load()) {
     try {
+      // First the grids shaded by earlier buckets, in job order.
       std::stable_sort(grids.begin(), grids.end(),
-                [](const auto& a, const auto& b) { return a.first < b.first; });
-      std::unique_ptr<hider::Bucket>& bucket = buckets_.local();
-      if (!bucket) bucket = std::make_unique<hider::Bucket>(frame_);
-      bucket->Reset(k % bucketsX_, k / bucketsX_);
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::unique_ptr<hider::Bucket>& local = buckets_.local();
+      if (!local) local = std::make_unique<hider::Bucket>(frame_);
+      bucket = local.get();
+      bucket->Reset(bx, by);
       for (const auto& g : grids) bucket->Insert(g.second->View());
-      grids.clear();
+    } catch (...) {
+      fail();
+      bucket = nullptr;
+    }
+  }
+  grids.clear();
+  // Then the pieces waiting here, nearest first (job order on equal depth,
+  // whatever order they arrived in): each is diced and shaded unless what
+  // the bucket already holds hides it.
+  std::sort(ready.begin(), ready.end(), [](const ReadyPiece& a, const ReadyPiece& b) {
+    return a.zmin < b.zmin || (a.zmin == b.zmin && a.id < b.id);
+  });
+  for (ReadyPiece& r : ready) {
+    if (bucket && settings_.occlusionCulling && r.occludable && !failed_.load() &&
+        bucket->Occluded(r.x0, r.y0, r.x1, r.y1, r.zmin)) {
+      Defer(r, k);
+      continue;
+    }
+    Clock::time_point ts = Clock::now();
+    ShadedPiece shaded = bucket ? DiceShade(r) : ShadedPiece();
+    shadingNs += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - ts).count();
+    r.piece.prim.reset();
+    if (bucket && !shaded.grids.empty() && r.range.Contains(bx, by) && shaded.actual.Contains(bx, by)) {
+      try {
+        for (const auto& grid : shaded.grids) bucket->Insert(grid->View());
+      } catch (...) {
+        fail();
+        bucket = nullptr;
+      }
+    }
+    Attach(r.id, shaded, r.range, k);
+  }
+  ready.clear();
+  if (bucket && !failed_.load()) {
+    try {
       hider::PixelBlock block;
       bucket->Resolve(block);
       hider_.DeliverBlock(block);
@@ -1058,12 +1185,10 @@ void Renderer::Hide(int k) {
       }
       ++delivered_;
     } catch (...) {
-      std::lock_guard<std::mutex> lock(failureMutex_);
-      if (!failure_) failure_ = std::current_exception();
-      failed_ = true;
+      fail();
     }
   }
-  grids.clear();
+  hideNs_ -= shadingNs;
   AddTime(hideNs_, t0);
   std::lock_guard<std::mutex> lock(schedule_);
   slot.hidden = true;
@@ -1185,6 +1310,7 @@ bool Renderer::Run(RenderStats* stats) {
     stats->micropolygons = micropolygons_;
     stats->shadedPoints = shadedPoints_;
     stats->peakHeldMicropolygons = static_cast<uint64_t>(peakHeld_.load());
+    stats->occluded = occluded_;
     stats->displacementViolations = violations_;
     stats->nonFinitePoints = nonFinitePoints_;
     stats->nonFiniteMicropolygons = nonFiniteMicropolygons_;
@@ -1298,6 +1424,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 "  primitives               %llu\n"
                 "  splits                   %llu (eye splits %llu)\n"
                 "  culled                   %llu\n"
+                "  occlusion culled         %llu (pieces hidden behind opaque depth, never diced)\n"
                 "  diced across eye plane   %llu (only what lies in front of the eye kept)\n"
                 "  grids                    %llu\n"
                 "  micropolygons            %llu (at most %llu held at once, in buckets in flight)\n"
@@ -1313,6 +1440,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 "  peak memory              %.1f MB\n",
                 static_cast<unsigned long long>(s.primitives), static_cast<unsigned long long>(s.splits),
                 static_cast<unsigned long long>(s.eyeSplits), static_cast<unsigned long long>(s.culled),
+                static_cast<unsigned long long>(s.occluded),
                 static_cast<unsigned long long>(s.eyeClipped), static_cast<unsigned long long>(s.grids),
                 static_cast<unsigned long long>(s.micropolygons),
                 static_cast<unsigned long long>(s.peakHeldMicropolygons),

@@ -46,17 +46,40 @@
 //
 // Scheduling. Buckets are visited in scan order by one serial "geometry"
 // step: pieces wait in the queue of the first bucket (in scan order) that
-// their raster bound touches, and only there are they split further or
-// turned into a dice job. Dice-and-shade jobs and bucket hiding run as TBB
-// tasks; a bucket is hidden once its geometry step has run and every job
-// overlapping it has finished; its grids are inserted in job order, so the
-// image does not depend on the thread count. A shaded grid is shared by all
-// the buckets it overlaps and freed when the last of them is done. The
-// geometry step stays at most 2 * threads + 2 buckets ahead of the oldest
+// their raster bound touches, and only there are they split further. A
+// piece small enough to dice gets its rates and a job number (the order of
+// the geometry step, the same for any thread count) and goes to that
+// bucket's ready list; it is not diced yet. Bucket hiding runs as TBB tasks:
+// a bucket is hidden once its geometry step has run and every piece or grid
+// that may still reach it has settled (its pending count: one for its
+// geometry step, one per piece whose range holds it from a bucket before
+// it). Its hide step first inserts the grids earlier buckets shaded for it,
+// in job order, then takes its ready pieces nearest first (by the near depth
+// of the widened bound, then job number, whatever order they arrived in).
+// Occlusion culling: when every sample of the bucket inside a piece's
+// raster bound already holds an opaque point (opacity at or above
+// othreshold, matte or not; transparent points never occlude) nearer than
+// the piece's near depth, the piece cannot show there; it moves to the next
+// bucket of its range in scan order (whose pending count already held it),
+// and when there is none it is dropped undiced (RenderStats::occluded).
+// Otherwise the hide step dices, displaces, shades and projects it right
+// there, inserts it, and hands the shaded grid to the later buckets of its
+// range (shaded once, shared, freed when the last of them is done). So the
+// back of a closed sphere and whatever stands behind a wall are never
+// shaded, and, since a piece is dropped only where it could not have left a
+// visible point, the image is the one an unculled render makes (up to which
+// grid wins an exact depth tie between different grids, decided by their
+// insertion order). RenderSettings::occlusionCulling turns it off (tests).
+// Pieces spanning the eye plane have no raster bound and are never culled.
+// Dicing and shading thus run inside hide tasks; parallelism comes from the
+// buckets in flight: a bucket waits for the buckets before it whose pieces
+// reach it (the one to its left and those above), a wavefront across rows.
+// The geometry step stays at most 2 * threads + 2 buckets ahead of the oldest
 // unfinished bucket, so memory follows the buckets in flight: what is held
-// is those buckets' grids and the grids reaching from them into later
-// buckets (at most about one row of buckets), whatever the size of the
-// scene (RenderStats::peakHeldMicropolygons measures it).
+// is those buckets' grids and pieces and the grids reaching from them into
+// later buckets (at most about one row of buckets), whatever the size of the
+// scene (RenderStats::peakHeldMicropolygons measures it). No deadlock: the oldest unhidden bucket waits only on its own geometry step
+// (inside the window) and on pieces of hidden buckets, all settled.
 //
 // Shading (shading.h). Each shader name is found once per render in the
 // "shader" search path (NAME.slo, else NAME.sl compiled) and run by the SIMD
@@ -107,6 +130,7 @@ struct RenderStats {
   uint64_t eyeSplits = 0;        ///< splits made because a piece spanned the eye plane
   uint64_t eyeClipped = 0;       ///< pieces diced across the eye plane (only what lies in front kept)
   uint64_t culled = 0;           ///< pieces culled (frustum, clipping, backfacing grids)
+  uint64_t occluded = 0;         ///< pieces hidden behind opaque depth in every bucket they reach, never diced
   uint64_t grids = 0;            ///< grids diced
   uint64_t micropolygons = 0;    ///< micropolygons diced
   uint64_t shadedPoints = 0;     ///< grid vertices shaded
@@ -142,6 +166,10 @@ struct RenderSettings {
   /// Called (serialised) with every grid once it is displaced and shaded, in
   /// camera space, before projection (tests check seams with it).
   std::function<void(const Grid&)> onGrid;
+  /// Occlusion culling: a piece whose bound lies behind the opaque depth a
+  /// bucket already holds is not diced or shaded for it. Off only to check
+  /// that it changes nothing visible (tests); the image is the same either way.
+  bool occlusionCulling = true;
 };
 
 /// Renders one world block. Problems (bad display, unknown filter, ...) go to

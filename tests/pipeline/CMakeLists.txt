@@ -11,6 +11,10 @@ add_executable(pipeline_shading_test shading_test.cpp)
 target_link_libraries(pipeline_shading_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_shading_test DISCOVERY_TIMEOUT 60)
 
+add_executable(pipeline_occlusion_test occlusion_test.cpp)
+target_link_libraries(pipeline_occlusion_test PRIVATE pipeline_test_render GTest::gtest_main)
+gtest_discover_tests(pipeline_occlusion_test DISCOVERY_TIMEOUT 60)
+
 add_test(NAME pipeline.stats_profile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stats_profile.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
 

@@ -41,6 +41,7 @@ struct RenderOptions {
   slvm::vm::Profile* profile = nullptr;            ///< RenderSettings::profile
   std::function<void(const reyes::Grid&)> onGrid;  ///< RenderSettings::onGrid
   bool writeDisplays = false;                      ///< also write the RIB's Displays (shadow passes)
+  bool occlusionCulling = true;                    ///< RenderSettings::occlusionCulling
 };
 
 /// Renders every world block of `rib` (file name "test.rib") with the

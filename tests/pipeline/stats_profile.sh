@@ -12,7 +12,7 @@ printf 'Display "%s/p.exr" "openexr" "rgba"\nFormat 48 32 1\nProjection "perspec
 # --stats: every counter the issue names, with the behind-the-camera sphere culled.
 out=$("$reyes" --stats --shaderpath "$root/shaders" "$tmp/p.rib" 2>&1); rc=$?
 [ $rc -eq 0 ] && ok || bad "--stats: rc=$rc out=$out"
-for field in "primitives  *2" "splits" "eye splits" "culled  *[1-9]" "grids  *[1-9]" "micropolygons  *[1-9]" \
+for field in "primitives  *2" "splits" "eye splits" "culled  *[1-9]" "occlusion culled  *[1-9]" "grids  *[1-9]" "micropolygons  *[1-9]" \
              "shaded points  *[1-9]" "displacement violations  *0" "time bound/split" "time dice" "time shade" \
              "time hide" "time total" "peak memory"; do
   grep -q "$field" <<<"$out" && ok || bad "--stats lacks '$field': $out"
