@@ -164,7 +164,8 @@ struct RenderSettings {
   /// Null: the uncounted dispatch loop runs (no cost).
   slvm::vm::Profile* profile = nullptr;
   /// Called (serialised) with every grid once it is displaced and shaded, in
-  /// camera space, before projection (tests check seams with it).
+  /// camera space, before projection (tests check seams with it). Pieces
+  /// that occlusion culling drops are never diced and never reach it.
   std::function<void(const Grid&)> onGrid;
   /// Occlusion culling: a piece whose bound lies behind the opaque depth a
   /// bucket already holds is not diced or shaded for it. Off only to check

@@ -299,6 +299,9 @@ DicedGrids RenderGrids(const std::string& rib, const std::string& shaderPath = "
   DicedGrids out;
   pipelinetest::RenderOptions how;
   how.shaderPath = shaderPath;
+  // Every grid of the surface, hidden ones too: the seam checks need the
+  // neighbours behind the front, which occlusion culling would never dice.
+  how.occlusionCulling = false;
   how.onGrid = [&](const reyes::Grid& g) { out.grids.push_back(g); };
   out.image = pipelinetest::Render(rib, how);
   EXPECT_EQ(out.image.errors, 0) << out.image.FirstLine();

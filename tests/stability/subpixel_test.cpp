@@ -49,8 +49,12 @@ TEST(StabilitySubpixel, TinyShadingRateOnASmallSphereIsCorrectAndBounded) {
   const int size = 32;
   const double radiusPx = 3.0, side = 0.1;
   const std::string r = std::to_string(radiusPx * 2.0 / size);
-  RenderedImage image = RenderRib(OrthoHeader(size, "ShadingRate 0.01\n") + "WorldBegin\nSurface \"constant\"\n"
-                                  "Translate 0 0 5\nSphere " + r + " -" + r + " " + r + " 360\nWorldEnd\n");
+  // The counts below are of the whole closed sphere: occlusion culling,
+  // which never dices its back half, is off.
+  pipelinetest::RenderOptions how;
+  how.occlusionCulling = false;
+  RenderedImage image = pipelinetest::Render(OrthoHeader(size, "ShadingRate 0.01\n") + "WorldBegin\nSurface \"constant\"\n"
+                               "Translate 0 0 5\nSphere " + r + " -" + r + " " + r + " 360\nWorldEnd\n", how);
   ASSERT_EQ(image.errors, 0) << (image.lines.empty() ? "" : image.lines.front());
   const double around = 2 * kPi * radiusPx / side, along = kPi * radiusPx / side;
   EXPECT_GE(double(image.stats.micropolygons), around * along);
