@@ -56,15 +56,18 @@ TEST(Pipeline, IdenticalPixelsForOneTwoAndEightThreads) {
   EXPECT_EQ(one.stats.grids, eight.stats.grids);
 }
 
-TEST(Pipeline, ASingleBucketHoldsEveryMicropolygonAtOnce) {
-  // One 16 x 16 bucket: every grid waits for it, so at its hide step all the
-  // micropolygons diced are held together.
+TEST(Pipeline, ASingleBucketHoldsOneGridAtATime) {
+  // One 16 x 16 bucket: its hide step dices each piece, samples it and lets
+  // it go (no later bucket needs it), so one grid at a time is held: at most
+  // "gridsize" (16) micropolygons, though 256 are diced in all.
   Image image = Render("Format 16 16 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
                        "Option \"limits\" \"gridsize\" [16]\nWorldBegin\nTranslate 0 0 5\n"
                        "Patch \"bilinear\" \"P\" [-0.9 -0.9 0  0.9 -0.9 0  -0.9 0.9 0  0.9 0.9 0]\nWorldEnd\n");
   EXPECT_EQ(image.stats.bucketsTotal, 1u);
   EXPECT_GT(image.stats.grids, 4u);
-  EXPECT_EQ(image.stats.peakHeldMicropolygons, image.stats.micropolygons);
+  EXPECT_EQ(image.stats.micropolygons, 256u);  // 0.9 * 2 * 8 = 14.4 pixels a side: 16 x 16 micropolygons
+  EXPECT_GT(image.stats.peakHeldMicropolygons, 0u);
+  EXPECT_LE(image.stats.peakHeldMicropolygons, 16u);
 }
 
 TEST(Pipeline, MicropolygonsHeldFollowTheBucketsInFlightNotTheScene) {
