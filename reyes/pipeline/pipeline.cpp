@@ -471,7 +471,7 @@ class Renderer {
     regionY1_ = crop.y1 + marginY_ + 1.0;
     maxEdge_ = 2.0 * (o.xResolution + o.yResolution);
     int threads = tbb::this_task_arena::max_concurrency();
-    window_ = 2 * threads + 2;
+    window_ = bucketsX_ + 2 * threads + 2;
     slots_ = std::make_unique<BucketSlot[]>(static_cast<size_t>(bucketsX_) * bucketsY_ + 1);
   }
 

@@ -74,12 +74,16 @@
 // Dicing and shading thus run inside hide tasks; parallelism comes from the
 // buckets in flight: a bucket waits for the buckets before it whose pieces
 // reach it (the one to its left and those above), a wavefront across rows.
-// The geometry step stays at most 2 * threads + 2 buckets ahead of the oldest
-// unfinished bucket, so memory follows the buckets in flight: what is held
+// The geometry step stays at most one row of buckets plus 2 * threads + 2
+// ahead of the oldest unfinished bucket: the row ahead lets the wavefront
+// run (with only a few buckets of one row in flight, each waiting for its
+// left neighbour, the hides ran one after another: 2 threads were 1.2-1.5x
+// one instead of 1.7-2x). Memory follows the buckets in flight: what is held
 // is those buckets' grids and pieces and the grids reaching from them into
-// later buckets (at most about one row of buckets), whatever the size of the
-// scene (RenderStats::peakHeldMicropolygons measures it). No deadlock: the oldest unhidden bucket waits only on its own geometry step
-// (inside the window) and on pieces of hidden buckets, all settled.
+// later buckets, whatever the size of the scene
+// (RenderStats::peakHeldMicropolygons measures it). No deadlock: the oldest
+// unhidden bucket waits only on its own geometry step (inside the window)
+// and on pieces of hidden buckets, all settled.
 //
 // Shading (shading.h). Each shader name is found once per render in the
 // "shader" search path (NAME.slo, else NAME.sl compiled) and run by the SIMD

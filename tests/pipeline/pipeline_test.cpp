@@ -73,10 +73,10 @@ TEST(Pipeline, ASingleBucketHoldsOneGridAtATime) {
 TEST(Pipeline, MicropolygonsHeldFollowTheBucketsInFlightNotTheScene) {
   // 32 spheres stacked down a 32 x 1024 image, one per 32 x 32 block (2 x 2
   // buckets): 64 bucket rows. At most a few buckets are in flight (the
-  // geometry step runs 2 * threads + 2 buckets ahead of the oldest unhidden
-  // one, and a grid lives until the last bucket it overlaps is hidden), so
-  // at any time only the spheres of about 3 bucket rows are held: at most 4
-  // of the 32, an eighth of the scene.
+  // geometry step runs one row plus 2 * threads + 2 buckets ahead of the
+  // oldest unhidden one, 8 buckets at most here, and a grid lives until the
+  // last bucket it overlaps is hidden), so at any time only the spheres of
+  // about 4 bucket rows are held: at most 4 of the 32, an eighth of the scene.
   std::string rib = "Format 32 1024 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
                     "ScreenWindow -1 1 -32 32\nShadingRate 0.25\nWorldBegin\nTranslate 0 0 5\n";
   for (int i = 0; i < 32; ++i)
