@@ -508,6 +508,7 @@ class Renderer {
   std::shared_ptr<const hider::ShadedGridStorage> Held(std::shared_ptr<const hider::ShadedGridStorage> grid);
   void Release(int k);
   void Hide(int k);
+  /// Records the exception being handled (the first one wins) and stops the render; call from a catch block.
   void Fail();
 
   const Scene& scene_;
@@ -1045,9 +1046,7 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
       }
       AddTime(shadeNs_, t1);
     } catch (...) {
-      std::lock_guard<std::mutex> lock(failureMutex_);
-      if (!failure_) failure_ = std::current_exception();
-      failed_ = true;
+      Fail();
       out = ShadedPiece();
     }
   }
@@ -1113,6 +1112,12 @@ void Renderer::Release(int k) {
   if (--slots_[k].pending == 0) tasks_.run([this, k] { Hide(k); });
 }
 
+void Renderer::Fail() {
+  std::lock_guard<std::mutex> lock(failureMutex_);
+  if (!failure_) failure_ = std::current_exception();
+  failed_ = true;
+}
+
 void Renderer::Hide(int k) {
   Clock::time_point t0 = Clock::now();
   int64_t shadingNs = 0;  // spent dicing and shading here: counted as dice and shade time
@@ -1126,11 +1131,6 @@ void Renderer::Hide(int k) {
     ready.swap(slot.ready);
   }
   hider::Bucket* bucket = nullptr;
-  auto fail = [&] {
-    std::lock_guard<std::mutex> lock(failureMutex_);
-    if (!failure_) failure_ = std::current_exception();
-    failed_ = true;
-  };
   if (!failed_.load()) {
     try {
       // First the grids shaded by earlier buckets, in job order.
@@ -1142,7 +1142,7 @@ void Renderer::Hide(int k) {
       bucket->Reset(bx, by);
       for (const auto& g : grids) bucket->Insert(g.second->View());
     } catch (...) {
-      fail();
+      Fail();
       bucket = nullptr;
     }
   }
@@ -1167,7 +1167,7 @@ void Renderer::Hide(int k) {
       try {
         for (const auto& grid : shaded.grids) bucket->Insert(grid->View());
       } catch (...) {
-        fail();
+        Fail();
         bucket = nullptr;
       }
     }
@@ -1185,7 +1185,7 @@ void Renderer::Hide(int k) {
       }
       ++delivered_;
     } catch (...) {
-      fail();
+      Fail();
     }
   }
   hideNs_ -= shadingNs;
@@ -1234,9 +1234,7 @@ void Renderer::Geometry(int k) {
       Process(std::move(piece), k, stack);
     }
   } catch (...) {
-    std::lock_guard<std::mutex> lock(failureMutex_);
-    if (!failure_) failure_ = std::current_exception();
-    failed_ = true;
+    Fail();
   }
   AddTime(boundNs_, t0);
   Release(k);
