@@ -30,8 +30,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Splits of a piece across the eye plane before the rest is culled.
-constexpr int kEyeSplitLimit = 16;
+/// Halvings of a root across the eye plane: what still spans it after that
+/// many (a surface through the eye point itself) is diced and clipped.
+constexpr int kEyeSplitLimit = 40;
 /// Largest micropolygon count along one parameter direction of a root.
 constexpr double kMaxRootRate = 32768.0;
 /// Test grid used to measure a root in raster space.
@@ -104,11 +105,23 @@ struct RootDensity {
   double u = 1.0, v = 1.0;
 };
 
+/// Where an eye-split leaf meets a neighbour leaf diced more coarsely along
+/// their shared edge: the finer one moves its vertices there onto the
+/// coarser one's edge, so the two meet without a crack (T-junctions lie on
+/// the coarse edge). Parameters are the surface's own (ParamRange).
+struct EdgeSnap {
+  bool alongU = true;  ///< the edge runs along u at v = line (else along v at u = line)
+  double line = 0.0;
+  double a = 0.0, b = 0.0;  ///< the shared part of the edge
+  double coarse = 1.0;      ///< the neighbour's micropolygons per unit parameter along it (a power of two)
+};
+
 /// A primitive or a piece of one, waiting to be split or diced.
 struct Piece {
   std::unique_ptr<primitives::Primitive> prim;
   const RecordInfo* info = nullptr;
   std::shared_ptr<const RootDensity> root;  ///< null until measured
+  std::shared_ptr<const std::vector<EdgeSnap>> snaps;  ///< eye-split leaves only; kept with the root
   int eyeSplits = 0;
   bool spansEye = false;  ///< diced across the eye plane: keep only what lies in front
 };
@@ -404,6 +417,44 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hide
   return runs;
 }
 
+/// Moves the vertices of a grid's edges that meet a coarser neighbour
+/// (EdgeSnap) onto that neighbour's edge: a vertex between two of the
+/// neighbour's vertices becomes their linear blend. Those two are vertices
+/// of this grid as well (the densities nest), displaced alike, so the two
+/// edges are one polyline. A vertex whose neighbour vertices lie beyond this
+/// grid's ends is left where it is (EyeSplit's densities prevent that for
+/// whole leaves).
+void SnapEdges(Grid& grid, const primitives::ParamRange& range, const std::vector<EdgeSnap>& snaps) {
+  const size_t n = static_cast<size_t>(grid.VertexCount());
+  if (grid.P.size() < 3 * n) return;
+  for (const EdgeSnap& snap : snaps) {
+    const bool alongU = snap.alongU;
+    const double lo = alongU ? range.u0 : range.v0, hi = alongU ? range.u1 : range.v1;
+    const double across0 = alongU ? range.v0 : range.u0, across1 = alongU ? range.v1 : range.u1;
+    const int count = alongU ? grid.nu : grid.nv;
+    int line;  // the grid row (alongU) or column on the snapped edge
+    if (snap.line == across0) line = 0;
+    else if (snap.line == across1) line = alongU ? grid.nv : grid.nu;
+    else continue;
+    const double fine = count / (hi - lo);
+    auto index = [&](int k) {
+      return static_cast<size_t>(alongU ? grid.Index(k, line) : grid.Index(line, k));
+    };
+    for (int k = 1; k < count; ++k) {
+      const double t = (1.0 - double(k) / count) * lo + (double(k) / count) * hi;  // as Dice evaluates it
+      if (t < snap.a || t > snap.b) continue;
+      const double t0 = std::floor(t * snap.coarse) / snap.coarse, t1 = t0 + 1.0 / snap.coarse;
+      if (t0 == t || t0 < lo || t1 > hi) continue;
+      const int k0 = static_cast<int>(std::lround((t0 - lo) * fine));
+      const int k1 = static_cast<int>(std::lround((t1 - lo) * fine));
+      const float w = static_cast<float>((t - t0) * snap.coarse);
+      const size_t at = index(k), a = index(k0), b = index(k1);
+      for (size_t c = 0; c < 3; ++c)
+        grid.P[c * n + at] = (1.0f - w) * grid.P[c * n + a] + w * grid.P[c * n + b];
+    }
+  }
+}
+
 /// The primitive of the lowest-numbered job that met a problem: the place a
 /// once-per-render warning names, the same for any thread count.
 class FirstJob {
@@ -487,6 +538,17 @@ class Renderer {
   void StartGeometryLocked();
   void Geometry(int k);
   void Process(Piece piece, int k, std::vector<Piece>& stack);
+  /// Halves a root that spans the eye plane until its parts lie in front,
+  /// are culled or reach kEyeSplitLimit; pushes the parts onto `stack` as
+  /// roots of their own, each with its dice density and its EdgeSnaps.
+  void EyeSplit(Piece root, std::vector<Piece>& stack);
+  /// Splits a piece and pushes its parts onto `out` (last part first); they
+  /// keep its dice density and EdgeSnaps when `keepRoot`.
+  void SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
+                 std::vector<Piece>& out);
+  /// The piece's camera-space bound widened by its displacement bound.
+  Bound3 WidenedBound(const Piece& piece) const;
+  bool SpansEye(const Bound3& b) const { return perspective_ && b.min.z < eyeEpsilon_; }
   bool Culled(const Bound3& b) const;
   BucketRange RangeOf(double x0, double y0, double x1, double y1) const;
   bool RasterBound(const Bound3& b, double* x0, double* y0, double* x1, double* y1) const;
@@ -834,11 +896,13 @@ std::shared_ptr<const RootDensity> Renderer::MeasureAggregate(const Piece& piece
       for (auto& q : parts) todo.push_back(std::move(q));
       continue;
     }
-    Bound3 b = p->Bound();
-    if (Culled(b)) continue;  // an off-screen face must not set the rate of the rest
     Piece face;
     face.prim = std::move(p);
     face.info = piece.info;
+    // An off-screen face must not set the rate of the rest; a face spanning
+    // the eye plane is eye-split and measured on its own (EyeSplit).
+    const Bound3 b = WidenedBound(face);
+    if (Culled(b) || SpansEye(b)) continue;
     std::shared_ptr<const RootDensity> d = MeasureRoot(face);
     densest = std::max({densest, d->u, d->v});
   }
@@ -847,41 +911,169 @@ std::shared_ptr<const RootDensity> Renderer::MeasureAggregate(const Piece& piece
   return density;
 }
 
-void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
+void Renderer::SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
+                         std::vector<Piece>& out) {
+  std::vector<std::unique_ptr<primitives::Primitive>> parts;
+  piece.prim->Split(direction, parts);
+  ++splits_;
+  for (size_t i = parts.size(); i-- > 0;) {
+    if (!parts[i]) continue;
+    Piece child;
+    child.prim = std::move(parts[i]);
+    child.info = piece.info;
+    child.root = keepRoot ? piece.root : nullptr;
+    child.snaps = keepRoot ? piece.snaps : nullptr;
+    child.eyeSplits = eyeSplits;
+    out.push_back(std::move(child));
+  }
+}
+
+Bound3 Renderer::WidenedBound(const Piece& piece) const {
   Bound3 b = piece.prim->Bound();
   const double r = piece.info->displacementRadius;
   if (r > 0.0 && !b.IsEmpty()) {
     b.min -= Vec3(r);
     b.max += Vec3(r);
   }
+  return b;
+}
+
+namespace {
+
+/// The smallest dice density (per unit parameter, a power of two) that
+/// puts a vertex on both ends of an extent: 1 / extent for a dyadic extent
+/// below 1, else 1.
+double LatticeDensity(double extent) {
+  return extent < 1.0 ? PowerOfTwoAtLeast(1.0 / std::max(extent, 1e-300)) : 1.0;
+}
+
+/// Length of the overlap of [a0, a1] and [b0, b1] (negative when apart).
+double Overlap(double a0, double a1, double b0, double b1) { return std::min(a1, b1) - std::max(a0, b0); }
+
+}  // namespace
+
+void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
+  // Halve (at parameter midpoints, so every range stays dyadic) whatever
+  // still spans the eye plane; the frustum test culls the parts beside the
+  // eye, behind it, or outside the view. Bounded: kEyeSplitLimit halvings.
+  std::vector<Piece> todo, leaves;
+  std::vector<uint8_t> spanning;
+  todo.push_back(std::move(root));
+  while (!todo.empty()) {
+    Piece p = std::move(todo.back());
+    todo.pop_back();
+    const Bound3 b = WidenedBound(p);
+    if (Culled(b)) {
+      ++culled_;
+      continue;
+    }
+    const bool spans = SpansEye(b);
+    if (spans && p.eyeSplits < kEyeSplitLimit) {
+      ++eyeSplits_;
+      SplitInto(p, primitives::SplitDirection::Auto, false, p.eyeSplits + 1, todo);
+      continue;
+    }
+    if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
+    p.root = nullptr;
+    p.snaps = nullptr;
+    spanning.push_back(spans);
+    leaves.push_back(std::move(p));
+  }
+  // Each leaf dices at its own density: the parts near the eye are far
+  // larger on screen than those far away, and one density for all would be
+  // too coarse near or enormous far. Densities are powers of two per unit
+  // parameter, at least one micropolygon per leaf side, so the vertices of
+  // two neighbours along their shared edge nest (the coarser one's are
+  // among the finer one's, at the same parameters: bit-identical).
+  struct LeafDice {
+    const primitives::ParametricSurface* surface = nullptr;
+    double du = 1.0, dv = 1.0;
+  };
+  std::vector<LeafDice> dice(leaves.size());
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    std::shared_ptr<const RootDensity> d = spanning[i] ? MeasureRoot(leaves[i], true) : nullptr;
+    if (!d) d = MeasureRoot(leaves[i]);
+    LeafDice& l = dice[i];
+    l.surface = dynamic_cast<const primitives::ParametricSurface*>(leaves[i].prim.get());
+    l.du = PowerOfTwoAtLeast(d->u);
+    l.dv = PowerOfTwoAtLeast(d->v);
+    if (l.surface) {
+      const primitives::ParamRange& r = l.surface->Range();
+      l.du = std::max(l.du, LatticeDensity(r.u1 - r.u0));
+      l.dv = std::max(l.dv, LatticeDensity(r.v1 - r.v0));
+    }
+  }
+  // Neighbours sharing an edge: each dices at least one vertex per unit of
+  // the other's lattice along it, so that the ends of the finer one's edge
+  // (and of the pieces size splits cut from it) are vertices of the coarser
+  // one; then the finer one snaps its vertices in between onto the coarser
+  // one's edge (EdgeSnap).
+  auto sharedAlongU = [](const primitives::ParamRange& a, const primitives::ParamRange& b) {
+    return (a.v1 == b.v0 || a.v0 == b.v1) && Overlap(a.u0, a.u1, b.u0, b.u1) > 0.0;
+  };
+  auto sharedAlongV = [](const primitives::ParamRange& a, const primitives::ParamRange& b) {
+    return (a.u1 == b.u0 || a.u0 == b.u1) && Overlap(a.v0, a.v1, b.v0, b.v1) > 0.0;
+  };
+  for (size_t i = 0; i < dice.size(); ++i)
+    for (size_t j = i + 1; j < dice.size(); ++j) {
+      if (!dice[i].surface || !dice[j].surface) continue;
+      const primitives::ParamRange &a = dice[i].surface->Range(), &b = dice[j].surface->Range();
+      if (sharedAlongU(a, b)) {
+        dice[i].du = std::max(dice[i].du, LatticeDensity(b.u1 - b.u0));
+        dice[j].du = std::max(dice[j].du, LatticeDensity(a.u1 - a.u0));
+      }
+      if (sharedAlongV(a, b)) {
+        dice[i].dv = std::max(dice[i].dv, LatticeDensity(b.v1 - b.v0));
+        dice[j].dv = std::max(dice[j].dv, LatticeDensity(a.v1 - a.v0));
+      }
+    }
+  for (size_t i = leaves.size(); i-- > 0;) {
+    auto snaps = std::make_shared<std::vector<EdgeSnap>>();
+    if (dice[i].surface) {
+      const primitives::ParamRange& a = dice[i].surface->Range();
+      for (size_t j = 0; j < dice.size(); ++j) {
+        if (j == i || !dice[j].surface) continue;
+        const primitives::ParamRange& b = dice[j].surface->Range();
+        if (sharedAlongU(a, b) && dice[j].du < dice[i].du)
+          snaps->push_back({true, a.v1 == b.v0 ? a.v1 : a.v0, std::max(a.u0, b.u0), std::min(a.u1, b.u1), dice[j].du});
+        if (sharedAlongV(a, b) && dice[j].dv < dice[i].dv)
+          snaps->push_back({false, a.u1 == b.u0 ? a.u1 : a.u0, std::max(a.v0, b.v0), std::min(a.v1, b.v1), dice[j].dv});
+      }
+    }
+    auto density = std::make_shared<RootDensity>();
+    density->u = dice[i].du;
+    density->v = dice[i].dv;
+    leaves[i].root = std::move(density);
+    if (!snaps->empty()) leaves[i].snaps = std::move(snaps);
+    stack.push_back(std::move(leaves[i]));
+  }
+}
+
+void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
+  const Bound3 b = WidenedBound(piece);
   if (Culled(b)) {
     ++culled_;
     return;
   }
   auto split = [&](primitives::SplitDirection direction, bool keepRoot, int eyeSplits) {
-    std::vector<std::unique_ptr<primitives::Primitive>> parts;
-    piece.prim->Split(direction, parts);
-    ++splits_;
-    for (size_t i = parts.size(); i-- > 0;) {
-      if (!parts[i]) continue;
-      Piece child;
-      child.prim = std::move(parts[i]);
-      child.info = piece.info;
-      child.root = keepRoot ? piece.root : nullptr;
-      child.eyeSplits = eyeSplits;
-      stack.push_back(std::move(child));
-    }
+    SplitInto(piece, direction, keepRoot, eyeSplits, stack);
   };
   // An aggregate (polygon mesh, concave polygon) measures all its faces at
   // once, so that they share one dice density and edges between faces dice
-  // alike; any other root measures itself.
+  // alike; any other root measures itself. A diceable piece spanning the eye
+  // plane is eye-split first (its own parts become roots), whatever density
+  // it came with: an aggregate's faces that span it are measured there.
   const bool aggregate = !piece.prim->Diceable();
-  const bool spansEye = perspective_ && b.min.z < eyeEpsilon_;
+  const bool spansEye = SpansEye(b);
+  if (spansEye && !aggregate && piece.eyeSplits < kEyeSplitLimit) {
+    EyeSplit(std::move(piece), stack);
+    return;
+  }
   if (!piece.root) {
     if (aggregate) {
       piece.root = MeasureAggregate(piece);
     } else {
-      // A root spanning the eye plane is measured on its edges well on
+      // A part left spanning the eye plane is measured on its edges well on
       // screen: those reaching towards the eye plane project without bound.
       if (spansEye) piece.root = MeasureRoot(piece, true);
       if (!piece.root) piece.root = MeasureRoot(piece);
@@ -922,23 +1114,14 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   // boundary, which is exact for any rate.)
   const bool evenU = std::fmod(nuExact, 2.0) == 0.0 || extentU >= 2.0;
   const bool evenV = std::fmod(nvExact, 2.0) == 0.0 || extentV >= 2.0;
-  // preferLonger: of two exact directions cut the longer side in camera space
-  // (eye splits), else the larger rate (size splits).
-  auto exactSplit = [&](bool preferLonger, int eyeSplits) {
-    bool alongU = evenU;
-    if (evenU && evenV) alongU = preferLonger && surface ? surface->LongerInU() : nuExact >= nvExact;
-    split(alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, true, eyeSplits);
+  // Of two exact directions, cut the larger rate.
+  auto exactSplit = [&] {
+    const bool alongU = evenU && (!evenV || nuExact >= nvExact);
+    split(alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, true, piece.eyeSplits);
   };
   if (spansEye) {
-    // Split exactly (so the parts still meet without cracks) until the parts
-    // are in front or behind. A part that cannot be halved exactly any more
-    // is small (at most 7 micropolygons each way): it is diced whole and only
-    // its micropolygons in front of the eye plane are kept.
-    if (piece.eyeSplits < kEyeSplitLimit && (evenU || evenV)) {
-      ++eyeSplits_;
-      exactSplit(true, piece.eyeSplits + 1);
-      return;
-    }
+    // Still spanning after kEyeSplitLimit halvings (a surface through the
+    // eye point): diced whole, and only its micropolygons in front kept.
     ++eyeClipped_;
     piece.spansEye = true;
     // Its projection has no bound: every bucket from here on may see it.
@@ -952,7 +1135,7 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
     }
   }
   if (nuExact * nvExact > gridSize_ && (evenU || evenV)) {
-    exactSplit(false, piece.eyeSplits);
+    exactSplit();
     return;
   }
   ReadyPiece ready;
@@ -1014,6 +1197,9 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
             firstViolation_.Note(id, piece.info->record->Loc());
           }
         }
+        if (piece.snaps)
+          if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get()))
+            SnapEdges(grid, surface->Range(), *piece.snaps);
         if (settings_.onGrid) {
           std::lock_guard<std::mutex> lock(blockMutex_);
           settings_.onGrid(grid);

@@ -35,14 +35,29 @@
 // one density per root (per mesh) set by its largest on-screen
 // micropolygon over-dices the parts (faces) that project smaller.
 //
-// The eye plane. A piece whose bound spans the eye plane is measured like
-// any root and then halved exactly (as above) until its parts lie in front
-// or behind; parts behind are culled. A part that cannot be halved exactly
-// any more (odd rates, at most 7 micropolygons each way) or that reached
-// the eye-split limit is diced whole, and only its micropolygons with all
-// four vertices in front of the eye (z > min(near, 1e-4)) are kept
-// (RenderStats::eyeClipped counts such parts). Nothing hangs and nothing in
-// front of the eye is lost except micropolygons touching the eye plane.
+// The eye plane. A piece whose bound spans the eye plane (a ground plane
+// or sky dome reaching behind the camera, a room seen from inside) is not
+// measured as a whole: one density for parts near the eye and far away
+// would be too coarse near or enormous far. It is halved at parameter
+// midpoints (the longer side in camera space) until each part lies in
+// front of the eye, is culled by the frustum (the parts beside and behind
+// the eye are), or has been halved kEyeSplitLimit (40) times; each part is
+// then a root of its own, diced at a power of two micropolygons per unit
+// parameter, at least one per side of itself and of each neighbour part it
+// shares an edge with. So along a shared edge the coarser part's vertices
+// are vertices of the finer one, at the same parameters (bit-identical,
+// displaced alike), and the finer one moves its vertices in between onto
+// the coarser one's edge after displacement (EdgeSnap): the parts meet
+// without cracks, with T-junctions on straight micropolygon edges. (One
+// case is left: a piece that size splits cut smaller than its coarser
+// neighbour's micropolygon keeps its vertices there.) An aggregate spanning
+// the eye plane shares one density among its faces in front, as below; its
+// faces spanning the plane are eye-split on their own. Only a surface
+// through the eye point itself still spans the plane after the limit: that
+// part is diced whole, and only its micropolygons with all four vertices in
+// front of the eye (z > min(near, 1e-4)) are kept (RenderStats::eyeClipped).
+// Parts in front have a raster bound, so occlusion culling treats them like
+// any piece.
 //
 // Scheduling. Buckets are visited in scan order by one serial "geometry"
 // step: pieces wait in the queue of the first bucket (in scan order) that
@@ -70,7 +85,7 @@
 // visible point, the image is the one an unculled render makes (up to which
 // grid wins an exact depth tie between different grids, decided by their
 // insertion order). RenderSettings::occlusionCulling turns it off (tests).
-// Pieces spanning the eye plane have no raster bound and are never culled.
+// Parts still spanning the eye plane have no raster bound and are never culled.
 // Dicing and shading thus run inside hide tasks; parallelism comes from the
 // buckets in flight: a bucket waits for the buckets before it whose pieces
 // reach it (the one to its left and those above), a wavefront across rows.

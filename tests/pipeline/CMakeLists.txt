@@ -7,6 +7,10 @@ add_executable(pipeline_test pipeline_test.cpp)
 target_link_libraries(pipeline_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_test DISCOVERY_TIMEOUT 60)
 
+add_executable(pipeline_eye_plane_test eye_plane_test.cpp)
+target_link_libraries(pipeline_eye_plane_test PRIVATE pipeline_test_render GTest::gtest_main)
+gtest_discover_tests(pipeline_eye_plane_test DISCOVERY_TIMEOUT 60)
+
 add_executable(pipeline_shading_test shading_test.cpp)
 target_link_libraries(pipeline_shading_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_shading_test DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -345,6 +346,72 @@ int UnsharedEdgeVertices(const DicedGrids& d, Skip skip, int* checked, double ta
   return unshared;
 }
 
+/// Boundary vertices of the grids (as UnsharedEdgeVertices counts them)
+/// that are neither a boundary vertex of another grid nor on a boundary
+/// edge of another grid within a rounding error: the vertices of a crack.
+/// A T-junction, a vertex of a finer grid on the straight edge of a coarser
+/// neighbour, leaves no gap and is not counted.
+template <class Skip>
+int CrackVertices(const DicedGrids& d, Skip skip, int* checked, double tanHalfFov) {
+  using V = std::array<double, 3>;
+  std::map<std::tuple<float, float, float>, std::vector<size_t>> owners;
+  std::vector<std::pair<V, V>> segments;
+  std::vector<size_t> segmentGrid;
+  for (size_t k = 0; k < d.grids.size(); ++k) {
+    const reyes::Grid& g = d.grids[k];
+    const size_t n = size_t(g.VertexCount());
+    auto at = [&](int i, int j) {
+      const size_t idx = size_t(g.Index(i, j));
+      return V{g.P[idx], g.P[n + idx], g.P[2 * n + idx]};
+    };
+    std::vector<V> ring;  // the boundary, once around
+    for (int i = 0; i < g.nu; ++i) ring.push_back(at(i, 0));
+    for (int j = 0; j < g.nv; ++j) ring.push_back(at(g.nu, j));
+    for (int i = g.nu; i > 0; --i) ring.push_back(at(i, g.nv));
+    for (int j = g.nv; j > 0; --j) ring.push_back(at(0, j));
+    for (size_t r = 0; r < ring.size(); ++r) {
+      std::vector<size_t>& list = owners[std::make_tuple(float(ring[r][0]), float(ring[r][1]), float(ring[r][2]))];
+      if (list.empty() || list.back() != k) list.push_back(k);
+      segments.emplace_back(ring[r], ring[(r + 1) % ring.size()]);
+      segmentGrid.push_back(k);
+    }
+  }
+  auto onSegment = [](const V& p, const V& a, const V& b) {
+    double ab[3], ap[3], len2 = 0.0, t = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      ab[c] = b[c] - a[c];
+      ap[c] = p[c] - a[c];
+      len2 += ab[c] * ab[c];
+      t += ab[c] * ap[c];
+    }
+    if (!(len2 > 0.0)) return false;
+    t /= len2;
+    if (t < 0.0 || t > 1.0) return false;
+    double dist2 = 0.0, scale = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double e = ap[c] - t * ab[c];
+      dist2 += e * e;
+      scale = std::max(scale, std::abs(p[c]));
+    }
+    const double tolerance = 1e-5 * std::max(scale, 1.0);
+    return dist2 <= tolerance * tolerance;
+  };
+  int cracks = 0;
+  *checked = 0;
+  for (const auto& [p, list] : owners) {
+    const float x = std::get<0>(p), y = std::get<1>(p), z = std::get<2>(p);
+    const double limit = 0.98 * tanHalfFov * z;
+    if (skip(x, y, z) || z < 1e-3f || std::abs(x) > limit || std::abs(y) > limit) continue;
+    ++*checked;
+    if (list.size() >= 2) continue;
+    bool onEdge = false;
+    for (size_t s = 0; s < segments.size() && !onEdge; ++s)
+      onEdge = segmentGrid[s] != list.front() && onSegment(V{x, y, z}, segments[s].first, segments[s].second);
+    if (!onEdge) ++cracks;
+  }
+  return cracks;
+}
+
 /// A displacement shader of its own in a temporary directory (returns the directory).
 std::string NoiseDisplacementDir() {
   return pipelinetest::ShaderDir(
@@ -406,9 +473,11 @@ TEST(Seams, TorusAndPatchMeshGridsShareEdgesExactly) {
   }
 }
 
-TEST(Seams, EyeSplitPiecesShareEdgesExactly) {
+TEST(Seams, EyeSplitPiecesMeetWithoutCracks) {
   // A ground plane y = -1 from z = -10 (behind the eye) to z = 10: eye
-  // splits cut it; the parts in front must still meet exactly.
+  // splits cut it into parts diced at their own densities (the near ones
+  // far finer than the far ones); where a finer part meets a coarser one its
+  // vertices lie on the coarser one's edge, displaced or not.
   const std::string dir = NoiseDisplacementDir();
   for (bool displaced : {false, true}) {
     std::string rib =
@@ -425,8 +494,10 @@ TEST(Seams, EyeSplitPiecesShareEdgesExactly) {
       return std::abs(std::abs(x) - 10.0f) < 1e-3f || std::abs(std::abs(z) - 10.0f) < 1e-3f;
     };
     int checked = 0;
-    EXPECT_EQ(UnsharedEdgeVertices(d, skip, &checked, kTan90), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_EQ(CrackVertices(d, skip, &checked, kTan90), 0) << (displaced ? "displaced" : "plain");
     EXPECT_GT(checked, 50);
+    // The parts are diced at different densities: some vertices are T-junctions.
+    EXPECT_GT(UnsharedEdgeVertices(d, skip, &checked, kTan90), 0);
   }
 }
 
