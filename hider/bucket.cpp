@@ -198,22 +198,15 @@ void Bucket::Insert(const ShadedGrid& grid) {
     val = bigValues.data();
   }
 
-  // Writes the shaded values (Ci Oi aovs) at barycentrics `b` of vertices `v`.
+  // Writes the shaded values (Ci Oi aovs) at barycentrics `b` of vertices
+  // `v` (Smooth grids).
   auto shade = [&](const int* v, const double* b) {
-    if (constant) {
-      const std::size_t k = std::size_t(v[3]);
-      for (int c = 0; c < 3; ++c) {
-        val[c] = grid.ci[c][k];
-        val[3 + c] = grid.oi[c][k];
-      }
-    } else {
-      const float b0 = float(b[0]), b1 = float(b[1]), b2 = float(b[2]);
-      for (int c = 0; c < 3; ++c) {
-        const float* p = grid.ci[c];
-        val[c] = b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]];
-        const float* o = grid.oi[c];
-        val[3 + c] = b0 * o[v[0]] + b1 * o[v[1]] + b2 * o[v[2]];
-      }
+    const float b0 = float(b[0]), b1 = float(b[1]), b2 = float(b[2]);
+    for (int c = 0; c < 3; ++c) {
+      const float* p = grid.ci[c];
+      val[c] = b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]];
+      const float* o = grid.oi[c];
+      val[3 + c] = b0 * o[v[0]] + b1 * o[v[1]] + b2 * o[v[2]];
     }
     int out = 6;
     for (int a = 0; a < aovCount; ++a) {
@@ -225,13 +218,31 @@ void Bucket::Insert(const ShadedGrid& grid) {
       }
       const GridAov& ga = grid.aovs[std::size_t(g)];
       for (int c = 0; c < comps; ++c) {
-        const int gc = std::min(c, ga.components - 1);
-        const float* p = ga.data + std::size_t(gc) * vertexCount;
-        if (constant)
-          val[out++] = p[v[3]];
-        else
-          val[out++] = float(b[0]) * p[v[0]] + float(b[1]) * p[v[1]] + float(b[2]) * p[v[2]];
+        const float* p = ga.data + std::size_t(std::min(c, ga.components - 1)) * vertexCount;
+        val[out++] = b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]];
       }
+    }
+  };
+  // Writes the values at the centre of the micropolygon with corners `v`,
+  // the mean of the four (Constant grids: one value for the micropolygon,
+  // unbiased, where a corner's would be shifted by half a micropolygon).
+  auto shadeCentre = [&](const int* v) {
+    auto mean = [&](const float* p) { return 0.25f * ((p[v[0]] + p[v[1]]) + (p[v[2]] + p[v[3]])); };
+    for (int c = 0; c < 3; ++c) {
+      val[c] = mean(grid.ci[c]);
+      val[3 + c] = mean(grid.oi[c]);
+    }
+    int out = 6;
+    for (int a = 0; a < aovCount; ++a) {
+      const int comps = opt.aovs[std::size_t(a)].Components();
+      const int g = aovMap_[std::size_t(a)];
+      if (g < 0) {
+        for (int c = 0; c < comps; ++c) val[out++] = 0.0f;
+        continue;
+      }
+      const GridAov& ga = grid.aovs[std::size_t(g)];
+      for (int c = 0; c < comps; ++c)
+        val[out++] = mean(ga.data + std::size_t(std::min(c, ga.components - 1)) * vertexCount);
     }
   };
 
@@ -331,11 +342,17 @@ void Bucket::Insert(const ShadedGrid& grid) {
               r = r1;  // covers nothing: leave both loops
               break;
             }
-            const int nCheck = constant ? 1 : 4;
-            const int checkVerts[4] = {k00, k10, k11, k01};
-            for (int k = 0; k < nCheck && opaque; ++k)
+            const int corners[4] = {k00, k10, k11, k01};
+            if (constant) {
+              // One value for the whole micropolygon: computed here, once.
+              shadeCentre(corners);
               for (int ch = 0; ch < 3; ++ch)
-                if (!(grid.oi[ch][checkVerts[k]] >= thr[ch])) opaque = false;
+                if (!(val[3 + ch] >= thr[ch])) opaque = false;
+            } else {
+              for (int k = 0; k < 4 && opaque; ++k)
+                for (int ch = 0; ch < 3; ++ch)
+                  if (!(grid.oi[ch][corners[k]] >= thr[ch])) opaque = false;
+            }
             if (!opaque) anyTransparent_ = true;
           }
           ++tested;
@@ -359,7 +376,6 @@ void Bucket::Insert(const ShadedGrid& grid) {
                                  bary[2] * double(z[hit->vert[2]]));
           if (!(sz >= nearClip && sz <= farClip)) continue;
           if (!(sz < opaqueZ[s])) continue;
-          const int verts[4] = {hit->vert[0], hit->vert[1], hit->vert[2], k00};
           if (opaque) {
             opaqueZ[s] = sz;
             opaqueMatte_[s] = grid.matte ? 1 : 0;
@@ -367,11 +383,11 @@ void Bucket::Insert(const ShadedGrid& grid) {
             if (grid.matte) {
               std::fill(dst, dst + stride_, 0.0f);
             } else {
-              shade(verts, bary);
+              if (!constant) shade(hit->vert, bary);
               std::copy(val, val + stride_, dst);
             }
           } else {
-            shade(verts, bary);
+            if (!constant) shade(hit->vert, bary);
             ListNode node;
             node.z = sz;
             node.next = listHead_[s];

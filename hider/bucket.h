@@ -21,8 +21,10 @@
 //
 // Interpolation. Depth is interpolated linearly in raster space with the
 // triangle's barycentric coordinates; so are Ci, Oi and AOVs for Smooth
-// grids. Constant grids take Ci, Oi and AOVs of the micropolygon's vertex
-// (i, j).
+// grids. Constant grids take, for the whole micropolygon, the values at its
+// centre: the mean of its four vertices' Ci, Oi and AOVs (a vertex's value
+// would shift the image by half a micropolygon); its opacity class is that
+// mean's.
 //
 // Visibility. Micropolygons with every opacity channel >= othreshold (and
 // matte ones that are opaque) go to the opaque fast path: per sample, the

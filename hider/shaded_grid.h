@@ -16,7 +16,7 @@ namespace hider {
 
 /// How a micropolygon's colour varies across it (RI ShadingInterpolation).
 enum class ShadingInterpolation {
-  Constant,  ///< every micropolygon takes the values of its first vertex (i, j)
+  Constant,  ///< every micropolygon takes the values at its centre (the mean of its four vertices)
   Smooth,    ///< values interpolated across the micropolygon
 };
 

@@ -2,7 +2,8 @@
 // second and filtered pixels per second, one core, for PixelSamples 1x1,
 // 2x2 and 4x4 (1, 4 and 16 samples per pixel), without and with AOVs
 // (N, P and s: 7 more floats per sample), micropolygons of 0.4 pixel, and
-// the per-bucket sample generation (Reset). peak_rss_MB is the process's
+// the per-bucket sample generation (Reset); smooth and constant shading
+// interpolation. peak_rss_MB is the process's
 // peak resident memory so far.
 //
 //   build/bin/hider_bench
@@ -80,11 +81,13 @@ hider::FrameOptions Options(int samples, bool aovs = false) {
 void RunSampling(benchmark::State& state, float mpSize, float opacity, unsigned seed) {
   const int samples = int(state.range(0));
   const bool aovs = state.range(1) != 0;
+  const bool constant = state.range(2) != 0;
   const hider::Frame frame(Options(samples, aovs));
   std::vector<hider::ShadedGridStorage> layers;
   for (int l = 0; l < kLayers; ++l) {
     layers.push_back(MakeGrid(30.0f, 30.0f, 22.0f, mpSize, 20.0f - float(l), opacity, seed + unsigned(l)));
     if (aovs) AddAovs(layers.back());
+    if (constant) layers.back().interpolation = hider::ShadingInterpolation::Constant;
   }
   std::vector<hider::ShadedGrid> views;
   for (auto& l : layers) views.push_back(l.View());
@@ -150,10 +153,15 @@ void BM_Resolve(benchmark::State& state) {
 
 }  // namespace
 
-// xy_samples 1, 2, 4: PixelSamples 1, 4, 16 per pixel; aovs 0 / 1.
-BENCHMARK(BM_SampleOpaque)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
-BENCHMARK(BM_SampleTransparent)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
-BENCHMARK(BM_SampleSmallOpaque)->ArgsProduct({{2, 4}, {0}})->ArgNames({"xy_samples", "aovs"});
+// xy_samples 1, 2, 4: PixelSamples 1, 4, 16 per pixel; aovs 0 / 1;
+// constant 0 / 1: ShadingInterpolation "smooth" / "constant".
+BENCHMARK(BM_SampleOpaque)
+    ->ArgsProduct({{1, 2, 4}, {0, 1}, {0, 1}})
+    ->ArgNames({"xy_samples", "aovs", "constant"});
+BENCHMARK(BM_SampleTransparent)
+    ->ArgsProduct({{1, 2, 4}, {0, 1}, {0, 1}})
+    ->ArgNames({"xy_samples", "aovs", "constant"});
+BENCHMARK(BM_SampleSmallOpaque)->ArgsProduct({{2, 4}, {0}, {0, 1}})->ArgNames({"xy_samples", "aovs", "constant"});
 BENCHMARK(BM_Reset)->Arg(2)->Arg(4)->ArgName("xy_samples");
 BENCHMARK(BM_Resolve)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
 BENCHMARK_MAIN();

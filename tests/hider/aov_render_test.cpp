@@ -207,6 +207,67 @@ TEST(RenderDisplays, NormalOfASphereAtPixelCentres) {
   }
 }
 
+// ShadingInterpolation "constant" (the default) gives each micropolygon the
+// value at its centre, so it is unbiased: no half-micropolygon shift.
+TEST(ConstantShading, AnSAovRampHasNoHalfMicropolygonShift) {
+  const ScopedDir dir("constant_ramp");
+  const auto out = dir.path / "st.exr";
+  const int size = 64;
+  const std::string rib = Camera(size, "ShadingRate 1\n") + "Display " + Quote(out) +
+                          " \"openexr\" \"s,t\" \"string type\" [\"float\"]\n" +
+                          "WorldBegin\nSurface \"constant\"\n" + ScreenPatch(3.0) + "WorldEnd\n";
+  auto r = RenderRib(rib);
+  ASSERT_TRUE(r->ok) << r->Messages();
+  const ReadImage img = Read(out.string());
+  ASSERT_EQ(img.spec.width, size);
+  // The patch dices 64 x 64 micropolygons, one per pixel: the box filter of
+  // the pixel sees its micropolygon's centre value, s = (x + 0.5) / 64.
+  double bias[2] = {0, 0}, worst[2] = {0, 0};
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double e[2] = {img.At(x, y, "s") - (x + 0.5) / size, img.At(x, y, "t") - (y + 0.5) / size};
+      for (int c = 0; c < 2; ++c) {
+        bias[c] += e[c] / (size * size);
+        worst[c] = std::max(worst[c], std::abs(e[c]));
+      }
+    }
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_LT(std::abs(bias[c]), 1e-5) << "st"[c];  // a vertex's value: -1/128
+    EXPECT_LT(worst[c], 1e-5) << "st"[c];
+  }
+}
+
+TEST(ConstantShading, MatteSphereLitFromTheCameraFollowsNDotL) {
+  const int size = 64;
+  for (const std::string interpolation : {"constant", "smooth"}) {
+    SCOPED_TRACE(interpolation);
+    const std::string rib = Camera(size, "ShadingRate 1\n") + "WorldBegin\nShadingInterpolation \"" +
+                            interpolation + "\"\n" +
+                            "LightSource \"distantlight\" 1 \"from\" [0 0 0] \"to\" [0 0 1]\n"
+                            "Surface \"matte\"\nTranslate 0 0 5\nSphere 1 -1 1 360\nWorldEnd\n";
+    const Pixels p = RenderPixels(rib, std::to_string(size));
+    // Orthographic: the unit sphere's normal at screen (x, y) faces the
+    // light by sqrt(1 - x^2 - y^2), averaged over the pixel's samples.
+    double sum2 = 0;
+    int n = 0;
+    for (int py = 0; py < size; ++py)
+      for (int px = 0; px < size; ++px) {
+        const double cx = 2.0 * (px + 0.5) / size - 1.0, cy = 1.0 - 2.0 * (py + 0.5) / size;
+        if (cx * cx + cy * cy > 0.8 * 0.8) continue;
+        const double expect = SampleMean(px, py, [&](double sx, double sy) {
+          const double x = 2.0 * sx / size - 1.0, y = 1.0 - 2.0 * sy / size;
+          return std::sqrt(std::max(0.0, 1.0 - x * x - y * y));
+        });
+        const double e = p.At(px, py, 0) - expect;
+        sum2 += e * e;
+        ++n;
+      }
+    const double rms = std::sqrt(sum2 / n);
+    EXPECT_GT(n, 1500);
+    EXPECT_LT(rms, 0.002);  // a vertex's value: 0.0067
+  }
+}
+
 TEST(RenderDisplays, CropWindowWritesItsDataWindowWithTheSameValues) {
   const ScopedDir dir("render_crop");
   const auto out = dir.path / "crop.exr";

@@ -142,7 +142,7 @@ TEST(Composite, ClippingRangeIgnoresSamplesOutside) {
   EXPECT_EQ(hidertest::PixelOf(frame, img, 12, 1, hider::kChanZ), 5.0f);
 }
 
-TEST(Composite, SmoothInterpolatesAndConstantTakesTheFirstVertex) {
+TEST(Composite, SmoothInterpolatesAndConstantTakesTheCentre) {
   hider::FrameOptions opt = Options();
   opt.xSamples = opt.ySamples = 1;
   const hider::Frame frame(opt);
@@ -170,8 +170,10 @@ TEST(Composite, SmoothInterpolatesAndConstantTakesTheFirstVertex) {
       EXPECT_NEAR(hidertest::PixelOf(aovFrame, smooth, x, y, 0), s[0].x / 16.0f, 1e-5f);
       EXPECT_NEAR(hidertest::PixelOf(aovFrame, smooth, x, y, hider::kChanZ), 1.0f + 2.0f * s[0].x / 16.0f, 1e-5f);
       EXPECT_NEAR(hidertest::PixelOf(aovFrame, smooth, x, y, aovFrame.AovOffset(0)), s[0].x, 1e-4f);
-      EXPECT_EQ(hidertest::PixelOf(aovFrame, constant, x, y, 0), 0.0f);
+      // Constant: the value at the micropolygon's centre (x = 8) wherever the sample lies.
+      EXPECT_EQ(hidertest::PixelOf(aovFrame, constant, x, y, 0), 0.5f);
       EXPECT_EQ(hidertest::PixelOf(aovFrame, constant, x, y, 1), 0.25f);
+      EXPECT_EQ(hidertest::PixelOf(aovFrame, constant, x, y, aovFrame.AovOffset(0)), 8.0f);
       EXPECT_NEAR(hidertest::PixelOf(aovFrame, constant, x, y, hider::kChanZ), 1.0f + 2.0f * s[0].x / 16.0f, 1e-5f);
     }
   }
