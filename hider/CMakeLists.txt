@@ -13,3 +13,8 @@ target_link_libraries(hider
   PUBLIC reyes_core
   PRIVATE OpenEXR::OpenEXR Imath::Imath reyes_oiio_loader TBB::tbb)
 
+
+if(REYES_FUZZ)
+  # Coverage feedback for the renderer's fuzz target (tests/pipeline/fuzz_render.cpp).
+  target_compile_options(hider PRIVATE -fsanitize=fuzzer-no-link)
+endif()

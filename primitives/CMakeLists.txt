@@ -10,3 +10,8 @@ add_library(primitives
   triangulate.cpp
 )
 target_link_libraries(primitives PUBLIC reyes_core rib)
+
+if(REYES_FUZZ)
+  # Coverage feedback for the renderer's fuzz target (tests/pipeline/fuzz_render.cpp).
+  target_compile_options(primitives PRIVATE -fsanitize=fuzzer-no-link)
+endif()

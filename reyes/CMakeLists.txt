@@ -31,3 +31,8 @@ if(TARGET reyes_pipeline)
 endif()
 target_compile_definitions(reyes_cmd PRIVATE REYES_VERSION="${PROJECT_VERSION}"
                                              REYES_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+
+if(REYES_FUZZ)
+  # Coverage feedback for the renderer's fuzz target (tests/pipeline/fuzz_render.cpp).
+  target_compile_options(reyes_state PRIVATE -fsanitize=fuzzer-no-link)
+endif()

@@ -1,6 +1,7 @@
 #include "reyes/context.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -122,6 +123,13 @@ size_t RequiredArgs(std::string_view signature) {
   return n;
 }
 
+/// A number as a message shows it: 1e+38, 0.25, nan.
+std::string FormatNumber(float v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(v));
+  return text;
+}
+
 float ArgFloat(const Request& r, size_t i) {
   if (i >= r.args.size()) return 0.0f;
   const rib::Arg& a = r.args[i];
@@ -231,6 +239,13 @@ class Context::Impl {
 
   void Error(const Request& r, const std::string& message) { sink_.Error(r.loc, message); }
   void Warning(const Request& r, const std::string& message) { sink_.Warning(r.loc, message); }
+  /// v bounded to [lo, hi] (NaN: lo), with a warning naming `what` when it was outside.
+  float Bounded(const Request& r, const std::string& what, float v, float lo, float hi) {
+    if (v >= lo && v <= hi) return v;
+    const float bounded = v > hi ? hi : lo;
+    Warning(r, what + " " + FormatNumber(v) + " is out of range; using " + FormatNumber(bounded));
+    return bounded;
+  }
   void WarnOnce(const Request& r, const std::string& message) {
     if (warnedOnce_.insert(r.id).second) Warning(r, message);
   }
@@ -793,6 +808,8 @@ void Context::Impl::HandleOption(const Request& r) {
         Error(r, "Format resolution must be positive");
         return;
       }
+      x = static_cast<int>(Bounded(r, "Format x resolution", static_cast<float>(x), 1.0f, kMaxResolution));
+      y = static_cast<int>(Bounded(r, "Format y resolution", static_cast<float>(y), 1.0f, kMaxResolution));
       o.xResolution = x;
       o.yResolution = y;
       if (aspect > 0.0f)
@@ -910,8 +927,8 @@ void Context::Impl::HandleOption(const Request& r) {
         Error(r, "PixelSamples must be at least 1 in each direction");
         return;
       }
-      o.xSamples = ArgFloat(r, 0);
-      o.ySamples = ArgFloat(r, 1);
+      o.xSamples = Bounded(r, "PixelSamples", ArgFloat(r, 0), 1.0f, kMaxPixelSamples);
+      o.ySamples = Bounded(r, "PixelSamples", ArgFloat(r, 1), 1.0f, kMaxPixelSamples);
       return;
     case RequestId::PixelFilter:
       if (!(ArgFloat(r, 1) > 0.0f) || !(ArgFloat(r, 2) > 0.0f)) {
@@ -919,8 +936,8 @@ void Context::Impl::HandleOption(const Request& r) {
         return;
       }
       o.pixelFilter = ArgString(r, 0);
-      o.filterXWidth = ArgFloat(r, 1);
-      o.filterYWidth = ArgFloat(r, 2);
+      o.filterXWidth = Bounded(r, "PixelFilter width", ArgFloat(r, 1), 0.0f, kMaxFilterWidth);
+      o.filterYWidth = Bounded(r, "PixelFilter width", ArgFloat(r, 2), 0.0f, kMaxFilterWidth);
       return;
     case RequestId::Exposure:
       if (!(ArgFloat(r, 1) > 0.0f)) {
@@ -1001,6 +1018,11 @@ void Context::Impl::HandleOption(const Request& r) {
     case RequestId::Option: {
       std::string category = ArgString(r, 0);
       for (const rib::Parameter& p : r.params) {
+        if (category == "limits" && (p.name == "bucketsize" || p.name == "gridsize")) {
+          const float most = p.name == "gridsize" ? float(kMaxGridSize) : float(kMaxBucketSize);
+          for (float v : p.floats) Bounded(r, "Option \"limits\" \"" + p.name + "\"", v, 1.0f, most);
+          for (int v : p.ints) Bounded(r, "Option \"limits\" \"" + p.name + "\"", float(v), 1.0f, most);
+        }
         if (category == "searchpath" && p.decl.type == rib::DataType::String &&
             !p.strings.empty()) {
           rib::Parameter expanded = p;
@@ -1057,7 +1079,7 @@ void Context::Impl::HandleAttribute(const Request& r) {
         Error(r, "ShadingRate must be positive");
         return;
       }
-      MutableAttributes().shadingRate = ArgFloat(r, 0);
+      MutableAttributes().shadingRate = Bounded(r, "ShadingRate", ArgFloat(r, 0), kMinShadingRate, 1e30f);
       return;
     case RequestId::ShadingInterpolation: {
       std::string s = ArgString(r, 0);

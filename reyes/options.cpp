@@ -1,5 +1,7 @@
 #include "reyes/options.h"
 
+#include <algorithm>
+
 namespace reyes {
 
 double Options::FrameAspect() const {
@@ -19,12 +21,12 @@ Window Options::EffectiveScreenWindow() const {
 std::array<int, 2> Options::BucketSize() const {
   std::vector<float> v = user.Floats("limits", "bucketsize", {16.0f, 16.0f});
   if (v.size() < 2 || !(v[0] >= 1.0f) || !(v[1] >= 1.0f)) return {16, 16};
-  return {ClampToInt(v[0]), ClampToInt(v[1])};
+  return {std::min(ClampToInt(v[0]), kMaxBucketSize), std::min(ClampToInt(v[1]), kMaxBucketSize)};
 }
 
 int Options::GridSize() const {
   int n = user.Int("limits", "gridsize", 256);
-  return n > 0 ? n : 256;
+  return n > 0 ? std::min(n, kMaxGridSize) : 256;
 }
 
 Color Options::OpacityThreshold() const {

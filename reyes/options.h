@@ -64,6 +64,16 @@ struct ImagerBinding {
   rib::ParamList params;
 };
 
+/// The most a scene may ask for (more is bounded, with a warning that names
+/// the request): every count or size read from a scene has a limit, so that
+/// no finite input makes the renderer run without end or run out of memory.
+inline constexpr int kMaxResolution = 32768;          ///< Format, per side
+inline constexpr float kMaxPixelSamples = 64.0f;      ///< PixelSamples, per direction
+inline constexpr float kMaxFilterWidth = 16.0f;       ///< PixelFilter widths, in pixels
+inline constexpr float kMinShadingRate = 1.0f / 256;  ///< ShadingRate (micropolygons of 1/16 pixel a side)
+inline constexpr int kMaxBucketSize = 1024;           ///< Option "limits" "bucketsize", per side
+inline constexpr int kMaxGridSize = 1 << 20;          ///< Option "limits" "gridsize"
+
 /// The options of one frame.
 struct Options {
   int xResolution = 640;  ///< Format

@@ -7,3 +7,8 @@ add_library(reyes_pipeline
 )
 target_link_libraries(reyes_pipeline PUBLIC reyes_state reyes_core primitives hider rib slvm_vm slvm_texture
                       PRIVATE slvm_compiler TBB::tbb)
+
+if(REYES_FUZZ)
+  # Coverage feedback for the renderer's fuzz target (tests/pipeline/fuzz_render.cpp).
+  target_compile_options(reyes_pipeline PRIVATE -fsanitize=fuzzer-no-link)
+endif()

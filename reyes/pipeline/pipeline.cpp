@@ -33,8 +33,25 @@ using Clock = std::chrono::steady_clock;
 /// Halvings of a root across the eye plane: what still spans it after that
 /// many (a surface through the eye point itself) is diced and clipped.
 constexpr int kEyeSplitLimit = 40;
+/// Halvings of one root across the eye plane in all: bounds the work when
+/// halving resolves nothing (a displacement bound larger than the distance
+/// to the eye keeps every part spanning the plane).
+constexpr int kEyeSplitBudget = 4096;
 /// Largest micropolygon count along one parameter direction of a root.
 constexpr double kMaxRootRate = 32768.0;
+/// A root dices at most this many times the micropolygons the whole image
+/// needs at its shading rate (and at least kMinBudget may): a bound on the
+/// work of any finite input, far above what a visible surface needs.
+constexpr double kBudgetScreens = 16.0;
+constexpr double kMinBudget = 65536.0;
+/// Re-measurements of under-diced pieces along one line of descent.
+constexpr int kRemeasureLimit = 12;
+/// A piece is under-diced when a micropolygon of it would be longer on
+/// screen than this many micropolygon sides (the square root of the shading
+/// rate) plus kUnderDiceSlack pixels, by a kCheckRate test grid.
+constexpr double kUnderDiceFactor = 8.0;
+constexpr double kUnderDiceSlack = 4.0;
+constexpr int kCheckRate = 4;
 /// Test grid used to measure a root in raster space.
 constexpr int kTestRate = 8;
 /// Largest angle (radians) a root's surface may turn across one micropolygon,
@@ -123,6 +140,8 @@ struct Piece {
   std::shared_ptr<const RootDensity> root;  ///< null until measured
   std::shared_ptr<const std::vector<EdgeSnap>> snaps;  ///< eye-split leaves only; kept with the root
   int eyeSplits = 0;
+  int remeasures = 0;     ///< times an ancestor was found under-diced and its parts measured again
+  double budgetShare = 1.0;  ///< the share of its scene primitive's micropolygon budget a new root of it gets
   bool spansEye = false;  ///< diced across the eye plane: keep only what lies in front
 };
 
@@ -521,6 +540,7 @@ class Renderer {
     regionX1_ = crop.x1 + marginX_ + 1.0;
     regionY1_ = crop.y1 + marginY_ + 1.0;
     maxEdge_ = 2.0 * (o.xResolution + o.yResolution);
+    imagePixels_ = double(o.xResolution) * double(o.yResolution);
     int threads = tbb::this_task_arena::max_concurrency();
     window_ = bucketsX_ + 2 * threads + 2;
     slots_ = std::make_unique<BucketSlot[]>(static_cast<size_t>(bucketsX_) * bucketsY_ + 1);
@@ -546,6 +566,17 @@ class Renderer {
   /// keep its dice density and EdgeSnaps when `keepRoot`.
   void SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
                  std::vector<Piece>& out);
+  /// True when the piece's micropolygons at nu x nv would be far larger on
+  /// screen than its shading rate asks: the root's 8 x 8 test grid missed
+  /// how it bends in raster space (a control point far behind the rest,
+  /// seen in perspective). Geometry step only (uses testGrid_).
+  bool UnderDiced(const Piece& piece, double nu, double nv);
+  /// The most micropolygons one root may dice: its share of kBudgetScreens
+  /// times what the whole image needs at the primitive's shading rate (a
+  /// scene primitive has it all; parts measured again divide their parent's).
+  double MicropolygonBudget(const Piece& piece) const {
+    return std::max(kMinBudget, kBudgetScreens * imagePixels_ / piece.info->shadingRate) * piece.budgetShare;
+  }
   /// The piece's camera-space bound widened by its displacement bound.
   Bound3 WidenedBound(const Piece& piece) const;
   bool SpansEye(const Bound3& b) const { return perspective_ && b.min.z < eyeEpsilon_; }
@@ -586,6 +617,7 @@ class Renderer {
   double cropX0_ = 0, cropY0_ = 0;
   double regionX0_ = 0, regionY0_ = 0, regionX1_ = 0, regionY1_ = 0;
   double maxEdge_ = 1e4;
+  double imagePixels_ = 1.0;
   int window_ = 8;
 
   std::vector<RecordInfo> records_;
@@ -616,7 +648,7 @@ class Renderer {
 
   std::atomic<uint64_t> primitives_{0}, splits_{0}, eyeSplits_{0}, eyeClipped_{0}, culled_{0},
       gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0}, occluded_{0},
-      nonFinitePoints_{0}, nonFiniteMicropolygons_{0};
+      nonFinitePoints_{0}, nonFiniteMicropolygons_{0}, remeasured_{0}, overBudget_{0};
   std::atomic<int64_t> boundNs_{0}, diceNs_{0}, shadeNs_{0}, hideNs_{0};
   std::atomic<int64_t> held_{0}, peakHeld_{0};  // micropolygons in shaded grids not yet released
 };
@@ -867,13 +899,24 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, boo
   const double turnsV = TestGridTurning(testGrid_, false) / kMaxTurnPerMicropolygon;
   auto rate = [&](double longest, double extent, double turns) {
     double perUnit = std::max(longest * kTestRate / side, std::ceil(turns - 0.01)) / std::max(extent, 1e-300);
-    double cap = std::max(1.0, PowerOfTwoAtMost(std::max(1.0, kMaxRootRate / std::max(extent, 1.0))));
+    // At most kMaxRootRate micropolygons along the piece (a part of an eye
+    // split may be a tiny share of the original parameter range).
+    double cap = std::max(1.0, PowerOfTwoAtMost(std::max(1.0, kMaxRootRate / std::max(extent, 1e-300))));
     double d = binary ? PowerOfTwoAtLeast(std::max(1.0, perUnit)) : DyadicRateAtLeast(std::max(1.0, perUnit));
     return std::min(d, cap);
   };
   if (onScreenOnly && longestU == 0.0 && longestV == 0.0) return nullptr;
   density->u = rate(longestU, extentU, turnsU);
   density->v = rate(longestV, extentV, turnsV);
+  // However a root bends in raster space, it dices at most its budget.
+  const double budget = MicropolygonBudget(piece);
+  const double total = density->u * extentU * density->v * extentV;
+  if (total > budget) {
+    const double f = std::sqrt(budget / total);
+    density->u = PowerOfTwoAtMost(std::max(1.0, density->u * f));
+    density->v = PowerOfTwoAtMost(std::max(1.0, density->v * f));
+    ++overBudget_;
+  }
   return density;
 }
 
@@ -883,7 +926,7 @@ std::shared_ptr<const RootDensity> Renderer::MeasureAggregate(const Piece& piece
   // two faces can be the u side of one and the v side of the other, and
   // linear edges evaluate identically from both ends only at dyadic
   // parameters (primitive.h).
-  double densest = 1.0;
+  double densest = 1.0, area = 0.0;  // area: of the faces measured, in parameter units
   std::vector<std::unique_ptr<primitives::Primitive>> todo, parts;
   piece.prim->Split(primitives::SplitDirection::Auto, todo);
   while (!todo.empty()) {
@@ -905,9 +948,16 @@ std::shared_ptr<const RootDensity> Renderer::MeasureAggregate(const Piece& piece
     if (Culled(b) || SpansEye(b)) continue;
     std::shared_ptr<const RootDensity> d = MeasureRoot(face);
     densest = std::max({densest, d->u, d->v});
+    const primitives::ParametricSurface* surface = dynamic_cast<const primitives::ParametricSurface*>(face.prim.get());
+    area += surface ? (surface->Range().u1 - surface->Range().u0) * (surface->Range().v1 - surface->Range().v0) : 1.0;
   }
   auto density = std::make_shared<RootDensity>();
   density->u = density->v = PowerOfTwoAtLeast(std::min(densest, kMaxRootRate));
+  const double budget = MicropolygonBudget(piece);
+  if (density->u * density->v * area > budget) {
+    density->u = density->v = PowerOfTwoAtMost(std::max(1.0, std::sqrt(budget / area)));
+    ++overBudget_;
+  }
   return density;
 }
 
@@ -924,8 +974,42 @@ void Renderer::SplitInto(const Piece& piece, primitives::SplitDirection directio
     child.root = keepRoot ? piece.root : nullptr;
     child.snaps = keepRoot ? piece.snaps : nullptr;
     child.eyeSplits = eyeSplits;
+    child.remeasures = piece.remeasures;
+    child.budgetShare = piece.budgetShare;
     out.push_back(std::move(child));
   }
+}
+
+bool Renderer::UnderDiced(const Piece& piece, double nu, double nv) {
+  // A coarse test grid of the piece itself: each of its edges spans
+  // nu / kCheckRate micropolygons; edges whose raster bound meets the
+  // screen (with the filter margin) count.
+  constexpr int t = kCheckRate;
+  piece.prim->Dice(t, t, GridFields(GridField::P), testGrid_);
+  const size_t n = static_cast<size_t>(testGrid_.VertexCount());
+  double rx[(t + 1) * (t + 1)], ry[(t + 1) * (t + 1)];
+  bool ok[(t + 1) * (t + 1)];
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3 p(testGrid_.P[k], testGrid_.P[n + k], testGrid_.P[2 * n + k]);
+    const Vec4 h = rasterFromCamera_.TransformHPoint(Vec4(p, 1.0));
+    ok[k] = (!perspective_ || p.z > eyeEpsilon_) && h.w != 0.0;
+    rx[k] = ok[k] ? h.x / h.w : 0.0;
+    ry[k] = ok[k] ? h.y / h.w : 0.0;
+    ok[k] = ok[k] && std::isfinite(rx[k] + ry[k]);
+  }
+  double most = 0.0;
+  auto edge = [&](size_t a, size_t b, double micropolygons) {
+    if (!ok[a] || !ok[b] || std::max(rx[a], rx[b]) < regionX0_ || std::min(rx[a], rx[b]) > regionX1_ ||
+        std::max(ry[a], ry[b]) < regionY0_ || std::min(ry[a], ry[b]) > regionY1_)
+      return;
+    most = std::max(most, std::hypot(rx[b] - rx[a], ry[b] - ry[a]) / micropolygons);
+  };
+  for (int j = 0; j <= t; ++j)
+    for (int i = 0; i < t; ++i) {
+      edge(size_t(j * (t + 1) + i), size_t(j * (t + 1) + i + 1), nu / t);
+      edge(size_t(i * (t + 1) + j), size_t((i + 1) * (t + 1) + j), nv / t);
+    }
+  return most > kUnderDiceFactor * std::sqrt(piece.info->shadingRate) + kUnderDiceSlack;
 }
 
 Bound3 Renderer::WidenedBound(const Piece& piece) const {
@@ -955,29 +1039,37 @@ double Overlap(double a0, double a1, double b0, double b1) { return std::min(a1,
 void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
   // Halve (at parameter midpoints, so every range stays dyadic) whatever
   // still spans the eye plane; the frustum test culls the parts beside the
-  // eye, behind it, or outside the view. Bounded: kEyeSplitLimit halvings.
-  std::vector<Piece> todo, leaves;
+  // eye, behind it, or outside the view. Bounded: kEyeSplitLimit halvings
+  // deep, kEyeSplitBudget in all.
+  // Level by level, so that when a displacement bound keeps every part
+  // spanning the plane (no halving resolves it) the split budget is spent
+  // evenly, not down one branch.
+  std::vector<Piece> level, next, leaves;
   std::vector<uint8_t> spanning;
-  todo.push_back(std::move(root));
-  while (!todo.empty()) {
-    Piece p = std::move(todo.back());
-    todo.pop_back();
-    const Bound3 b = WidenedBound(p);
-    if (Culled(b)) {
-      ++culled_;
-      continue;
+  level.push_back(std::move(root));
+  int splitsLeft = kEyeSplitBudget;
+  while (!level.empty()) {
+    for (Piece& p : level) {
+      const Bound3 b = WidenedBound(p);
+      if (Culled(b)) {
+        ++culled_;
+        continue;
+      }
+      const bool spans = SpansEye(b);
+      if (spans && p.eyeSplits < kEyeSplitLimit && splitsLeft > 0) {
+        --splitsLeft;
+        ++eyeSplits_;
+        SplitInto(p, primitives::SplitDirection::Auto, false, p.eyeSplits + 1, next);
+        continue;
+      }
+      if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
+      p.root = nullptr;
+      p.snaps = nullptr;
+      spanning.push_back(spans);
+      leaves.push_back(std::move(p));
     }
-    const bool spans = SpansEye(b);
-    if (spans && p.eyeSplits < kEyeSplitLimit) {
-      ++eyeSplits_;
-      SplitInto(p, primitives::SplitDirection::Auto, false, p.eyeSplits + 1, todo);
-      continue;
-    }
-    if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
-    p.root = nullptr;
-    p.snaps = nullptr;
-    spanning.push_back(spans);
-    leaves.push_back(std::move(p));
+    level.swap(next);
+    next.clear();
   }
   // Each leaf dices at its own density: the parts near the eye are far
   // larger on screen than those far away, and one density for all would be
@@ -1003,6 +1095,24 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
       l.dv = std::max(l.dv, LatticeDensity(r.v1 - r.v0));
     }
   }
+  // All the parts together dice at most the budget of one root.
+  double total = 0.0;
+  for (const LeafDice& l : dice) {
+    if (!l.surface) continue;
+    const primitives::ParamRange& r = l.surface->Range();
+    total += l.du * (r.u1 - r.u0) * l.dv * (r.v1 - r.v0);
+  }
+  const double budget = leaves.empty() ? 0.0 : MicropolygonBudget(leaves.front());
+  if (total > budget) {
+    const double f = std::sqrt(budget / total);
+    for (LeafDice& l : dice) {
+      if (!l.surface) continue;
+      const primitives::ParamRange& r = l.surface->Range();
+      l.du = std::max(LatticeDensity(r.u1 - r.u0), PowerOfTwoAtMost(std::max(1.0, l.du * f)));
+      l.dv = std::max(LatticeDensity(r.v1 - r.v0), PowerOfTwoAtMost(std::max(1.0, l.dv * f)));
+    }
+    ++overBudget_;
+  }
   // Neighbours sharing an edge: each dices at least one vertex per unit of
   // the other's lattice along it, so that the ends of the finer one's edge
   // (and of the pieces size splits cut from it) are vertices of the coarser
@@ -1027,6 +1137,12 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
         dice[j].dv = std::max(dice[j].dv, LatticeDensity(a.v1 - a.v0));
       }
     }
+  total = 0.0;
+  for (const LeafDice& l : dice) {
+    if (!l.surface) continue;
+    const primitives::ParamRange& r = l.surface->Range();
+    total += l.du * (r.u1 - r.u0) * l.dv * (r.v1 - r.v0);
+  }
   for (size_t i = leaves.size(); i-- > 0;) {
     auto snaps = std::make_shared<std::vector<EdgeSnap>>();
     if (dice[i].surface) {
@@ -1045,6 +1161,12 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
     density->v = dice[i].dv;
     leaves[i].root = std::move(density);
     if (!snaps->empty()) leaves[i].snaps = std::move(snaps);
+    // A part measured again later divides its own share, so the parts
+    // together stay within the root's budget.
+    if (dice[i].surface && total > 0.0) {
+      const primitives::ParamRange& r = dice[i].surface->Range();
+      leaves[i].budgetShare *= dice[i].du * (r.u1 - r.u0) * dice[i].dv * (r.v1 - r.v0) / total;
+    }
     stack.push_back(std::move(leaves[i]));
   }
 }
@@ -1136,6 +1258,18 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   }
   if (nuExact * nvExact > gridSize_ && (evenU || evenV)) {
     exactSplit();
+    return;
+  }
+  if (!spansEye && piece.remeasures < kRemeasureLimit && UnderDiced(piece, nuExact, nvExact)) {
+    // Its parts become roots of their own, measured again (they may crack
+    // against each other: only such pathological surfaces are cut this way).
+    const size_t first = stack.size();
+    split(primitives::SplitDirection::Auto, false, piece.eyeSplits);
+    for (size_t i = first; i < stack.size(); ++i) {
+      ++stack[i].remeasures;
+      stack[i].budgetShare = piece.budgetShare / double(stack.size() - first);
+    }
+    ++remeasured_;
     return;
   }
   ReadyPiece ready;
@@ -1489,6 +1623,8 @@ bool Renderer::Run(RenderStats* stats) {
     stats->splits = splits_;
     stats->eyeSplits = eyeSplits_;
     stats->eyeClipped = eyeClipped_;
+    stats->remeasured = remeasured_;
+    stats->overBudget = overBudget_;
     stats->culled = culled_;
     stats->grids = gridCount_;
     stats->micropolygons = micropolygons_;
@@ -1610,6 +1746,8 @@ std::string FormatRenderStats(const RenderStats& s) {
                 "  culled                   %llu\n"
                 "  occlusion culled         %llu (pieces hidden behind opaque depth, never diced)\n"
                 "  diced across eye plane   %llu (only what lies in front of the eye kept)\n"
+                "  measured again           %llu (pieces far coarser on screen than the shading rate)\n"
+                "  over budget              %llu (roots diced coarser to stay within %g screens of micropolygons)\n"
                 "  grids                    %llu\n"
                 "  micropolygons            %llu (at most %llu held at once, in buckets in flight)\n"
                 "  shaded points            %llu\n"
@@ -1625,7 +1763,9 @@ std::string FormatRenderStats(const RenderStats& s) {
                 static_cast<unsigned long long>(s.primitives), static_cast<unsigned long long>(s.splits),
                 static_cast<unsigned long long>(s.eyeSplits), static_cast<unsigned long long>(s.culled),
                 static_cast<unsigned long long>(s.occluded),
-                static_cast<unsigned long long>(s.eyeClipped), static_cast<unsigned long long>(s.grids),
+                static_cast<unsigned long long>(s.eyeClipped), static_cast<unsigned long long>(s.remeasured),
+                static_cast<unsigned long long>(s.overBudget), kBudgetScreens,
+                static_cast<unsigned long long>(s.grids),
                 static_cast<unsigned long long>(s.micropolygons),
                 static_cast<unsigned long long>(s.peakHeldMicropolygons),
                 static_cast<unsigned long long>(s.shadedPoints),

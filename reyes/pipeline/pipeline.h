@@ -59,6 +59,19 @@
 // Parts in front have a raster bound, so occlusion culling treats them like
 // any piece.
 //
+// Bounded work. Every root dices at most its micropolygon budget: 16 times
+// what the whole image needs at its shading rate (parts measured again
+// share their parent's); a root measured denser is diced coarser, by a power
+// of two (RenderStats::overBudget). Before a piece is diced, a 4 x 4 test
+// grid of it estimates its micropolygons on screen; one longer than 8
+// micropolygon sides (+4 pixels) means the root's 8 x 8 test grid missed how
+// it bends in raster space (a control point far behind the rest, seen in
+// perspective), and its halves are measured again as roots of their own
+// (RenderStats::remeasured; at most 12 times down one line, and such parts
+// may crack against each other). Eye splitting stops at 40 halvings deep and
+// 4096 per root. So splitting, dicing and hiding end after a bounded number
+// of steps on any finite input.
+//
 // Scheduling. Buckets are visited in scan order by one serial "geometry"
 // step: pieces wait in the queue of the first bucket (in scan order) that
 // their raster bound touches, and only there are they split further. A
@@ -148,6 +161,8 @@ struct RenderStats {
   uint64_t splits = 0;           ///< split operations (size, mesh and eye splits)
   uint64_t eyeSplits = 0;        ///< splits made because a piece spanned the eye plane
   uint64_t eyeClipped = 0;       ///< pieces diced across the eye plane (only what lies in front kept)
+  uint64_t remeasured = 0;       ///< pieces found under-diced on screen whose parts were measured again
+  uint64_t overBudget = 0;       ///< roots diced coarser than measured to stay within their micropolygon budget
   uint64_t culled = 0;           ///< pieces culled (frustum, clipping, backfacing grids)
   uint64_t occluded = 0;         ///< pieces hidden behind opaque depth in every bucket they reach, never diced
   uint64_t grids = 0;            ///< grids diced

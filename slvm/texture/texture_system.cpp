@@ -236,7 +236,7 @@ bool TextureSystem::Shadow(std::string_view name, const vm::TextureParams& param
     const float sw = std::max(0.0f, params.swidth), tw = std::max(0.0f, params.twidth);
     const float blurX = std::max(0.0f, params.sblur) * float(e.info.fullWidth);
     const float blurY = std::max(0.0f, params.tblur) * float(e.info.fullHeight);
-    const int n = std::clamp(int(std::lround(params.samples)), 1, 1024);
+    const int n = params.samples >= 1.0f ? int(std::min(std::round(params.samples), 1024.0f)) : 1;  // NaN: 1
     const int side = std::max(1, int(std::ceil(std::sqrt(float(n)))));
     const uint32_t seed = SeedOf(&corner[0][0], 12);
     struct Sample {
@@ -252,7 +252,10 @@ bool TextureSystem::Shadow(std::string_view name, const vm::TextureParams& param
         float x = c[0] + a * sw * du[0] + b * tw * dv[0] + a * blurX;
         float y = c[1] + a * sw * du[1] + b * tw * dv[1] + b * blurY;
         float z = c[2] + a * du[2] + b * dv[2];
-        Sample s{int(std::floor(x)), int(std::floor(y)), z};
+        // Far outside any map (a point projected near the light's eye
+        // plane): clamped before the conversion, which would overflow.
+        auto texel = [](float t) { return t > -1e9f && t < 1e9f ? int(std::floor(t)) : (t > 0.0f ? 1000000000 : -1000000000); };
+        Sample s{texel(x), texel(y), z};
         samples[size_t(i)] = s;
         x0 = std::min(x0, s.x);
         y0 = std::min(y0, s.y);

@@ -3,13 +3,33 @@
 #include "slvm/vm/derivatives.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace slvm::vm {
 
 namespace {
 
+// The most a lookup may ask for; more is bounded, with one warning per
+// parameter and value (a scene's "samples" [1e38] must not run for ever).
+constexpr float kMaxSamples = 1024.0f;   // shadow samples
+constexpr float kMaxWidth = 1024.0f;     // filter width multipliers
+constexpr float kMaxBlur = 1.0f;         // blur, in map widths
+constexpr float kMaxChannel = 1024.0f;   // first channel index
+
+// x bounded to [lo, hi] (NaN: lo), with a warning naming the parameter.
+float Bounded(CallContext& c, const std::string& name, float x, float lo, float hi) {
+    if (x >= lo && x <= hi) return x;
+    const float bounded = x > hi ? hi : lo;
+    char text[160];
+    std::snprintf(text, sizeof text, "texture lookup parameter \"%s\" %g is out of range [%g, %g]; using %g",
+                  name.c_str(), double(x), double(lo), double(hi), double(bounded));
+    c.grid().WarnOnce(text);
+    return bounded;
+}
+
 // Reads the optional "name", value pairs from argument first on.
-TextureParams ReadParams(const CallContext& c, int first, int i) {
+TextureParams ReadParams(CallContext& c, int first, int i) {
     TextureParams p;
     for (int a = first; a + 1 < c.nargs; a += 2) {
         if (c.Arg(a).type.base != BaseType::String) continue;
@@ -20,18 +40,18 @@ TextureParams ReadParams(const CallContext& c, int first, int i) {
             continue;
         }
         float x = Get(v, i);
-        if (name == "blur") p.sblur = p.tblur = x;
-        else if (name == "sblur") p.sblur = x;
-        else if (name == "tblur") p.tblur = x;
-        else if (name == "width") p.swidth = p.twidth = x;
-        else if (name == "swidth") p.swidth = x;
-        else if (name == "twidth") p.twidth = x;
+        if (name == "blur") p.sblur = p.tblur = Bounded(c, name, x, 0.0f, kMaxBlur);
+        else if (name == "sblur") p.sblur = Bounded(c, name, x, 0.0f, kMaxBlur);
+        else if (name == "tblur") p.tblur = Bounded(c, name, x, 0.0f, kMaxBlur);
+        else if (name == "width") p.swidth = p.twidth = Bounded(c, name, x, 0.0f, kMaxWidth);
+        else if (name == "swidth") p.swidth = Bounded(c, name, x, 0.0f, kMaxWidth);
+        else if (name == "twidth") p.twidth = Bounded(c, name, x, 0.0f, kMaxWidth);
         else if (name == "fill") p.fill = x;
-        else if (name == "samples") p.samples = x;
+        else if (name == "samples") p.samples = Bounded(c, name, x, 1.0f, kMaxSamples);
         else if (name == "bias") {
             p.bias = x;
             p.hasBias = true;
-        } else if (name == "__channel") p.firstChannel = int(x);
+        } else if (name == "__channel") p.firstChannel = int(Bounded(c, name, x, 0.0f, kMaxChannel));
     }
     return p;
 }

@@ -11,6 +11,10 @@ add_executable(pipeline_eye_plane_test eye_plane_test.cpp)
 target_link_libraries(pipeline_eye_plane_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_eye_plane_test DISCOVERY_TIMEOUT 60)
 
+add_executable(pipeline_extreme_numbers_test extreme_numbers_test.cpp)
+target_link_libraries(pipeline_extreme_numbers_test PRIVATE pipeline_test_render GTest::gtest_main)
+gtest_discover_tests(pipeline_extreme_numbers_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 add_executable(pipeline_shading_test shading_test.cpp)
 target_link_libraries(pipeline_shading_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_shading_test DISCOVERY_TIMEOUT 60)
@@ -27,3 +31,24 @@ add_test(NAME pipeline.stats_profile
 add_executable(oiio_module_test oiio_module_test.cpp)
 target_link_libraries(oiio_module_test PRIVATE pipeline_test_render reyes_oiio_loader GTest::gtest_main)
 gtest_discover_tests(oiio_module_test DISCOVERY_TIMEOUT 60)
+
+# The renderer's fuzz target: RIB parsed and rendered (small images, nothing
+# written). A libFuzzer binary with REYES_FUZZ (clang), otherwise the same
+# source with the replay main of tests/rib, run over the seed corpus.
+set(RENDER_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/render_corpus)
+if(REYES_FUZZ)
+  add_executable(fuzz_render fuzz_render.cpp)
+  target_compile_options(fuzz_render PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_render PRIVATE -fsanitize=fuzzer)
+  set(RENDER_FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_render_corpus)
+  file(MAKE_DIRECTORY ${RENDER_FUZZ_WORK})
+  add_test(NAME fuzz_render
+    COMMAND fuzz_render -max_total_time=60 -rss_limit_mb=2048 -timeout=10
+            -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ ${RENDER_FUZZ_WORK} ${RENDER_CORPUS})
+else()
+  add_executable(fuzz_render fuzz_render.cpp ${CMAKE_SOURCE_DIR}/tests/rib/fuzz_replay_main.cpp)
+  add_test(NAME fuzz_render_replay COMMAND fuzz_render ${RENDER_CORPUS})
+  set_tests_properties(fuzz_render_replay PROPERTIES TIMEOUT 120)
+endif()
+target_link_libraries(fuzz_render PRIVATE reyes_pipeline reyes_state rib TBB::tbb)
+target_compile_definitions(fuzz_render PRIVATE REYES_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
