@@ -14,6 +14,7 @@ add_library(slvm_compiler STATIC
   compiler/compiler.cpp
   compiler/constfold.cpp
   compiler/diagnostics.cpp
+  compiler/find_shader.cpp
   compiler/lexer.cpp
   compiler/optimize.cpp
   compiler/parser.cpp

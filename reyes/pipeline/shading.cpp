@@ -1,15 +1,12 @@
 #include "reyes/pipeline/shading.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include "rib/searchpath.h"
-#include "slvm/compiler/compiler.h"
-#include "slvm/slo.h"
+#include "slvm/compiler/find_shader.h"
 
 namespace reyes {
 namespace {
@@ -19,11 +16,6 @@ using slvm::Program;
 using slvm::Register;
 using slvm::vm::Mat4;
 using slvm::vm::ShaderInstance;
-
-bool IsFile(const std::string& path) {
-  struct stat st {};
-  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
 
 Mat4 ToMat4(const Matrix4& m) {
   Mat4 r;
@@ -61,41 +53,13 @@ ShaderLibrary::ShaderLibrary(const Options& options, rib::DiagnosticSink& sink) 
 }
 
 std::shared_ptr<const slvm::vm::Shader> ShaderLibrary::Load(const std::string& name, std::string* error) {
-  std::vector<std::string> candidates;
-  if (!name.empty() && (name[0] == '/' || name.find('/') != std::string::npos)) candidates.push_back(name);
-  for (const std::string& d : dirs_) candidates.push_back(d + "/" + name);
-  for (const std::string& base : candidates) {
-    Program prog;
-    if (IsFile(base + ".slo")) {
-      std::string why;
-      if (!slvm::LoadSlo(base + ".slo", prog, &why)) {
-        *error = "cannot read " + base + ".slo: " + why;
-        return nullptr;
-      }
-    } else if (IsFile(base + ".sl")) {
-      // #include searches next to the file (the preprocessor's own rule),
-      // then the shader search path, as slc -I would.
-      slvm::compiler::CompileOptions compile;
-      compile.preprocess.includeDirs = dirs_;
-      slvm::compiler::CompileResult r = slvm::compiler::CompileFile(base + ".sl", compile);
-      if (!r.ok || r.programs.empty()) {
-        *error = "cannot compile " + base + ".sl:\n" + r.diagnostics.Format();
-        return nullptr;
-      }
-      size_t pick = 0;
-      for (size_t i = 0; i < r.programs.size(); ++i)
-        if (r.programs[i].name == name) pick = i;
-      prog = std::move(r.programs[pick]);
-    } else {
-      continue;
-    }
-    std::string why;
-    std::shared_ptr<const slvm::vm::Shader> s = slvm::vm::Shader::Create(std::move(prog), &why);
-    if (!s) *error = "cannot prepare " + base + ": " + why;
-    return s;
-  }
-  *error = "not found in the shader search path \"" + rib::JoinSearchPath(dirs_) + "\"";
-  return nullptr;
+  Program prog;
+  std::string base;
+  if (!slvm::compiler::FindShader(name, dirs_, prog, &base, error)) return nullptr;
+  std::string why;
+  std::shared_ptr<const slvm::vm::Shader> s = slvm::vm::Shader::Create(std::move(prog), &why);
+  if (!s) *error = "cannot prepare " + base + ": " + why;
+  return s;
 }
 
 std::shared_ptr<const slvm::vm::Shader> ShaderLibrary::Find(const std::string& name,
