@@ -14,9 +14,10 @@ add_library(reyes_state
   make_texture.cpp
   options.cpp
   scene.cpp
+  shader_params.cpp
   user_params.cpp
 )
-target_link_libraries(reyes_state PUBLIC reyes_core rib PRIVATE slvm_texture)
+target_link_libraries(reyes_state PUBLIC reyes_core rib PRIVATE slvm_texture slvm_compiler)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/CMakeLists.txt)
   add_subdirectory(pipeline)

@@ -9,6 +9,7 @@
 
 #include "reyes/camera.h"
 #include "reyes/make_texture.h"
+#include "reyes/shader_params.h"
 #include "rib/counts.h"
 #include "rib/searchpath.h"
 
@@ -269,6 +270,11 @@ class Context::Impl {
   void HandleAttribute(const Request& r);
   void LightSource(const Request& r, bool isArea);
   void SetShader(const Request& r, std::shared_ptr<const ShaderBinding> Attributes::*slot);
+  /// The parameters of a shader request, the undeclared ones typed from the shader.
+  rib::ParamList ShaderParams(const Request& r) {
+    return TypeShaderParameters(r, signatures_, options_.SearchPath("shader"), sink_,
+                                UntypedParameters::Drop);
+  }
   void BasisRequest(const Request& r);
   void TrimCurve(const Request& r);
   SpaceTable CurrentSpaceTable() const;
@@ -291,6 +297,7 @@ class Context::Impl {
   std::map<std::string, int, std::less<>> lightHandles_;
   int replayDepth_ = 0;
   std::set<RequestId> warnedOnce_;
+  ShaderSignatures signatures_;
 };
 
 void Context::Impl::Handle(const Request& r, const RequestPtr* shared) {
@@ -693,7 +700,7 @@ void Context::Impl::SetShader(const Request& r,
                               std::shared_ptr<const ShaderBinding> Attributes::*slot) {
   auto binding = std::make_shared<ShaderBinding>();
   binding->name = ArgString(r, 0);
-  binding->params = r.params;
+  binding->params = ShaderParams(r);
   binding->cameraFromShader = transform_.First();
   binding->loc = r.loc;
   MutableAttributes().*slot = std::move(binding);
@@ -707,7 +714,7 @@ void Context::Impl::LightSource(const Request& r, bool isArea) {
   Light light;
   light.handle = HandleKey(r, 1);
   light.shader.name = ArgString(r, 0);
-  light.shader.params = r.params;
+  light.shader.params = ShaderParams(r);
   light.shader.cameraFromShader = transform_.First();
   light.shader.loc = r.loc;
   light.isArea = isArea;
@@ -935,7 +942,7 @@ void Context::Impl::HandleOption(const Request& r) {
       if (name.empty() || name == "null")
         o.imager.reset();
       else
-        o.imager = ImagerBinding{name, r.params};
+        o.imager = ImagerBinding{name, ShaderParams(r)};
       return;
     }
     case RequestId::Quantize: {

@@ -18,6 +18,7 @@
 #include "reyes/pipeline/pipeline.h"
 #endif
 #include "reyes/scene.h"
+#include "reyes/shader_params.h"
 #include "rib/parser.h"
 #include "rib/writer.h"
 
@@ -91,11 +92,15 @@ int Run(const CommandLine& cmd) {
   rib::ParseOptions parseOptions;
   parseOptions.strict = cmd.strict;
 
+  std::string shaderDefault = REYES_SHADER_DIR;
+  if (!cmd.shaderPath.empty()) shaderDefault = cmd.shaderPath + ":" + shaderDefault;
+
   if (cmd.catrib) {
     // catrib prints the stream as parsed; archives are expanded so that the
-    // output stands alone.
+    // output stands alone, and shader parameters are typed as a render would.
     rib::Writer writer(stdout);
-    rib::Parser parser(writer, sink, parseOptions);
+    reyes::CatribTyping typing(writer, sink, shaderDefault);
+    rib::Parser parser(typing, sink, parseOptions);
     for (const std::string& file : cmd.files) {
       parser.ParseFile(file);
       if (cmd.strict && sink.ErrorCount() > 0) break;
@@ -105,8 +110,6 @@ int Run(const CommandLine& cmd) {
   }
 
   reyes::ContextOptions contextOptions;
-  std::string shaderDefault = REYES_SHADER_DIR;
-  if (!cmd.shaderPath.empty()) shaderDefault = cmd.shaderPath + ":" + shaderDefault;
   contextOptions.defaultSearchPaths["shader"] = shaderDefault;
   contextOptions.makeTextures = !cmd.check;
 

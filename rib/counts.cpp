@@ -378,6 +378,7 @@ bool CheckValueCounts(const Request& r, int uStep, int vStep, std::string* error
     return false;
   }
   for (const Parameter& p : r.params) {
+    if (!p.declared) continue;  // its count is checked once the target has typed it
     int64_t items = geometric ? counts.For(p.decl.storage) : 1;
     int64_t expected = items * p.decl.ValuesPerItem();
     int64_t got = static_cast<int64_t>(p.ValueCount());

@@ -279,7 +279,8 @@ const Declaration* Declarations::Find(std::string_view name) const {
 }
 
 bool Declarations::Resolve(std::string_view token, Declaration* decl, std::string* name,
-                           std::string* error) const {
+                           std::string* error, bool* undeclared) const {
+  if (undeclared) *undeclared = false;
   bool inlineDecl = false;
   for (char c : token)
     if (IsBlank(c)) {
@@ -302,6 +303,10 @@ bool Declarations::Resolve(std::string_view token, Declaration* decl, std::strin
   const Declaration* d = Find(token);
   if (!d) {
     *error = "undeclared parameter '" + std::string(token) + "'";
+    if (undeclared && IsValidName(token)) {
+      *undeclared = true;
+      name->assign(token.data(), token.size());
+    }
     return false;
   }
   *decl = *d;

@@ -31,9 +31,11 @@ class Declarations {
   const Declaration* Find(std::string_view name) const;
   /// Resolves a parameter token: an inline declaration ("uniform float Kd")
   /// or a declared bare name. Sets `decl` and the bare `name`; false with
-  /// `error` set if the token is neither.
+  /// `error` set if the token is neither. When `undeclared` is given, it is
+  /// set to whether the token is a bare name without a declaration (then
+  /// `name` is set to it too).
   bool Resolve(std::string_view token, Declaration* decl, std::string* name,
-               std::string* error) const;
+               std::string* error, bool* undeclared = nullptr) const;
 
  private:
   std::map<std::string, Declaration, std::less<>> table_;

@@ -718,14 +718,59 @@ bool Parser::ReadParamValue(Parameter& p) {
   return Unexpected("a value for parameter " + Quote(p.name));
 }
 
+bool Parser::ReadUndeclaredValue(Parameter& p) {
+  // Numbers or strings as written, for the target to type (a bare value or
+  // a bracketed array whose first element decides which).
+  p.declared = false;
+  p.decl = Declaration{};
+  const Token& t = Tok();
+  if (t.IsNumber()) {
+    p.floats.push_back(t.floatValue);
+    Advance();
+    return true;
+  }
+  if (t.kind == TokenKind::String) {
+    p.decl.type = DataType::String;
+    p.strings.emplace_back(t.text);
+    Advance();
+    return true;
+  }
+  if (t.kind != TokenKind::ArrayBegin) return Unexpected("a value for parameter " + Quote(p.name));
+  int openLine = t.line;
+  Advance();
+  bool strings = Tok().kind == TokenKind::String;
+  if (strings) p.decl.type = DataType::String;
+  for (;;) {
+    const Token& v = Tok();
+    if (v.kind == TokenKind::ArrayEnd) {
+      Advance();
+      return true;
+    }
+    if (strings && v.kind == TokenKind::String) {
+      p.strings.emplace_back(v.text);
+    } else if (!strings && v.IsNumber()) {
+      p.floats.push_back(v.floatValue);
+    } else {
+      return ArrayFailure(openLine, strings ? "a string" : "a number");
+    }
+    Advance();
+  }
+}
+
 bool Parser::ParseParams() {
   while (Tok().kind == TokenKind::String) {
     nameScratch_.assign(Tok().text.data(), Tok().text.size());
     int line = Tok().line;
     Advance();
     Parameter& p = NewParam();
+    p.declared = true;
     std::string error;
-    if (!decls_.Resolve(nameScratch_, &p.decl, &p.name, &error)) {
+    bool undeclared = false;
+    if (!decls_.Resolve(nameScratch_, &p.decl, &p.name, &error, &undeclared)) {
+      if (undeclared && KeepsUndeclaredParameters(req_.id)) {
+        if (!ReadUndeclaredValue(p)) return false;
+        continue;
+      }
       // The parameter is dropped; the request still goes through.
       req_.params.pop_back();
       Fail(line, std::string(RequestName(req_.id)) + ": " + error);

@@ -10,7 +10,10 @@
 // Typing: an integer token is accepted for a float; a float for an integer
 // only when it is integral; an array may stand for consecutive scalars
 // (Translate [1 2 3]) and a run of bare numbers for an array (Color 1 0 0).
-// Parameter values are ints, strings or floats after their declaration.
+// Parameter values are ints, strings or floats after their declaration. An
+// undeclared parameter of a shader request, Option, Attribute or Hider is
+// kept untyped (Parameter::declared false) for the target to type from the
+// shader or to ignore; on any other request it is an error.
 // Value counts are checked per storage class against what the primitive
 // needs, with the Basis steps of the current attribute block.
 //
@@ -97,6 +100,7 @@ class Parser {
   bool ParseArrayArg(char letter, int count, int argNumber);
   bool ParseParams();
   bool ReadParamValue(Parameter& p);
+  bool ReadUndeclaredValue(Parameter& p);
   bool ReadFloats(std::vector<float>* out);
   bool ReadInts(std::vector<int>* out, int argNumber, const std::string* paramName);
   bool ReadStrings(std::vector<std::string>* out);

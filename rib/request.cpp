@@ -35,6 +35,24 @@ bool FindRequest(std::string_view name, RequestId* id) {
   return false;
 }
 
+bool IsShaderRequest(RequestId id) {
+  switch (id) {
+    case RequestId::Surface:
+    case RequestId::Displacement:
+    case RequestId::LightSource:
+    case RequestId::AreaLightSource:
+    case RequestId::Atmosphere:
+    case RequestId::Interior:
+    case RequestId::Exterior:
+    case RequestId::Imager: return true;
+    default: return false;
+  }
+}
+
+bool KeepsUndeclaredParameters(RequestId id) {
+  return IsShaderRequest(id);
+}
+
 const Parameter* Request::Find(std::string_view name) const {
   for (const Parameter& p : params)
     if (p.name == name) return &p;

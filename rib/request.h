@@ -25,6 +25,14 @@ std::string_view RequestName(RequestId id);
 std::string_view RequestSignature(RequestId id);
 /// Looks a request up by its RIB name; false if there is none of that name.
 bool FindRequest(std::string_view name, RequestId* id);
+/// The requests that bind a shader by name (Surface, Displacement, LightSource,
+/// AreaLightSource, Atmosphere, Interior, Exterior, Imager): the shader's own
+/// parameter list types their undeclared parameters.
+bool IsShaderRequest(RequestId id);
+/// The requests whose undeclared parameters the parser keeps, untyped, for
+/// the target to type: the shader requests. Any other request's undeclared
+/// parameter is an error.
+bool KeepsUndeclaredParameters(RequestId id);
 
 /// Where something was read: the file (shared by all its locations) and line.
 struct Location {
@@ -58,6 +66,11 @@ struct Declaration {
 struct Parameter {
   std::string name;          ///< the bare token, e.g. "Kd" (without inline type)
   Declaration decl;
+  /// False for a name with no declaration on a request that keeps such
+  /// parameters (KeepsUndeclaredParameters): decl is then only "uniform
+  /// float" (numbers) or "uniform string" (strings), holding the values as
+  /// written, and the target types the parameter or ignores it.
+  bool declared = true;
   std::vector<float> floats;        ///< float-based types
   std::vector<int> ints;            ///< integer
   std::vector<std::string> strings; ///< string

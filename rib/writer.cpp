@@ -129,7 +129,7 @@ void AppendRequest(std::string* out, const Request& r) {
   }
   for (const Parameter& p : r.params) {
     out->push_back(' ');
-    AppendQuoted(out, p.decl.ToString() + " " + p.name);
+    AppendQuoted(out, p.declared ? p.decl.ToString() + " " + p.name : p.name);
     out->push_back(' ');
     if (p.decl.type == DataType::Integer)
       AppendInts(out, p.ints);

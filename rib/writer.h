@@ -7,7 +7,10 @@
 //  - the request name, then the positional arguments: scalars bare, arrays
 //    always bracketed, strings quoted with \" \\ \n \t \r and \ooo escapes;
 //  - then each parameter as its full inline declaration and a bracketed
-//    array: "uniform float Kd" [0.5], "vertex point P" [0 0 0 ...];
+//    array: "uniform float Kd" [0.5], "vertex point P" [0 0 0 ...]; a
+//    parameter the parser kept undeclared (Parameter::declared false) has
+//    no type to declare and is written under its bare name ("amount" [0.2]),
+//    which reads back the same way;
 //  - floats in the shortest form that reads back to the same float.
 //  - Declare is written as it came ("Declare "Kd" "uniform float""), even
 //    though every parameter carries its declaration inline, so that a reader

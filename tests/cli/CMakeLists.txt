@@ -5,3 +5,5 @@ add_test(NAME cli.catrib_roundtrip
 add_test(NAME cli.misc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/misc.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.slshade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slshade.sh $<TARGET_FILE:slshade_vm> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.oiio_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oiio_module.sh $<TARGET_FILE:reyes_cmd>)
+add_test(NAME cli.shader_params
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_params.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:slc>)

@@ -13,8 +13,11 @@ if printf 'WorldBegin\nSphere 1 -1 1 360\nWorldEnd\n' | "$reyes" --check --quiet
 # Several files read as one stream: a Declare in the first serves the second.
 printf 'Declare "gloss" "uniform float"\n' >"$tmp/a.rib"
 printf 'WorldBegin\nSurface "plastic" "gloss" [2]\nWorldEnd\n' >"$tmp/b.rib"
-if "$reyes" --check --quiet "$tmp/a.rib" "$tmp/b.rib"; then ok; else bad "two files as one stream"; fi
-if "$reyes" --check --quiet "$tmp/b.rib" 2>/dev/null; then bad "undeclared 'gloss' accepted alone"; else ok; fi
+out=$("$reyes" --check "$tmp/a.rib" "$tmp/b.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && ! grep -q "gloss" <<<"$out" && ok || bad "two files as one stream: rc=$rc $out"
+# Alone, "gloss" is typed by the shader, which has no such parameter: a warning naming it.
+out=$("$reyes" --check "$tmp/b.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && grep -q "b.rib:2: warning: .*'gloss'" <<<"$out" && ok || bad "undeclared 'gloss' alone: rc=$rc $out"
 
 # gzip-compressed RIB.
 gzip -c "$root/scenes/default.rib" >"$tmp/default.rib.gz"

@@ -409,27 +409,70 @@ TEST(ParserErrors, ParameterValueTypes) {
 }
 
 TEST(ParserErrors, UndeclaredParameterIsDroppedButTheRequestGoesThrough) {
-  ParseResult r = Parse("Surface \"plastic\" \"Kd\" 0.5 \"mystery\" [1 2 3] \"Ks\" 0.1");
+  ParseResult r = Parse(
+      "Display \"a.exr\" \"openexr\" \"rgba\" \"type\" \"half\" \"mystery\" [1 2 3] "
+      "\"compression\" \"zip\"");
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.diagnostics.size(), 1u);
-  EXPECT_EQ(r.diagnostics[0], "test.rib:1: error: Surface: undeclared parameter 'mystery'");
+  EXPECT_EQ(r.diagnostics[0], "test.rib:1: error: Display: undeclared parameter 'mystery'");
   ASSERT_EQ(r.requests.size(), 1u);
   ASSERT_EQ(r.requests[0].params.size(), 2u);
-  EXPECT_EQ(r.requests[0].params[0].name, "Kd");
-  EXPECT_EQ(r.requests[0].params[1].name, "Ks");
+  EXPECT_EQ(r.requests[0].params[0].name, "type");
+  EXPECT_EQ(r.requests[0].params[1].name, "compression");
+}
+
+TEST(Parser, ShaderRequestsKeepUndeclaredParametersForTheShaderToType) {
+  // PRMan types such a parameter from the shader's own declaration; the
+  // parser keeps the values as written (numbers or strings) for the target.
+  ParseResult r = Parse(
+      "Surface \"s\" \"Kd\" 0.5 \"amount\" [0.2 0.3] \"label\" [\"a\" \"b\"] \"one\" \"x\" "
+      "\"n\" 3 \"none\" []");
+  EXPECT_TRUE(r.ok);
+  EXPECT_TRUE(r.diagnostics.empty()) << r.diagnostics[0];
+  ASSERT_EQ(r.requests.size(), 1u);
+  const ParamList& params = r.requests[0].params;
+  ASSERT_EQ(params.size(), 6u);
+  EXPECT_TRUE(params[0].declared);  // Kd is predeclared
+  for (size_t i = 1; i < params.size(); ++i) EXPECT_FALSE(params[i].declared) << params[i].name;
+  EXPECT_EQ(params[1].floats, (std::vector<float>{0.2f, 0.3f}));
+  EXPECT_EQ(params[2].strings, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(params[3].strings, (std::vector<std::string>{"x"}));
+  EXPECT_EQ(params[4].floats, (std::vector<float>{3}));
+  EXPECT_EQ(params[5].ValueCount(), 0u);
+  for (const char* request : {"Surface \"s\"", "Displacement \"s\"", "LightSource \"s\" 1",
+                              "AreaLightSource \"s\" 2", "Atmosphere \"s\"", "Interior \"s\"",
+                              "Exterior \"s\"", "Imager \"s\""}) {
+    ParseResult one = Parse(std::string(request) + " \"amount\" [0.2]");
+    EXPECT_TRUE(one.diagnostics.empty()) << request << ": " << one.diagnostics[0];
+    ASSERT_EQ(one.requests.size(), 1u) << request;
+    ASSERT_EQ(one.requests[0].params.size(), 1u) << request;
+    EXPECT_FALSE(one.requests[0].params[0].declared) << request;
+  }
+}
+
+TEST(ParserErrors, UndeclaredValuesMustStillBeWellFormed) {
+  // An array of numbers and strings, and any undeclared parameter of a
+  // request that binds no shader (Deformation is not typed by its shader).
+  ParseResult r = Parse(
+      "Surface \"s\" \"mixed\" [1 \"a\"]\nDeformation \"d\" \"amount\" 1\n"
+      "Sphere 1 -1 1 360 \"amount\" 1");
+  ASSERT_EQ(r.diagnostics.size(), 3u);
+  EXPECT_EQ(r.diagnostics[0], "test.rib:1: error: Surface: expected a number in array, found string \"a\"");
+  EXPECT_EQ(r.diagnostics[1], "test.rib:2: error: Deformation: undeclared parameter 'amount'");
+  EXPECT_EQ(r.diagnostics[2], "test.rib:3: error: Sphere: undeclared parameter 'amount'");
 }
 
 TEST(ParserErrors, BadDeclare) {
   ParseResult r = Parse(
-      "Declare \"foo\" \"uniform squishy\"\nSurface \"s\" \"foo\" 1\n"
+      "Declare \"foo\" \"uniform squishy\"\nSphere 1 -1 1 360 \"foo\" 1\n"
       "Declare \"bar\" \"float[0]\"");
   EXPECT_FALSE(r.ok);
   ASSERT_EQ(r.diagnostics.size(), 3u);
   EXPECT_EQ(r.diagnostics[0], "test.rib:1: error: Declare 'foo': unknown type 'squishy'");
-  EXPECT_EQ(r.diagnostics[1], "test.rib:2: error: Surface: undeclared parameter 'foo'");
+  EXPECT_EQ(r.diagnostics[1], "test.rib:2: error: Sphere: undeclared parameter 'foo'");
   EXPECT_EQ(r.diagnostics[2], "test.rib:3: error: Declare 'bar': bad array size '[0]'");
-  ASSERT_EQ(r.requests.size(), 1u);  // the Surface, without its parameter
-  EXPECT_EQ(r.requests[0].id, RequestId::Surface);
+  ASSERT_EQ(r.requests.size(), 1u);  // the Sphere, without its parameter
+  EXPECT_EQ(r.requests[0].id, RequestId::Sphere);
 }
 
 TEST(ParserErrors, BadInlineDeclaration) {
@@ -511,11 +554,11 @@ TEST(Parser, StrictModeStopsAtTheFirstError) {
 TEST(Parser, StrictModeStopsOnAnUndeclaredParameter) {
   ParseOptions strict;
   strict.strict = true;
-  ParseResult r = Parse("Surface \"s\" \"zzz\" 1\nWorldBegin", strict);
+  ParseResult r = Parse("Sphere 1 -1 1 360 \"zzz\" 1\nWorldBegin", strict);
   EXPECT_FALSE(r.ok);
-  // The Surface itself still went through (minus its parameter), then the parse stopped.
+  // The Sphere itself still went through (minus its parameter), then the parse stopped.
   ASSERT_EQ(r.requests.size(), 1u);
-  EXPECT_EQ(r.requests[0].id, RequestId::Surface);
+  EXPECT_EQ(r.requests[0].id, RequestId::Sphere);
 }
 
 TEST(Parser, EmptyAndCommentOnlyInput) {

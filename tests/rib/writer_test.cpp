@@ -38,6 +38,18 @@ TEST(Writer, CanonicalForm) {
             "Sides 2\n");
 }
 
+TEST(Writer, UndeclaredShaderParametersAreWrittenByTheirBareNameAndReadBackSo) {
+  // No type is known for them here (the renderer types them from the
+  // shader), so the canonical form keeps the bare name and the values.
+  int errors = 0;
+  std::string out =
+      CatRib("Displacement \"mydisp\" \"amount\" 0.2 \"label\" \"x\" \"Km\" 1", &errors);
+  EXPECT_EQ(errors, 0);
+  EXPECT_EQ(out, "Displacement \"mydisp\" \"amount\" [0.2] \"label\" [\"x\"] \"uniform float Km\" [1]\n");
+  EXPECT_EQ(CatRib(out, &errors), out);
+  EXPECT_EQ(errors, 0);
+}
+
 TEST(Writer, DeclareAndStructureComments) {
   std::string out = CatRib(
       "##RenderMan RIB-Structure 1.1\nDeclare \"k\" \"varying float[2]\"\n"
