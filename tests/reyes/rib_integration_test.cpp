@@ -2,23 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include "reyes/context.h"
-#include "rib/parser.h"
+#include "tests/reyes/parsed_rib.h"
 
 namespace reyes {
 namespace {
 
-struct Parsed {
-  rib::CollectingSink sink;
-  std::vector<std::shared_ptr<const Scene>> scenes;
-  bool ok = false;
-};
+using Parsed = testing::ParsedRib;
 
-void Parse(Parsed& out, const std::string& text) {
-  Context context(out.sink, [&out](std::shared_ptr<const Scene> s) { out.scenes.push_back(s); });
-  rib::Parser parser(context, out.sink);
-  out.ok = parser.ParseString(text, "scene.rib");
-}
+void Parse(Parsed& out, const std::string& text) { testing::ParseRib(out, text); }
 
 TEST(RibIntegration, SimpleSceneBecomesOneScene) {
   Parsed p;

@@ -8,29 +8,14 @@
 #include <filesystem>
 #include <fstream>
 
-#include "reyes/context.h"
-#include "rib/parser.h"
 #include "slvm/compiler/compiler.h"
 #include "slvm/slo.h"
+#include "tests/reyes/parsed_rib.h"
 
 namespace reyes {
 namespace {
 
-struct Parsed {
-  rib::CollectingSink sink;
-  std::vector<std::shared_ptr<const Scene>> scenes;
-  /// The diagnostics containing `text`.
-  int Mentions(const std::string& text) const {
-    int n = 0;
-    for (const std::string& l : sink.lines) n += l.find(text) != std::string::npos;
-    return n;
-  }
-  std::string All() const {
-    std::string s;
-    for (const std::string& l : sink.lines) s += l + "\n";
-    return s;
-  }
-};
+using Parsed = testing::ParsedRib;
 
 /// A fresh directory under the test's temporary directory.
 std::string MakeDir(const std::string& name) {
@@ -56,10 +41,7 @@ void WriteSlo(const std::string& dir, const std::string& name, const std::string
 void Parse(Parsed& out, const std::string& shaderPath, const std::string& text) {
   ContextOptions options;
   options.defaultSearchPaths["shader"] = shaderPath;
-  Context context(
-      out.sink, [&out](std::shared_ptr<const Scene> s) { out.scenes.push_back(s); }, options);
-  rib::Parser parser(context, out.sink);
-  parser.ParseString(text, "scene.rib");
+  testing::ParseRib(out, text, options);
 }
 
 const rib::Parameter* Find(const rib::ParamList& params, const std::string& name) {
