@@ -11,6 +11,7 @@ add_library(reyes_state
   attributes.cpp
   camera.cpp
   context.cpp
+  known_options.cpp
   make_texture.cpp
   options.cpp
   scene.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reyes/camera.h"
+#include "reyes/known_options.h"
 #include "reyes/make_texture.h"
 #include "reyes/shader_params.h"
 #include "rib/counts.h"
@@ -235,6 +236,10 @@ class Context::Impl {
   void WarnOnce(const Request& r, const std::string& message) {
     if (warnedOnce_.insert(r.id).second) Warning(r, message);
   }
+  /// Warns with `message` once per render (until the next WorldEnd).
+  void WarnOncePerRender(const Request& r, const std::string& message) {
+    if (warnedThisRender_.insert(message).second) Warning(r, message);
+  }
   static RequestPtr Share(const Request& r, const RequestPtr* shared) {
     return shared ? *shared : std::make_shared<const Request>(r);
   }
@@ -268,6 +273,7 @@ class Context::Impl {
   void ObjectInstance(const Request& r);
   void HandleOption(const Request& r);
   void HandleAttribute(const Request& r);
+  rib::ParamList KnownParams(const Request& r);
   void LightSource(const Request& r, bool isArea);
   void SetShader(const Request& r, std::shared_ptr<const ShaderBinding> Attributes::*slot);
   /// The parameters of a shader request, the undeclared ones typed from the shader.
@@ -297,6 +303,7 @@ class Context::Impl {
   std::map<std::string, int, std::less<>> lightHandles_;
   int replayDepth_ = 0;
   std::set<RequestId> warnedOnce_;
+  std::set<std::string> warnedThisRender_;
   ShaderSignatures signatures_;
 };
 
@@ -548,6 +555,7 @@ void Context::Impl::WorldEnd(const Request& r) {
   std::shared_ptr<const Scene> finished = std::move(scene_);
   scene_.reset();
   lightHandles_.clear();
+  warnedThisRender_.clear();
   if (onWorldEnd_) onWorldEnd_(finished);
 }
 
@@ -984,8 +992,12 @@ void Context::Impl::HandleOption(const Request& r) {
       o.displayChannels.push_back({ArgString(r, 0), r.params});
       return;
     case RequestId::Hider:
+      if (!IsKnownCategory(r.id, ArgString(r, 0))) {
+        KnownParams(r);  // warns
+        return;
+      }
       o.hider = ArgString(r, 0);
-      o.hiderParams = r.params;
+      o.hiderParams = KnownParams(r);
       return;
     case RequestId::ColorSamples: {
       std::vector<float> nRGB = ArgFloats(r, 0), RGBn = ArgFloats(r, 1);
@@ -1007,7 +1019,7 @@ void Context::Impl::HandleOption(const Request& r) {
       return;
     case RequestId::Option: {
       std::string category = ArgString(r, 0);
-      for (const rib::Parameter& p : r.params) {
+      for (const rib::Parameter& p : KnownParams(r)) {
         if (category == "searchpath" && p.decl.type == rib::DataType::String &&
             !p.strings.empty()) {
           rib::Parameter expanded = p;
@@ -1135,12 +1147,36 @@ void Context::Impl::HandleAttribute(const Request& r) {
     }
     case RequestId::Attribute: {
       std::string category = ArgString(r, 0);
+      rib::ParamList known = KnownParams(r);
+      if (known.empty()) return;
       Attributes& a = MutableAttributes();
-      for (const rib::Parameter& p : r.params) a.user.Set(category, p);
+      for (const rib::Parameter& p : known) a.user.Set(category, p);
       return;
     }
     default: return;
   }
+}
+
+rib::ParamList Context::Impl::KnownParams(const Request& r) {
+  const std::string category = ArgString(r, 0);
+  const std::string what = Name(r.id) + " \"" + category + "\"";
+  if (!IsKnownCategory(r.id, category)) {
+    WarnOncePerRender(r, what + " is not known to this renderer; ignored");
+    return {};
+  }
+  rib::ParamList known;
+  for (const rib::Parameter& p : r.params) {
+    if (!IsKnownParameter(r.id, category, p.name))
+      WarnOncePerRender(r, what + ": parameter '" + p.name +
+                               "' is not known to this renderer; ignored");
+    else if (!p.declared)
+      WarnOncePerRender(r, what + ": parameter '" + p.name +
+                               "' has no declaration; ignored (declare its type, as in \"uniform "
+                               "float " + p.name + "\")");
+    else
+      known.push_back(p);
+  }
+  return known;
 }
 
 void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {

@@ -191,7 +191,20 @@ void CatribTyping::Handle(const rib::Request& r) {
   }
   bool undeclared = false;
   for (const rib::Parameter& p : r.params) undeclared = undeclared || !p.declared;
-  if (!undeclared || !rib::IsShaderRequest(r.id)) {
+  if (!undeclared) {
+    next_.Handle(r);
+    return;
+  }
+  if (!rib::IsShaderRequest(r.id)) {
+    // Option, Attribute, Hider: nothing says what type an undeclared name has.
+    std::string what = std::string(rib::RequestName(r.id)) + " \"" +
+                       (r.args.empty() || r.args[0].strings.empty() ? "" : r.args[0].strings[0]) +
+                       "\"";
+    for (const rib::Parameter& p : r.params) {
+      std::string message =
+          what + ": parameter " + Quoted(p.name) + " has no declaration; written without one";
+      if (!p.declared && warned_.insert(message).second) sink_.Warning(r.loc, message);
+    }
     next_.Handle(r);
     return;
   }

@@ -9,6 +9,7 @@
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,7 +63,8 @@ rib::ParamList TypeShaderParameters(const rib::Request& r, ShaderSignatures& sig
 /// What `reyes --catrib` puts in front of the writer: types the undeclared
 /// parameters of shader requests as the renderer would (following Option
 /// "searchpath" "shader", scoped by frames), warns about each parameter it
-/// must pass on undeclared, and hands every request to `next`.
+/// must pass on undeclared (of Option, Attribute and Hider: once per name),
+/// and hands every request to `next`.
 class CatribTyping : public rib::Target {
  public:
   /// `defaultShaderPath` is the search path until RIB sets one and what "@" means.
@@ -75,6 +77,7 @@ class CatribTyping : public rib::Target {
   std::string defaultPath_;
   std::vector<std::string> paths_;  ///< the shader search path, one entry per open frame
   ShaderSignatures signatures_;
+  std::set<std::string> warned_;  ///< the warnings about undeclared Option/Attribute names
 };
 
 }  // namespace reyes

@@ -50,7 +50,8 @@ bool IsShaderRequest(RequestId id) {
 }
 
 bool KeepsUndeclaredParameters(RequestId id) {
-  return IsShaderRequest(id);
+  return IsShaderRequest(id) || id == RequestId::Option || id == RequestId::Attribute ||
+         id == RequestId::Hider;
 }
 
 const Parameter* Request::Find(std::string_view name) const {

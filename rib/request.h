@@ -30,8 +30,10 @@ bool FindRequest(std::string_view name, RequestId* id);
 /// parameter list types their undeclared parameters.
 bool IsShaderRequest(RequestId id);
 /// The requests whose undeclared parameters the parser keeps, untyped, for
-/// the target to type: the shader requests. Any other request's undeclared
-/// parameter is an error.
+/// the target to type or to ignore: the shader requests, and Option,
+/// Attribute and Hider (whose names only the renderer knows: RI 3.2 says an
+/// implementation ignores those it does not recognise). Any other request's
+/// undeclared parameter is an error.
 bool KeepsUndeclaredParameters(RequestId id);
 
 /// Where something was read: the file (shared by all its locations) and line.

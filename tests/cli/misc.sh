@@ -52,5 +52,18 @@ printf 'Display "%s/nodir/r.exr" "openexr" "rgba"\nFormat 8 8 1\nWorldBegin\nWor
 out=$(printf 'Declare "gloss" "uniform float"\nSurface "plastic" "gloss" [2]\n' | "$reyes" --catrib -)
 grep -qF 'Surface "plastic" "uniform float gloss" [2]' <<<"$out" && ok || bad "catrib inline declaration: $out"
 
+# Options and attributes the renderer does not know are warnings, once per
+# name per render; --strict still stops only at errors.
+printf 'Option "foo" "bar" [1]\nWorldBegin\nAttribute "visibility" "camera" [1]\nAttribute "visibility" "camera" [0]\nWorldEnd\nWorldBegin\nAttribute "visibility" "camera" [1]\nWorldEnd\n' >"$tmp/vendor.rib"
+out=$("$reyes" --check --strict "$tmp/vendor.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && ok || bad "unknown options: exit $rc, expected 0: $out"
+[ "$(grep -c 'vendor.rib:1: warning: Option "foo"' <<<"$out")" -eq 1 ] && ok || bad "Option foo warned about: $out"
+[ "$(grep -c 'warning: Attribute "visibility"' <<<"$out")" -eq 2 ] && ok || bad "visibility: once per render: $out"
+! grep -q 'error:' <<<"$out" && ok || bad "unknown options gave errors: $out"
+# --catrib writes an undeclared Option parameter by its bare name, with a warning.
+out=$("$reyes" --catrib "$tmp/vendor.rib" 2>"$tmp/err")
+grep -qxF 'Option "foo" "bar" [1]' <<<"$out" && grep -q "vendor.rib:1: warning: .*'bar'" "$tmp/err" && ok ||
+  bad "catrib of an undeclared option: $out $(cat "$tmp/err")"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

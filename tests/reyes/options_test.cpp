@@ -88,7 +88,7 @@ TEST(Options, RequestsSetOptions) {
   h.Do("Clipping", {F(0.1f), F(100)});
   h.Do("Shutter", {F(0), F(0.5f)});
   h.Do("DepthOfField", {F(2.8f), F(0.05f), F(3)});
-  h.Do("Hider", {S("hidden")}, {testing::FloatParam("jitter", {1})});
+  h.Do("Hider", {S("hidden")});
   h.Do("CropWindow", {F(0.25f), F(0.75f), F(-1), F(0.5f)});
   const Options& o = h.context.CurrentOptions();
   EXPECT_EQ(o.xResolution, 320);
@@ -100,7 +100,7 @@ TEST(Options, RequestsSetOptions) {
   EXPECT_EQ(o.nearClip, 0.1f);
   EXPECT_EQ(o.shutterClose, 0.5f);
   EXPECT_EQ(o.fStop, 2.8f);
-  EXPECT_EQ(o.hiderParams.size(), 1u);
+  EXPECT_EQ(o.hider, "hidden");
   EXPECT_EQ(o.cropWindow.yMin, 0.0f);  // clamped to [0, 1]
   EXPECT_TRUE(h.sink.lines.empty());
 }

@@ -450,6 +450,20 @@ TEST(Parser, ShaderRequestsKeepUndeclaredParametersForTheShaderToType) {
   }
 }
 
+TEST(Parser, OptionAttributeAndHiderKeepUndeclaredParametersForTheRenderer) {
+  // Only the renderer knows which of their names it reads (RI 3.2: the
+  // others are ignored), so an undeclared one is no parse error.
+  ParseResult r = Parse(
+      "Option \"foo\" \"bar\" [1]\nAttribute \"user\" \"nodecl\" \"x\"\nHider \"hidden\" \"emit\" 1");
+  EXPECT_TRUE(r.diagnostics.empty()) << r.diagnostics[0];
+  ASSERT_EQ(r.requests.size(), 3u);
+  for (const Request& q : r.requests) {
+    ASSERT_EQ(q.params.size(), 1u);
+    EXPECT_FALSE(q.params[0].declared) << RequestName(q.id);
+  }
+  EXPECT_EQ(r.requests[1].params[0].strings, std::vector<std::string>{"x"});
+}
+
 TEST(ParserErrors, UndeclaredValuesMustStillBeWellFormed) {
   // An array of numbers and strings, and any undeclared parameter of a
   // request that binds no shader (Deformation is not typed by its shader).
