@@ -9,25 +9,51 @@ namespace primitives {
 
 PrimitiveSetup::PrimitiveSetup() : uBasis(BezierBasisMatrix()), vBasis(BezierBasisMatrix()) {}
 
+namespace {
+
+using CreateFn = std::unique_ptr<Primitive> (*)(const rib::Request&, const PrimitiveSetup&,
+                                                rib::DiagnosticSink&);
+
+/// Each request that makes a primitive, with the family that makes it: the
+/// one list of what the renderer renders (a request missing here is parsed
+/// and reported as not rendered).
+struct Family {
+  rib::RequestId request;
+  CreateFn create;
+};
+
+constexpr Family kFamilies[] = {
+    {rib::RequestId::Sphere, &Sphere::Create},
+    {rib::RequestId::Cone, &Cone::Create},
+    {rib::RequestId::Cylinder, &Cylinder::Create},
+    {rib::RequestId::Hyperboloid, &Hyperboloid::Create},
+    {rib::RequestId::Paraboloid, &Paraboloid::Create},
+    {rib::RequestId::Disk, &Disk::Create},
+    {rib::RequestId::Torus, &Torus::Create},
+    {rib::RequestId::Patch, &Patch::Create},
+    {rib::RequestId::PatchMesh, &PatchMesh::Create},
+    {rib::RequestId::Polygon, &Polygon::Create},
+    {rib::RequestId::GeneralPolygon, &GeneralPolygon::Create},
+    {rib::RequestId::PointsPolygons, &PointsPolygons::Create},
+    {rib::RequestId::PointsGeneralPolygons, &PointsGeneralPolygons::Create},
+};
+
+const Family* FindFamily(rib::RequestId id) {
+  for (const Family& f : kFamilies)
+    if (f.request == id) return &f;
+  return nullptr;
+}
+
+}  // namespace
+
+bool MakesPrimitive(rib::RequestId id) {
+  return FindFamily(id) != nullptr;
+}
+
 std::unique_ptr<Primitive> CreatePrimitive(const rib::Request& request, const PrimitiveSetup& setup,
                                            rib::DiagnosticSink& sink) {
-  using rib::RequestId;
-  switch (request.id) {
-    case RequestId::Sphere: return Sphere::Create(request, setup, sink);
-    case RequestId::Cone: return Cone::Create(request, setup, sink);
-    case RequestId::Cylinder: return Cylinder::Create(request, setup, sink);
-    case RequestId::Hyperboloid: return Hyperboloid::Create(request, setup, sink);
-    case RequestId::Paraboloid: return Paraboloid::Create(request, setup, sink);
-    case RequestId::Disk: return Disk::Create(request, setup, sink);
-    case RequestId::Torus: return Torus::Create(request, setup, sink);
-    case RequestId::Patch: return Patch::Create(request, setup, sink);
-    case RequestId::PatchMesh: return PatchMesh::Create(request, setup, sink);
-    case RequestId::Polygon: return Polygon::Create(request, setup, sink);
-    case RequestId::GeneralPolygon: return GeneralPolygon::Create(request, setup, sink);
-    case RequestId::PointsPolygons: return PointsPolygons::Create(request, setup, sink);
-    case RequestId::PointsGeneralPolygons: return PointsGeneralPolygons::Create(request, setup, sink);
-    default: return nullptr;
-  }
+  const Family* family = FindFamily(request.id);
+  return family ? family->create(request, setup, sink) : nullptr;
 }
 
 }  // namespace primitives

@@ -84,5 +84,8 @@ class Primitive {
 /// request that makes no geometry (or that is not supported yet).
 std::unique_ptr<Primitive> CreatePrimitive(const rib::Request& request, const PrimitiveSetup& setup,
                                            rib::DiagnosticSink& sink);
+/// True when CreatePrimitive makes a primitive of requests of this kind;
+/// the graphics state reports the other geometric requests as not rendered.
+bool MakesPrimitive(rib::RequestId id);
 
 }  // namespace primitives
