@@ -18,7 +18,7 @@ add_library(reyes_state
   shader_params.cpp
   user_params.cpp
 )
-target_link_libraries(reyes_state PUBLIC reyes_core rib PRIVATE slvm_texture slvm_compiler)
+target_link_libraries(reyes_state PUBLIC reyes_core rib PRIVATE primitives slvm_texture slvm_compiler)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/CMakeLists.txt)
   add_subdirectory(pipeline)

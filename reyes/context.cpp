@@ -240,6 +240,18 @@ class Context::Impl {
   void WarnOncePerRender(const Request& r, const std::string& message) {
     if (warnedThisRender_.insert(message).second) Warning(r, message);
   }
+  /// Counts a request of kind `id` for the next render's list of what it
+  /// parses but does not render (nothing when IsRendered(id)).
+  void CountIfNotRendered(RequestId id, const rib::Location& loc,
+                          const std::string& rendered = "") {
+    if (IsRendered(id)) return;
+    for (NotRendered& n : skipped_)
+      if (n.what == rib::RequestName(id)) {
+        ++n.count;
+        return;
+      }
+    skipped_.push_back({Name(id), 1, loc, rendered});
+  }
   static RequestPtr Share(const Request& r, const RequestPtr* shared) {
     return shared ? *shared : std::make_shared<const Request>(r);
   }
@@ -304,6 +316,7 @@ class Context::Impl {
   int replayDepth_ = 0;
   std::set<RequestId> warnedOnce_;
   std::set<std::string> warnedThisRender_;
+  std::vector<NotRendered> skipped_;  ///< since the last WorldEnd
   ShaderSignatures signatures_;
 };
 
@@ -410,6 +423,8 @@ void Context::Impl::FinishMotion() {
     Dispatch(first, &motion.requests.front());
     return;
   }
+  CountIfNotRendered(RequestId::MotionBegin, motion.loc,
+                     "no motion blur: each block renders its first time's key");
   if (allTransforms) {
     const MovingTransform& base = transform_;
     bool baseMatches = base.IsMoving() && base.keys.size() == count;
@@ -434,9 +449,6 @@ void Context::Impl::FinishMotion() {
   if (!allSame) {
     sink_.Error(motion.loc, "MotionBegin block mixes " + Name(first.id) + " with other "
                             "requests; only the first is used");
-  } else {
-    sink_.Warning(motion.loc, "motion of " + Name(first.id) +
-                                  " is not implemented yet; the first key is used");
   }
   Dispatch(first, &motion.requests.front());
 }
@@ -552,6 +564,14 @@ void Context::Impl::WorldEnd(const Request& r) {
   if (!CloseBlocksAbove(BlockKind::World, r)) return;
   scene_->spaces.cameraFromNamed = named_;
   PopTop();
+  const Options& o = scene_->options;
+  if (o.imager) CountIfNotRendered(RequestId::Imager, o.imager->loc);
+  if (std::isfinite(o.fStop))
+    CountIfNotRendered(RequestId::DepthOfField, o.depthOfFieldLoc,
+                       "a pinhole camera: everything is in focus");
+  for (const NotRendered& n : skipped_) sink_.Warning(n.first, n.Message());
+  scene_->notRendered = std::move(skipped_);
+  skipped_.clear();
   std::shared_ptr<const Scene> finished = std::move(scene_);
   scene_.reset();
   lightHandles_.clear();
@@ -662,6 +682,7 @@ void Context::Impl::AddPrimitive(const RequestList& keys, const std::vector<floa
     Error(r, "Procedural expects a bound of 6 numbers");
     return;
   }
+  CountIfNotRendered(r.id, r.loc);
   Primitive p;
   p.keys = keys;
   if (keys.size() > 1) p.times = times;
@@ -711,6 +732,7 @@ void Context::Impl::SetShader(const Request& r,
   binding->params = ShaderParams(r);
   binding->cameraFromShader = transform_.First();
   binding->loc = r.loc;
+  if (binding->name != "null" && !binding->name.empty()) CountIfNotRendered(r.id, r.loc);
   MutableAttributes().*slot = std::move(binding);
 }
 
@@ -904,6 +926,7 @@ void Context::Impl::HandleOption(const Request& r) {
       o.fStop = ArgFloat(r, 0);
       o.focalLength = ArgFloat(r, 1);
       o.focalDistance = ArgFloat(r, 2);
+      o.depthOfFieldLoc = r.loc;
       return;
     case RequestId::Shutter:
       if (ArgFloat(r, 1) < ArgFloat(r, 0)) {
@@ -950,7 +973,7 @@ void Context::Impl::HandleOption(const Request& r) {
       if (name.empty() || name == "null")
         o.imager.reset();
       else
-        o.imager = ImagerBinding{name, ShaderParams(r)};
+        o.imager = ImagerBinding{name, ShaderParams(r), r.loc};
       return;
     }
     case RequestId::Quantize: {

@@ -62,6 +62,11 @@ void PrintSceneStats(const reyes::Scene& scene, int frame) {
                scene.worldBegin.FileName().c_str(), scene.worldBegin.line, scene.primitives.size(),
                scene.lights.size());
   for (const auto& [kind, count] : byKind) std::fprintf(stderr, "  %-24s %d\n", kind.c_str(), count);
+  if (scene.notRendered.empty()) return;
+  std::fprintf(stderr, "  not rendered:\n");
+  for (const reyes::NotRendered& n : scene.notRendered)
+    std::fprintf(stderr, "    %-22s %d (first at %s:%d)\n", n.what.c_str(), n.count,
+                 n.first.FileName().c_str(), n.first.line);
 }
 
 #ifdef REYES_HAVE_PIPELINE
@@ -115,6 +120,7 @@ int Run(const CommandLine& cmd) {
 
   int worlds = 0;
   int failedRenders = 0;
+  int notRendered = 0;  // requests parsed but not rendered, over every world block
 #ifdef REYES_HAVE_PIPELINE
   slvm::vm::Profile profile;  // --profile: every world block's shading, merged
 #endif
@@ -122,6 +128,7 @@ int Run(const CommandLine& cmd) {
       sink,
       [&](std::shared_ptr<const reyes::Scene> scene) {
         ++worlds;
+        for (const reyes::NotRendered& n : scene->notRendered) notRendered += n.count;
         if (cmd.stats) PrintSceneStats(*scene, worlds);
 #ifdef REYES_HAVE_PIPELINE
         if (cmd.check || interrupted.load()) return;
@@ -149,8 +156,8 @@ int Run(const CommandLine& cmd) {
 
   if (cmd.check) {
     if (!cmd.quiet)
-      std::fprintf(stderr, "reyes: %d error(s), %d warning(s), %d world block(s)\n", sink.ErrorCount(),
-                   sink.WarningCount(), worlds);
+      std::fprintf(stderr, "reyes: %d error(s), %d warning(s), %d world block(s), %d request(s) not rendered\n",
+                   sink.ErrorCount(), sink.WarningCount(), worlds, notRendered);
     return sink.ErrorCount() > 0 ? 1 : 0;
   }
 #ifndef REYES_HAVE_PIPELINE

@@ -62,6 +62,7 @@ struct DisplayChannel {
 struct ImagerBinding {
   std::string name;
   rib::ParamList params;
+  rib::Location loc;  ///< where the Imager request was read
 };
 
 /// The options of one frame.
@@ -84,6 +85,7 @@ struct Options {
   float fStop = std::numeric_limits<float>::infinity();  ///< DepthOfField (infinite = pinhole)
   float focalLength = 0.0f;
   float focalDistance = 0.0f;
+  rib::Location depthOfFieldLoc;  ///< where DepthOfField set the f-stop
 
   float shutterOpen = 0.0f;  ///< Shutter
   float shutterClose = 0.0f;

@@ -2,6 +2,9 @@
 
 #include <map>
 
+#include "primitives/primitive.h"
+#include "rib/counts.h"
+
 namespace reyes {
 
 std::string SceneSummary(const Scene& scene) {
@@ -28,6 +31,26 @@ std::string SceneSummary(const Scene& scene) {
   }
   s += "\n";
   return s;
+}
+
+std::string NotRendered::Message() const {
+  return what + " is not rendered yet; " + std::to_string(count) + " skipped" +
+         (rendered.empty() ? std::string() : " (" + rendered + ")");
+}
+
+bool IsRendered(rib::RequestId id) {
+  using rib::RequestId;
+  switch (id) {
+    case RequestId::MotionBegin:
+    case RequestId::DepthOfField:
+    case RequestId::Interior:
+    case RequestId::Exterior:
+    case RequestId::Deformation:
+    case RequestId::Imager: return false;
+    case RequestId::Procedural:
+    case RequestId::Geometry: return primitives::MakesPrimitive(id);
+    default: return !rib::IsGeometric(id) || primitives::MakesPrimitive(id);
+  }
 }
 
 }  // namespace reyes

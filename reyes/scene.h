@@ -43,6 +43,18 @@ struct Primitive {
   bool IsDeforming() const { return keys.size() > 1; }
 };
 
+/// Requests of one kind that a world block's render parses but does not
+/// render (a primitive family not implemented yet, motion blur, ...).
+struct NotRendered {
+  std::string what;      ///< the request name: "NuPatch", "MotionBegin", ...
+  int count = 0;         ///< how many of them the world block had
+  rib::Location first;   ///< where the first was read
+  std::string rendered;  ///< what is rendered instead, or "" (nothing)
+
+  /// "NuPatch is not rendered yet; 12 skipped", with what renders instead.
+  std::string Message() const;
+};
+
 /// A finished world block.
 struct Scene {
   Options options;     ///< the frame's options at WorldBegin
@@ -51,7 +63,18 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Primitive> primitives;
   rib::Location worldBegin;  ///< where WorldBegin was read
+  /// What the render skips, in the order first met; the Context has warned
+  /// about each (one warning per request name).
+  std::vector<NotRendered> notRendered;
 };
+
+/// Whether the renderer renders what requests of this kind ask for: false
+/// for the geometry no primitive family makes (primitives::MakesPrimitive),
+/// MotionBegin (no motion blur), DepthOfField (a pinhole camera), and
+/// Interior, Exterior, Deformation and Imager (their shaders never run);
+/// true for every other request. A change that renders one of these makes
+/// this say so, and the warning about it goes.
+bool IsRendered(rib::RequestId id);
 
 /// A few lines describing a scene (resolution, camera, counts of primitives
 /// by kind, lights), for `--check` and logs.

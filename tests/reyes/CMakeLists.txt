@@ -13,6 +13,7 @@ add_executable(reyes_state_test
   options_test.cpp
   rib_integration_test.cpp
   shader_params_test.cpp
+  not_rendered_test.cpp
   unknown_options_test.cpp
 )
 target_link_libraries(reyes_state_test PRIVATE reyes_state slvm_compiler GTest::gtest_main)
