@@ -50,6 +50,18 @@ const rib::Parameter* Find(const rib::ParamList& params, const std::string& name
   return nullptr;
 }
 
+/// The floats of `name` in `params` (none when it is missing).
+std::vector<float> FloatsOf(const rib::ParamList& params, const std::string& name) {
+  const rib::Parameter* p = Find(params, name);
+  return p ? p->floats : std::vector<float>{};
+}
+
+/// The strings of `name` in `params` (none when it is missing).
+std::vector<std::string> StringsOf(const rib::ParamList& params, const std::string& name) {
+  const rib::Parameter* p = Find(params, name);
+  return p ? p->strings : std::vector<std::string>{};
+}
+
 /// The declaration of `name` in `params` as RIB text, or "(missing)".
 std::string DeclOf(const rib::ParamList& params, const std::string& name) {
   const rib::Parameter* p = Find(params, name);
@@ -96,9 +108,9 @@ TEST(ShaderParams, UndeclaredParametersTakeTheTypesTheShaderDeclares) {
   EXPECT_EQ(DeclOf(params, "centre"), "uniform point");
   EXPECT_EQ(DeclOf(params, "frame"), "uniform matrix");
   for (const rib::Parameter& param : params) EXPECT_TRUE(param.declared) << param.name;
-  EXPECT_EQ(Find(params, "amount")->floats, std::vector<float>{0.2f});
-  EXPECT_EQ(Find(params, "label")->strings, std::vector<std::string>{"x"});
-  EXPECT_EQ(Find(params, "weights")->floats, (std::vector<float>{1, 2, 3}));
+  EXPECT_EQ(FloatsOf(params, "amount"), std::vector<float>{0.2f});
+  EXPECT_EQ(StringsOf(params, "label"), std::vector<std::string>{"x"});
+  EXPECT_EQ(FloatsOf(params, "weights"), (std::vector<float>{1, 2, 3}));
 }
 
 TEST(ShaderParams, EveryShaderRequestIsTyped) {
@@ -133,15 +145,15 @@ TEST(ShaderParams, EveryShaderRequestIsTyped) {
   ASSERT_EQ(s.lights.size(), 2u);
   EXPECT_EQ(DeclOf(s.lights[0].shader.params, "brightness"), "uniform float");
   EXPECT_EQ(DeclOf(s.lights[1].shader.params, "brightness"), "uniform float");
-  EXPECT_EQ(Find(s.lights[1].shader.params, "brightness")->floats, std::vector<float>{3});
+  EXPECT_EQ(FloatsOf(s.lights[1].shader.params, "brightness"), std::vector<float>{3});
   ASSERT_EQ(s.primitives.size(), 1u);
   const Attributes& a = *s.primitives[0].attributes;
   ASSERT_TRUE(a.surface && a.displacement && a.atmosphere && a.interior && a.exterior);
   EXPECT_EQ(DeclOf(a.surface->params, "tint"), "uniform color");
   EXPECT_EQ(DeclOf(a.displacement->params, "amount"), "uniform float");
-  EXPECT_EQ(Find(a.atmosphere->params, "thickness")->floats, std::vector<float>{0.25f});
-  EXPECT_EQ(Find(a.interior->params, "thickness")->floats, std::vector<float>{0.5f});
-  EXPECT_EQ(Find(a.exterior->params, "thickness")->floats, std::vector<float>{0.75f});
+  EXPECT_EQ(FloatsOf(a.atmosphere->params, "thickness"), std::vector<float>{0.25f});
+  EXPECT_EQ(FloatsOf(a.interior->params, "thickness"), std::vector<float>{0.5f});
+  EXPECT_EQ(FloatsOf(a.exterior->params, "thickness"), std::vector<float>{0.75f});
 }
 
 TEST(ShaderParams, CompiledShadersAreReadAndTheSloComesFirst) {
@@ -162,7 +174,7 @@ TEST(ShaderParams, CompiledShadersAreReadAndTheSloComesFirst) {
   ASSERT_EQ(p.scenes[0]->primitives.size(), 2u);
   const rib::ParamList& twin = p.scenes[0]->primitives[0].attributes->surface->params;
   EXPECT_EQ(DeclOf(twin, "amount"), "uniform color");
-  EXPECT_EQ(Find(twin, "amount")->floats, (std::vector<float>{1, 0.5f, 0}));
+  EXPECT_EQ(FloatsOf(twin, "amount"), (std::vector<float>{1, 0.5f, 0}));
   const rib::ParamList& only = p.scenes[0]->primitives[1].attributes->surface->params;
   EXPECT_EQ(DeclOf(only, "mapname2"), "uniform string");
   EXPECT_EQ(DeclOf(only, "k"), "uniform float[2]");
