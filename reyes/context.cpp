@@ -1190,12 +1190,12 @@ rib::ParamList Context::Impl::KnownParams(const Request& r) {
   rib::ParamList known;
   for (const rib::Parameter& p : r.params) {
     if (!IsKnownParameter(r.id, category, p.name))
-      WarnOncePerRender(r, what + ": parameter '" + p.name +
-                               "' is not known to this renderer; ignored");
+      WarnOncePerRender(
+          r, what + ": parameter '" + p.name + "' is not known to this renderer; ignored");
     else if (!p.declared)
       WarnOncePerRender(r, what + ": parameter '" + p.name +
-                               "' has no declaration; ignored (declare its type, as in \"uniform "
-                               "float " + p.name + "\")");
+                               "' has no declaration; ignored (declare its type, as in "
+                               "\"uniform float " + p.name + "\")");
     else
       known.push_back(p);
   }

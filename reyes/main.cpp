@@ -156,8 +156,10 @@ int Run(const CommandLine& cmd) {
 
   if (cmd.check) {
     if (!cmd.quiet)
-      std::fprintf(stderr, "reyes: %d error(s), %d warning(s), %d world block(s), %d request(s) not rendered\n",
-                   sink.ErrorCount(), sink.WarningCount(), worlds, notRendered);
+      std::fprintf(
+          stderr,
+          "reyes: %d error(s), %d warning(s), %d world block(s), %d request(s) not rendered\n",
+          sink.ErrorCount(), sink.WarningCount(), worlds, notRendered);
     return sink.ErrorCount() > 0 ? 1 : 0;
   }
 #ifndef REYES_HAVE_PIPELINE

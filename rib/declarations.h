@@ -34,8 +34,8 @@ class Declarations {
   /// `error` set if the token is neither. When `undeclared` is given, it is
   /// set to whether the token is a bare name without a declaration (then
   /// `name` is set to it too).
-  bool Resolve(std::string_view token, Declaration* decl, std::string* name,
-               std::string* error, bool* undeclared = nullptr) const;
+  bool Resolve(std::string_view token, Declaration* decl, std::string* name, std::string* error,
+               bool* undeclared = nullptr) const;
 
  private:
   std::map<std::string, Declaration, std::less<>> table_;

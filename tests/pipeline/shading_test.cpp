@@ -163,9 +163,12 @@ TEST(PipelineShading, AnUndeclaredParameterIsTypedByTheShaderAndReachesIt) {
   // Neither "tint" nor "half" is declared: the shader's own declarations
   // (a color and a float) type them, and the surface shades with them.
   const std::string dir = ShaderDir(
-      "typed_by_shader", {{"tinted.sl", "surface tinted(color tint = 1; float half = 1;) { Ci = tint * half; Oi = 1; }\n"}});
-  Shot shot = Render(OrthoHeader() + "WorldBegin\nSurface \"tinted\" \"tint\" [0 1 0.5] \"half\" [0.5]\n"
-                     "Patch \"bilinear\" \"P\" [-1 -1 5  1 -1 5  -1 1 5  1 1 5]\nWorldEnd\n",
+      "typed_by_shader",
+      {{"tinted.sl",
+        "surface tinted(color tint = 1; float half = 1;) { Ci = tint * half; Oi = 1; }\n"}});
+  Shot shot = Render(OrthoHeader() +
+                         "WorldBegin\nSurface \"tinted\" \"tint\" [0 1 0.5] \"half\" [0.5]\n"
+                         "Patch \"bilinear\" \"P\" [-1 -1 5  1 -1 5  -1 1 5  1 1 5]\nWorldEnd\n",
                      WithShaders(dir));
   ASSERT_TRUE(shot.lines.empty()) << shot.FirstLine();
   EXPECT_NEAR(shot.At(64, 64, 0), 0.0f, 1e-6f);

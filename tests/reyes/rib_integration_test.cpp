@@ -9,7 +9,9 @@ namespace {
 
 using Parsed = testing::ParsedRib;
 
-void Parse(Parsed& out, const std::string& text) { testing::ParseRib(out, text); }
+void Parse(Parsed& out, const std::string& text) {
+  testing::ParseRib(out, text);
+}
 
 TEST(RibIntegration, SimpleSceneBecomesOneScene) {
   Parsed p;

@@ -439,9 +439,9 @@ TEST(Parser, ShaderRequestsKeepUndeclaredParametersForTheShaderToType) {
   EXPECT_EQ(params[3].strings, (std::vector<std::string>{"x"}));
   EXPECT_EQ(params[4].floats, (std::vector<float>{3}));
   EXPECT_EQ(params[5].ValueCount(), 0u);
-  for (const char* request : {"Surface \"s\"", "Displacement \"s\"", "LightSource \"s\" 1",
-                              "AreaLightSource \"s\" 2", "Atmosphere \"s\"", "Interior \"s\"",
-                              "Exterior \"s\"", "Imager \"s\""}) {
+  for (const char* request :
+       {"Surface \"s\"", "Displacement \"s\"", "LightSource \"s\" 1", "AreaLightSource \"s\" 2",
+        "Atmosphere \"s\"", "Interior \"s\"", "Exterior \"s\"", "Imager \"s\""}) {
     ParseResult one = Parse(std::string(request) + " \"amount\" [0.2]");
     EXPECT_TRUE(one.diagnostics.empty()) << request << ": " << one.diagnostics[0];
     ASSERT_EQ(one.requests.size(), 1u) << request;
@@ -454,7 +454,8 @@ TEST(Parser, OptionAttributeAndHiderKeepUndeclaredParametersForTheRenderer) {
   // Only the renderer knows which of their names it reads (RI 3.2: the
   // others are ignored), so an undeclared one is no parse error.
   ParseResult r = Parse(
-      "Option \"foo\" \"bar\" [1]\nAttribute \"user\" \"nodecl\" \"x\"\nHider \"hidden\" \"emit\" 1");
+      "Option \"foo\" \"bar\" [1]\nAttribute \"user\" \"nodecl\" \"x\"\n"
+      "Hider \"hidden\" \"emit\" 1");
   EXPECT_TRUE(r.diagnostics.empty()) << r.diagnostics[0];
   ASSERT_EQ(r.requests.size(), 3u);
   for (const Request& q : r.requests) {
@@ -471,7 +472,8 @@ TEST(ParserErrors, UndeclaredValuesMustStillBeWellFormed) {
       "Surface \"s\" \"mixed\" [1 \"a\"]\nDeformation \"d\" \"amount\" 1\n"
       "Sphere 1 -1 1 360 \"amount\" 1");
   ASSERT_EQ(r.diagnostics.size(), 3u);
-  EXPECT_EQ(r.diagnostics[0], "test.rib:1: error: Surface: expected a number in array, found string \"a\"");
+  EXPECT_EQ(r.diagnostics[0],
+            "test.rib:1: error: Surface: expected a number in array, found string \"a\"");
   EXPECT_EQ(r.diagnostics[1], "test.rib:2: error: Deformation: undeclared parameter 'amount'");
   EXPECT_EQ(r.diagnostics[2], "test.rib:3: error: Sphere: undeclared parameter 'amount'");
 }

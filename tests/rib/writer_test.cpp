@@ -45,7 +45,8 @@ TEST(Writer, UndeclaredShaderParametersAreWrittenByTheirBareNameAndReadBackSo) {
   std::string out =
       CatRib("Displacement \"mydisp\" \"amount\" 0.2 \"label\" \"x\" \"Km\" 1", &errors);
   EXPECT_EQ(errors, 0);
-  EXPECT_EQ(out, "Displacement \"mydisp\" \"amount\" [0.2] \"label\" [\"x\"] \"uniform float Km\" [1]\n");
+  EXPECT_EQ(
+      out, "Displacement \"mydisp\" \"amount\" [0.2] \"label\" [\"x\"] \"uniform float Km\" [1]\n");
   EXPECT_EQ(CatRib(out, &errors), out);
   EXPECT_EQ(errors, 0);
 }
