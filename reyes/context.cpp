@@ -1247,6 +1247,7 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
         WorldEnd(r);
       }
       EndBlock(BlockKind::Frame, r);
+      skipped_.clear();  // what a frame without a world block held is for no render
       return;
     case RequestId::WorldBegin: WorldBegin(r); return;
     case RequestId::WorldEnd: WorldEnd(r); return;

@@ -66,6 +66,16 @@ TEST(NotRendered, TheCountIsPerRender) {
   EXPECT_EQ(p.sink.WarningCount(), 8) << p.All();
 }
 
+TEST(NotRendered, AFrameWithoutAWorldBlockRendersNothingToReport) {
+  Parsed p;
+  testing::ParseRib(p,
+                    "FrameBegin 1\nInterior \"water\"\nFrameEnd\n"
+                    "FrameBegin 2\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\nFrameEnd\n");
+  EXPECT_TRUE(p.sink.lines.empty()) << p.All();
+  ASSERT_EQ(p.scenes.size(), 1u);
+  EXPECT_TRUE(p.scenes[0]->notRendered.empty());
+}
+
 TEST(NotRendered, ShadersThatNeverRunAndDepthOfFieldAreReported) {
   Parsed p;
   testing::ParseRib(p,
