@@ -11,12 +11,14 @@ add_library(reyes_state
   attributes.cpp
   camera.cpp
   context.cpp
+  known_options.cpp
   make_texture.cpp
   options.cpp
   scene.cpp
+  shader_params.cpp
   user_params.cpp
 )
-target_link_libraries(reyes_state PUBLIC reyes_core rib PRIVATE slvm_texture)
+target_link_libraries(reyes_state PUBLIC reyes_core rib PRIVATE primitives slvm_texture slvm_compiler)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/CMakeLists.txt)
   add_subdirectory(pipeline)

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "reyes/camera.h"
+#include "reyes/known_options.h"
 #include "reyes/make_texture.h"
+#include "reyes/shader_params.h"
 #include "rib/counts.h"
 #include "rib/searchpath.h"
 
@@ -249,6 +251,22 @@ class Context::Impl {
   void WarnOnce(const Request& r, const std::string& message) {
     if (warnedOnce_.insert(r.id).second) Warning(r, message);
   }
+  /// Warns with `message` once per render (until the next WorldEnd).
+  void WarnOncePerRender(const Request& r, const std::string& message) {
+    if (warnedThisRender_.insert(message).second) Warning(r, message);
+  }
+  /// Counts a request of kind `id` for the next render's list of what it
+  /// parses but does not render (nothing when IsRendered(id)).
+  void CountIfNotRendered(RequestId id, const rib::Location& loc,
+                          const std::string& rendered = "") {
+    if (IsRendered(id)) return;
+    for (NotRendered& n : skipped_)
+      if (n.what == rib::RequestName(id)) {
+        ++n.count;
+        return;
+      }
+    skipped_.push_back({Name(id), 1, loc, rendered});
+  }
   static RequestPtr Share(const Request& r, const RequestPtr* shared) {
     return shared ? *shared : std::make_shared<const Request>(r);
   }
@@ -282,8 +300,14 @@ class Context::Impl {
   void ObjectInstance(const Request& r);
   void HandleOption(const Request& r);
   void HandleAttribute(const Request& r);
+  rib::ParamList KnownParams(const Request& r);
   void LightSource(const Request& r, bool isArea);
   void SetShader(const Request& r, std::shared_ptr<const ShaderBinding> Attributes::*slot);
+  /// The parameters of a shader request, the undeclared ones typed from the shader.
+  rib::ParamList ShaderParams(const Request& r) {
+    return TypeShaderParameters(r, signatures_, options_.SearchPath("shader"), sink_,
+                                UntypedParameters::Drop);
+  }
   void BasisRequest(const Request& r);
   void TrimCurve(const Request& r);
   SpaceTable CurrentSpaceTable() const;
@@ -306,6 +330,9 @@ class Context::Impl {
   std::map<std::string, int, std::less<>> lightHandles_;
   int replayDepth_ = 0;
   std::set<RequestId> warnedOnce_;
+  std::set<std::string> warnedThisRender_;
+  std::vector<NotRendered> skipped_;  ///< since the last WorldEnd
+  ShaderSignatures signatures_;
 };
 
 void Context::Impl::Handle(const Request& r, const RequestPtr* shared) {
@@ -411,6 +438,8 @@ void Context::Impl::FinishMotion() {
     Dispatch(first, &motion.requests.front());
     return;
   }
+  CountIfNotRendered(RequestId::MotionBegin, motion.loc,
+                     "no motion blur: each block renders its first time's key");
   if (allTransforms) {
     const MovingTransform& base = transform_;
     bool baseMatches = base.IsMoving() && base.keys.size() == count;
@@ -435,9 +464,6 @@ void Context::Impl::FinishMotion() {
   if (!allSame) {
     sink_.Error(motion.loc, "MotionBegin block mixes " + Name(first.id) + " with other "
                             "requests; only the first is used");
-  } else {
-    sink_.Warning(motion.loc, "motion of " + Name(first.id) +
-                                  " is not implemented yet; the first key is used");
   }
   Dispatch(first, &motion.requests.front());
 }
@@ -553,9 +579,18 @@ void Context::Impl::WorldEnd(const Request& r) {
   if (!CloseBlocksAbove(BlockKind::World, r)) return;
   scene_->spaces.cameraFromNamed = named_;
   PopTop();
+  const Options& o = scene_->options;
+  if (o.imager) CountIfNotRendered(RequestId::Imager, o.imager->loc);
+  if (std::isfinite(o.fStop))
+    CountIfNotRendered(RequestId::DepthOfField, o.depthOfFieldLoc,
+                       "a pinhole camera: everything is in focus");
+  for (const NotRendered& n : skipped_) sink_.Warning(n.first, n.Message());
+  scene_->notRendered = std::move(skipped_);
+  skipped_.clear();
   std::shared_ptr<const Scene> finished = std::move(scene_);
   scene_.reset();
   lightHandles_.clear();
+  warnedThisRender_.clear();
   if (onWorldEnd_) onWorldEnd_(finished);
 }
 
@@ -662,6 +697,7 @@ void Context::Impl::AddPrimitive(const RequestList& keys, const std::vector<floa
     Error(r, "Procedural expects a bound of 6 numbers");
     return;
   }
+  CountIfNotRendered(r.id, r.loc);
   Primitive p;
   p.keys = keys;
   if (keys.size() > 1) p.times = times;
@@ -708,9 +744,10 @@ void Context::Impl::SetShader(const Request& r,
                               std::shared_ptr<const ShaderBinding> Attributes::*slot) {
   auto binding = std::make_shared<ShaderBinding>();
   binding->name = ArgString(r, 0);
-  binding->params = r.params;
+  binding->params = ShaderParams(r);
   binding->cameraFromShader = transform_.First();
   binding->loc = r.loc;
+  if (binding->name != "null" && !binding->name.empty()) CountIfNotRendered(r.id, r.loc);
   MutableAttributes().*slot = std::move(binding);
 }
 
@@ -722,7 +759,7 @@ void Context::Impl::LightSource(const Request& r, bool isArea) {
   Light light;
   light.handle = HandleKey(r, 1);
   light.shader.name = ArgString(r, 0);
-  light.shader.params = r.params;
+  light.shader.params = ShaderParams(r);
   light.shader.cameraFromShader = transform_.First();
   light.shader.loc = r.loc;
   light.isArea = isArea;
@@ -906,6 +943,7 @@ void Context::Impl::HandleOption(const Request& r) {
       o.fStop = ArgFloat(r, 0);
       o.focalLength = ArgFloat(r, 1);
       o.focalDistance = ArgFloat(r, 2);
+      o.depthOfFieldLoc = r.loc;
       return;
     case RequestId::Shutter:
       if (ArgFloat(r, 1) < ArgFloat(r, 0)) {
@@ -952,7 +990,7 @@ void Context::Impl::HandleOption(const Request& r) {
       if (name.empty() || name == "null")
         o.imager.reset();
       else
-        o.imager = ImagerBinding{name, r.params};
+        o.imager = ImagerBinding{name, ShaderParams(r), r.loc};
       return;
     }
     case RequestId::Quantize: {
@@ -994,8 +1032,12 @@ void Context::Impl::HandleOption(const Request& r) {
       o.displayChannels.push_back({ArgString(r, 0), r.params});
       return;
     case RequestId::Hider:
+      if (!IsKnownCategory(r.id, ArgString(r, 0))) {
+        KnownParams(r);  // warns
+        return;
+      }
       o.hider = ArgString(r, 0);
-      o.hiderParams = r.params;
+      o.hiderParams = KnownParams(r);
       return;
     case RequestId::ColorSamples: {
       std::vector<float> nRGB = ArgFloats(r, 0), RGBn = ArgFloats(r, 1);
@@ -1017,7 +1059,7 @@ void Context::Impl::HandleOption(const Request& r) {
       return;
     case RequestId::Option: {
       std::string category = ArgString(r, 0);
-      for (const rib::Parameter& p : r.params) {
+      for (const rib::Parameter& p : KnownParams(r)) {
         if (category == "limits" && (p.name == "bucketsize" || p.name == "gridsize")) {
           const float most = p.name == "gridsize" ? float(kMaxGridSize) : float(kMaxBucketSize);
           for (float v : p.floats) Bounded(r, "Option \"limits\" \"" + p.name + "\"", v, 1.0f, most);
@@ -1150,12 +1192,36 @@ void Context::Impl::HandleAttribute(const Request& r) {
     }
     case RequestId::Attribute: {
       std::string category = ArgString(r, 0);
+      rib::ParamList known = KnownParams(r);
+      if (known.empty()) return;
       Attributes& a = MutableAttributes();
-      for (const rib::Parameter& p : r.params) a.user.Set(category, p);
+      for (const rib::Parameter& p : known) a.user.Set(category, p);
       return;
     }
     default: return;
   }
+}
+
+rib::ParamList Context::Impl::KnownParams(const Request& r) {
+  const std::string category = ArgString(r, 0);
+  const std::string what = Name(r.id) + " \"" + category + "\"";
+  if (!IsKnownCategory(r.id, category)) {
+    WarnOncePerRender(r, what + " is not known to this renderer; ignored");
+    return {};
+  }
+  rib::ParamList known;
+  for (const rib::Parameter& p : r.params) {
+    if (!IsKnownParameter(r.id, category, p.name))
+      WarnOncePerRender(
+          r, what + ": parameter '" + p.name + "' is not known to this renderer; ignored");
+    else if (!p.declared)
+      WarnOncePerRender(r, what + ": parameter '" + p.name +
+                               "' has no declaration; ignored (declare its type, as in "
+                               "\"uniform float " + p.name + "\")");
+    else
+      known.push_back(p);
+  }
+  return known;
 }
 
 void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
@@ -1203,6 +1269,7 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
         WorldEnd(r);
       }
       EndBlock(BlockKind::Frame, r);
+      skipped_.clear();  // what a frame without a world block held is for no render
       return;
     case RequestId::WorldBegin: WorldBegin(r); return;
     case RequestId::WorldEnd: WorldEnd(r); return;

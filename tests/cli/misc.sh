@@ -13,8 +13,11 @@ if printf 'WorldBegin\nSphere 1 -1 1 360\nWorldEnd\n' | "$reyes" --check --quiet
 # Several files read as one stream: a Declare in the first serves the second.
 printf 'Declare "gloss" "uniform float"\n' >"$tmp/a.rib"
 printf 'WorldBegin\nSurface "plastic" "gloss" [2]\nWorldEnd\n' >"$tmp/b.rib"
-if "$reyes" --check --quiet "$tmp/a.rib" "$tmp/b.rib"; then ok; else bad "two files as one stream"; fi
-if "$reyes" --check --quiet "$tmp/b.rib" 2>/dev/null; then bad "undeclared 'gloss' accepted alone"; else ok; fi
+out=$("$reyes" --check "$tmp/a.rib" "$tmp/b.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && ! grep -q "gloss" <<<"$out" && ok || bad "two files as one stream: rc=$rc $out"
+# Alone, "gloss" is typed by the shader, which has no such parameter: a warning naming it.
+out=$("$reyes" --check "$tmp/b.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && grep -q "b.rib:2: warning: .*'gloss'" <<<"$out" && ok || bad "undeclared 'gloss' alone: rc=$rc $out"
 
 # gzip-compressed RIB.
 gzip -c "$root/scenes/default.rib" >"$tmp/default.rib.gz"
@@ -48,6 +51,33 @@ printf 'Display "%s/nodir/r.exr" "openexr" "rgba"\nFormat 8 8 1\nWorldBegin\nWor
 # --catrib writes declarations inline.
 out=$(printf 'Declare "gloss" "uniform float"\nSurface "plastic" "gloss" [2]\n' | "$reyes" --catrib -)
 grep -qF 'Surface "plastic" "uniform float gloss" [2]' <<<"$out" && ok || bad "catrib inline declaration: $out"
+
+# Options and attributes the renderer does not know are warnings, once per
+# name per render; --strict still stops only at errors.
+printf 'Option "foo" "bar" [1]\nWorldBegin\nAttribute "visibility" "camera" [1]\nAttribute "visibility" "camera" [0]\nWorldEnd\nWorldBegin\nAttribute "visibility" "camera" [1]\nWorldEnd\n' >"$tmp/vendor.rib"
+out=$("$reyes" --check --strict "$tmp/vendor.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && ok || bad "unknown options: exit $rc, expected 0: $out"
+[ "$(grep -c 'vendor.rib:1: warning: Option "foo"' <<<"$out")" -eq 1 ] && ok || bad "Option foo warned about: $out"
+[ "$(grep -c 'warning: Attribute "visibility"' <<<"$out")" -eq 2 ] && ok || bad "visibility: once per render: $out"
+! grep -q 'error:' <<<"$out" && ok || bad "unknown options gave errors: $out"
+# --catrib writes an undeclared Option parameter by its bare name, with a warning.
+out=$("$reyes" --catrib "$tmp/vendor.rib" 2>"$tmp/err")
+grep -qxF 'Option "foo" "bar" [1]' <<<"$out" && grep -q "vendor.rib:1: warning: .*'bar'" "$tmp/err" && ok ||
+  bad "catrib of an undeclared option: $out $(cat "$tmp/err")"
+
+# Requests parsed but not rendered: one warning per request name per render,
+# with the count, reported by --check and counted by --stats.
+nu='NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 "Pw" [0 0 0 1 1 0 0 1 0 1 0 1 1 1 0 1]'
+printf 'Display "%s/nr.exr" "openexr" "rgba"\nFormat 16 16 1\nWorldBegin\n%s\n%s\nMotionBegin [0 1]\nTranslate 0 0 0\nTranslate 1 0 0\nMotionEnd\nSphere 1 -1 1 360\nWorldEnd\n' \
+  "$tmp" "$nu" "$nu" >"$tmp/nr.rib"
+out=$("$reyes" --check "$tmp/nr.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && ok || bad "not rendered --check: exit $rc: $out"
+[ "$(grep -c 'nr.rib:4: warning: NuPatch is not rendered yet; 2 skipped' <<<"$out")" -eq 1 ] && ok || bad "NuPatch warning: $out"
+grep -q 'nr.rib:6: warning: MotionBegin is not rendered yet; 1 skipped' <<<"$out" && ok || bad "MotionBegin warning: $out"
+grep -q ', 3 request(s) not rendered$' <<<"$out" && ok || bad "--check summary: $out"
+out=$("$reyes" --stats "$tmp/nr.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && grep -qE '^ +NuPatch +2 \(first at .*nr.rib:4\)' <<<"$out" && grep -qE '^ +MotionBegin +1 \(first at' <<<"$out" && ok ||
+  bad "not rendered --stats: rc=$rc $out"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
