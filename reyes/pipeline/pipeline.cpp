@@ -37,6 +37,9 @@ constexpr int kEyeSplitLimit = 40;
 /// halving resolves nothing (a displacement bound larger than the distance
 /// to the eye keeps every part spanning the plane).
 constexpr int kEyeSplitBudget = 4096;
+/// The parts of an eye split are halved further until each reaches no
+/// farther than this many times its nearest depth.
+constexpr double kEyeSplitDepthRatio = 1.5;
 /// Largest micropolygon count along one parameter direction of a root.
 constexpr double kMaxRootRate = 32768.0;
 /// A root dices at most this many times the micropolygons the whole image
@@ -1056,7 +1059,10 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
         continue;
       }
       const bool spans = SpansEye(b);
-      if (spans && p.eyeSplits < kEyeSplitLimit && splitsLeft > 0) {
+      // A part in front that reaches from near the eye far away is halved
+      // too: one density for it would over-dice its far end.
+      const bool deep = !spans && b.max.z > kEyeSplitDepthRatio * std::max(b.min.z, nearClip_);
+      if ((spans || deep) && p.eyeSplits < kEyeSplitLimit && splitsLeft > 0) {
         --splitsLeft;
         ++eyeSplits_;
         SplitInto(p, primitives::SplitDirection::Auto, false, p.eyeSplits + 1, next);

@@ -40,8 +40,9 @@
 // measured as a whole: one density for parts near the eye and far away
 // would be too coarse near or enormous far. It is halved at parameter
 // midpoints (the longer side in camera space) until each part lies in
-// front of the eye, is culled by the frustum (the parts beside and behind
-// the eye are), or has been halved kEyeSplitLimit (40) times; each part is
+// front of the eye and reaches no farther than 1.5 times its nearest depth,
+// is culled by the frustum (the parts beside and behind the eye are), or
+// has been halved kEyeSplitLimit (40) times; each part is
 // then a root of its own, diced at a power of two micropolygons per unit
 // parameter, at least one per side of itself and of each neighbour part it
 // shares an edge with. So along a shared edge the coarser part's vertices
