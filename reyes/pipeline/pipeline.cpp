@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -1034,10 +1035,58 @@ double LatticeDensity(double extent) {
   return extent < 1.0 ? PowerOfTwoAtLeast(1.0 / std::max(extent, 1e-300)) : 1.0;
 }
 
-/// Length of the overlap of [a0, a1] and [b0, b1] (negative when apart).
-double Overlap(double a0, double a1, double b0, double b1) { return std::min(a1, b1) - std::max(a0, b0); }
 
 }  // namespace
+
+/// An eye-split part as diced: its surface (null when not parametric) and
+/// its densities per unit parameter.
+struct LeafDice {
+  const primitives::ParametricSurface* surface = nullptr;
+  double du = 1.0, dv = 1.0;
+};
+
+/// Two parts whose sides meet: along u at v = line (or along v at u =
+/// line), over [lo, hi] of the other parameter; a's side is the one below.
+struct SharedEdge {
+  size_t a = 0, b = 0;
+  bool alongU = true;
+  double line = 0.0, lo = 0.0, hi = 0.0;
+};
+
+/// Every pair of parts that share a stretch of edge: per line, the sides
+/// ending there and the sides starting there, each sorted, swept together
+/// (the parts tile their surface, so this is linear in their number).
+std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice) {
+  std::vector<SharedEdge> out;
+  for (const bool alongU : {true, false}) {
+    struct Side {
+      double lo, hi;
+      size_t leaf;
+    };
+    std::map<double, std::pair<std::vector<Side>, std::vector<Side>>> lines;  // line: (ending, starting)
+    for (size_t i = 0; i < dice.size(); ++i) {
+      if (!dice[i].surface) continue;
+      const primitives::ParamRange& r = dice[i].surface->Range();
+      const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
+      lines[alongU ? r.v1 : r.u1].first.push_back({lo, hi, i});
+      lines[alongU ? r.v0 : r.u0].second.push_back({lo, hi, i});
+    }
+    for (auto& [line, sides] : lines) {
+      auto byLo = [](const Side& x, const Side& y) { return x.lo < y.lo || (x.lo == y.lo && x.leaf < y.leaf); };
+      std::sort(sides.first.begin(), sides.first.end(), byLo);
+      std::sort(sides.second.begin(), sides.second.end(), byLo);
+      size_t i = 0, j = 0;
+      while (i < sides.first.size() && j < sides.second.size()) {
+        const Side &x = sides.first[i], &y = sides.second[j];
+        const double lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
+        if (hi > lo) out.push_back({x.leaf, y.leaf, alongU, line, lo, hi});
+        if (x.hi < y.hi) ++i;
+        else ++j;
+      }
+    }
+  }
+  return out;
+}
 
 void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
   // Halve (at parameter midpoints, so every range stays dyadic) whatever
@@ -1083,10 +1132,6 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
   // parameter, at least one micropolygon per leaf side, so the vertices of
   // two neighbours along their shared edge nest (the coarser one's are
   // among the finer one's, at the same parameters: bit-identical).
-  struct LeafDice {
-    const primitives::ParametricSurface* surface = nullptr;
-    double du = 1.0, dv = 1.0;
-  };
   std::vector<LeafDice> dice(leaves.size());
   for (size_t i = 0; i < leaves.size(); ++i) {
     std::shared_ptr<const RootDensity> d = spanning[i] ? MeasureRoot(leaves[i], true) : nullptr;
@@ -1124,25 +1169,23 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
   // (and of the pieces size splits cut from it) are vertices of the coarser
   // one; then the finer one snaps its vertices in between onto the coarser
   // one's edge (EdgeSnap).
-  auto sharedAlongU = [](const primitives::ParamRange& a, const primitives::ParamRange& b) {
-    return (a.v1 == b.v0 || a.v0 == b.v1) && Overlap(a.u0, a.u1, b.u0, b.u1) > 0.0;
-  };
-  auto sharedAlongV = [](const primitives::ParamRange& a, const primitives::ParamRange& b) {
-    return (a.u1 == b.u0 || a.u0 == b.u1) && Overlap(a.v0, a.v1, b.v0, b.v1) > 0.0;
-  };
-  for (size_t i = 0; i < dice.size(); ++i)
-    for (size_t j = i + 1; j < dice.size(); ++j) {
-      if (!dice[i].surface || !dice[j].surface) continue;
-      const primitives::ParamRange &a = dice[i].surface->Range(), &b = dice[j].surface->Range();
-      if (sharedAlongU(a, b)) {
-        dice[i].du = std::max(dice[i].du, LatticeDensity(b.u1 - b.u0));
-        dice[j].du = std::max(dice[j].du, LatticeDensity(a.u1 - a.u0));
-      }
-      if (sharedAlongV(a, b)) {
-        dice[i].dv = std::max(dice[i].dv, LatticeDensity(b.v1 - b.v0));
-        dice[j].dv = std::max(dice[j].dv, LatticeDensity(a.v1 - a.v0));
-      }
+  const std::vector<SharedEdge> edges = SharedEdges(dice);
+  for (const SharedEdge& e : edges) {
+    const primitives::ParamRange &a = dice[e.a].surface->Range(), &b = dice[e.b].surface->Range();
+    if (e.alongU) {
+      dice[e.a].du = std::max(dice[e.a].du, LatticeDensity(b.u1 - b.u0));
+      dice[e.b].du = std::max(dice[e.b].du, LatticeDensity(a.u1 - a.u0));
+    } else {
+      dice[e.a].dv = std::max(dice[e.a].dv, LatticeDensity(b.v1 - b.v0));
+      dice[e.b].dv = std::max(dice[e.b].dv, LatticeDensity(a.v1 - a.v0));
     }
+  }
+  std::vector<std::vector<EdgeSnap>> snapsOf(leaves.size());
+  for (const SharedEdge& e : edges) {
+    const double da = e.alongU ? dice[e.a].du : dice[e.a].dv, db = e.alongU ? dice[e.b].du : dice[e.b].dv;
+    if (da > db) snapsOf[e.a].push_back({e.alongU, e.line, e.lo, e.hi, db});
+    if (db > da) snapsOf[e.b].push_back({e.alongU, e.line, e.lo, e.hi, da});
+  }
   total = 0.0;
   for (const LeafDice& l : dice) {
     if (!l.surface) continue;
@@ -1150,18 +1193,7 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
     total += l.du * (r.u1 - r.u0) * l.dv * (r.v1 - r.v0);
   }
   for (size_t i = leaves.size(); i-- > 0;) {
-    auto snaps = std::make_shared<std::vector<EdgeSnap>>();
-    if (dice[i].surface) {
-      const primitives::ParamRange& a = dice[i].surface->Range();
-      for (size_t j = 0; j < dice.size(); ++j) {
-        if (j == i || !dice[j].surface) continue;
-        const primitives::ParamRange& b = dice[j].surface->Range();
-        if (sharedAlongU(a, b) && dice[j].du < dice[i].du)
-          snaps->push_back({true, a.v1 == b.v0 ? a.v1 : a.v0, std::max(a.u0, b.u0), std::min(a.u1, b.u1), dice[j].du});
-        if (sharedAlongV(a, b) && dice[j].dv < dice[i].dv)
-          snaps->push_back({false, a.u1 == b.u0 ? a.u1 : a.u0, std::max(a.v0, b.v0), std::min(a.v1, b.v1), dice[j].dv});
-      }
-    }
+    auto snaps = std::make_shared<std::vector<EdgeSnap>>(std::move(snapsOf[i]));
     auto density = std::make_shared<RootDensity>();
     density->u = dice[i].du;
     density->v = dice[i].dv;

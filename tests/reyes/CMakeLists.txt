@@ -17,4 +17,10 @@ add_executable(reyes_state_test
   unknown_options_test.cpp
 )
 target_link_libraries(reyes_state_test PRIVATE reyes_state slvm_compiler GTest::gtest_main)
-gtest_discover_tests(reyes_state_test DISCOVERY_TIMEOUT 60)
+# The random-request test makes maps (Make*) through the OpenImageIO module;
+# loaded into this process (which also links libmcpp) it makes clang 14's
+# LeakSanitizer crash at exit scanning a dynamic TLS block ("Tracer caught
+# signal 11"). The graphics state needs no module: without one, Make* is an
+# error that names it, which is what the robustness test exercises.
+gtest_discover_tests(reyes_state_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "REYES_OIIO_MODULE=${CMAKE_CURRENT_BINARY_DIR}/no_oiio_module.so")
