@@ -4,6 +4,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -1517,10 +1518,18 @@ void Renderer::Hide(int k) {
   if (settings_.progress) {
     int done = static_cast<int>(delivered_.load());
     int percent = total > 0 ? done * 100 / total : 100;
-    if (percent != lastProgress_) {
-      lastProgress_ = percent;
-      std::fprintf(stderr, "\rreyes: %d/%d buckets (%d%%)", done, total, percent);
-      if (done == total) std::fprintf(stderr, "\n");
+    // A terminal's line is redrawn at each percent; a file or a pipe gets a
+    // line at each tenth (a log would hold hundreds of carriage returns).
+    const bool terminal = isatty(STDERR_FILENO);
+    const int step = terminal ? percent : percent / 10 * 10;
+    if (step != lastProgress_ && (terminal || step > 0)) {
+      lastProgress_ = step;
+      if (terminal) {
+        std::fprintf(stderr, "\rreyes: %d/%d buckets (%d%%)", done, total, percent);
+        if (done == total) std::fprintf(stderr, "\n");
+      } else {
+        std::fprintf(stderr, "reyes: %d%% (%d/%d buckets)\n", step, done, total);
+      }
       std::fflush(stderr);
     }
   }
@@ -1593,7 +1602,7 @@ bool Renderer::Run(RenderStats* stats) {
     }
     if (static_cast<int>(delivered_.load()) < total) {
       cancelled_ = true;
-      if (settings_.progress) std::fprintf(stderr, "\n");
+      if (settings_.progress && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
       sink_.Warning(scene_.worldBegin, "render interrupted: " + std::to_string(delivered_.load()) +
                                            " of " + std::to_string(total) +
                                            " buckets finished; the rest of the image is empty");

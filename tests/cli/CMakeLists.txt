@@ -7,3 +7,4 @@ add_test(NAME cli.slshade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slshade.sh $<
 add_test(NAME cli.oiio_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oiio_module.sh $<TARGET_FILE:reyes_cmd>)
 add_test(NAME cli.shader_params
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_params.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:slc>)
+add_test(NAME cli.progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress.sh $<TARGET_FILE:reyes_cmd>)

@@ -26,16 +26,17 @@ RIB
 
 "$reyes" --progress --threads 1 "$dir/big.rib" 2> "$dir/log" &
 pid=$!
-# Wait until some buckets are finished (the progress line counts them).
+# Wait until some buckets are finished (into a file, --progress writes a
+# line at each tenth of the buckets: "reyes: 10% (410/4096 buckets)").
 for _ in $(seq 1 2400); do
-  grep -Eq "reyes: [1-9][0-9]*/" "$dir/log" && break
+  grep -Eq "reyes: [1-9][0-9]*% " "$dir/log" && break
   kill -0 $pid 2>/dev/null || break
   sleep 0.05
 done
 kill -INT $pid 2>/dev/null
 wait $pid
 rc=$?
-grep -q "(100%)" "$dir/log" && fail "the render finished before the interrupt; make the scene heavier"
+grep -q "reyes: 100%" "$dir/log" && fail "the render finished before the interrupt; make the scene heavier"
 [ $rc -eq 130 ] || fail "exit status $rc, expected 130"
 grep -q "render interrupted" "$dir/log" || fail "no 'render interrupted' warning"
 left=$(ls -A "$dir" | sort | tr '\n' ' ')
