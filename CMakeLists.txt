@@ -52,6 +52,17 @@ find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
 # Every target sees the tree root, so includes read "rib/lexer.h".
 include_directories(${CMAKE_SOURCE_DIR})
 
+# The installed tree (cmake --install build --prefix DIR): the commands in
+# DIR/bin, the OpenImageIO module in DIR/lib/reyes, the standard shaders (.sl
+# and compiled .slo) in DIR/share/reyes/shaders. The commands find the
+# module and the shaders relative to their own location, so the tree may be
+# moved; without them (in the build tree) they use the build's paths.
+set(REYES_INSTALL_BIN_DIR bin)
+set(REYES_INSTALL_MODULE_DIR lib/reyes)
+set(REYES_INSTALL_SHADER_DIR share/reyes/shaders)
+file(RELATIVE_PATH REYES_MODULE_FROM_BIN /${REYES_INSTALL_BIN_DIR} /${REYES_INSTALL_MODULE_DIR})
+file(RELATIVE_PATH REYES_SHADERS_FROM_BIN /${REYES_INSTALL_BIN_DIR} /${REYES_INSTALL_SHADER_DIR})
+
 add_subdirectory(rib)
 add_subdirectory(slvm)
 # The SIMD interpreter has its own folder and CMake file.
@@ -66,6 +77,11 @@ add_subdirectory(reyes)
 add_subdirectory(primitives)
 add_subdirectory(hider)
 add_subdirectory(tools/imgdiff)
+# The standard shaders, compiled by the slc just built, for the install.
+add_subdirectory(shaders)
+
+install(TARGETS reyes_cmd slc slshade_vm imgdiff RUNTIME DESTINATION ${REYES_INSTALL_BIN_DIR})
+install(TARGETS reyes_oiio LIBRARY DESTINATION ${REYES_INSTALL_MODULE_DIR})
 
 if(REYES_BUILD_TESTS)
   enable_testing()

@@ -18,6 +18,7 @@ target_link_libraries(reyes_oiio PRIVATE OpenImageIO::OpenImageIO OpenImageIO::O
 add_library(reyes_oiio_loader STATIC loader.cpp)
 target_compile_definitions(reyes_oiio_loader PRIVATE
   REYES_OIIO_MODULE_FILE="$<TARGET_FILE_NAME:reyes_oiio>"
+  REYES_MODULE_FROM_BIN="${REYES_MODULE_FROM_BIN}"
   REYES_OIIO_MODULE_BUILD_PATH="$<TARGET_FILE:reyes_oiio>")
 target_link_libraries(reyes_oiio_loader PRIVATE ${CMAKE_DL_LIBS})
 # Whatever links the loader gets the module built too.

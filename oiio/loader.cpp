@@ -55,8 +55,13 @@ std::string ModulePath() {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const std::filesystem::path beside = exe.parent_path() / REYES_OIIO_MODULE_FILE;
-    if (std::filesystem::exists(beside, ec)) return beside.string();
+    // Beside the executable, else where an installed tree keeps it (DIR/bin
+    // -> DIR/lib/reyes).
+    for (const std::filesystem::path& dir :
+         {exe.parent_path(), exe.parent_path() / REYES_MODULE_FROM_BIN}) {
+      const std::filesystem::path candidate = (dir / REYES_OIIO_MODULE_FILE).lexically_normal();
+      if (std::filesystem::exists(candidate, ec)) return candidate.string();
+    }
   }
   return REYES_OIIO_MODULE_BUILD_PATH;
 }

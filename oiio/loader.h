@@ -17,6 +17,7 @@ bool IsLoaded();
 
 /// The file Load opens: $REYES_OIIO_MODULE when set and not empty, else
 /// the module beside the running executable when it is there, else the one
+/// of an installed tree (BIN/../lib/reyes) when it is there, else the one
 /// the build wrote.
 std::string ModulePath();
 

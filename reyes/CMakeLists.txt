@@ -26,13 +26,12 @@ endif()
 
 add_executable(reyes_cmd main.cpp)
 set_target_properties(reyes_cmd PROPERTIES OUTPUT_NAME reyes)
-target_link_libraries(reyes_cmd PRIVATE reyes_state rib CLI11::CLI11 TBB::tbb)
+target_link_libraries(reyes_cmd PRIVATE reyes_state rib slvm_compiler CLI11::CLI11 TBB::tbb)
 if(TARGET reyes_pipeline)
   target_link_libraries(reyes_cmd PRIVATE reyes_pipeline)
   target_compile_definitions(reyes_cmd PRIVATE REYES_HAVE_PIPELINE=1)
 endif()
-target_compile_definitions(reyes_cmd PRIVATE REYES_VERSION="${PROJECT_VERSION}"
-                                             REYES_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+target_compile_definitions(reyes_cmd PRIVATE REYES_VERSION="${PROJECT_VERSION}")
 
 if(REYES_FUZZ)
   # Coverage feedback for the renderer's fuzz target (tests/pipeline/fuzz_render.cpp).

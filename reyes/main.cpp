@@ -21,12 +21,10 @@
 #include "reyes/shader_params.h"
 #include "rib/parser.h"
 #include "rib/writer.h"
+#include "slvm/compiler/find_shader.h"
 
 #ifndef REYES_VERSION
 #define REYES_VERSION "0.0.0"
-#endif
-#ifndef REYES_SHADER_DIR
-#define REYES_SHADER_DIR "shaders"
 #endif
 
 namespace {
@@ -97,7 +95,7 @@ int Run(const CommandLine& cmd) {
   rib::ParseOptions parseOptions;
   parseOptions.strict = cmd.strict;
 
-  std::string shaderDefault = REYES_SHADER_DIR;
+  std::string shaderDefault = slvm::compiler::StandardShaderDir();
   if (!cmd.shaderPath.empty()) shaderDefault = cmd.shaderPath + ":" + shaderDefault;
 
   if (cmd.catrib) {

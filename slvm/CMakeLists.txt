@@ -24,6 +24,10 @@ add_library(slvm_compiler STATIC
 )
 target_include_directories(slvm_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. PRIVATE ${MCPP_INCLUDE_DIR})
 target_link_libraries(slvm_compiler PUBLIC slvm_program PRIVATE ${MCPP_LIBRARY})
+# Where the standard shaders are: installed, relative to the executable, else
+# in the source tree.
+set_property(SOURCE compiler/find_shader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  REYES_SHADERS_FROM_BIN="${REYES_SHADERS_FROM_BIN}" REYES_SHADER_SOURCE_DIR="${CMAKE_SOURCE_DIR}/shaders")
 # builtins.cpp expands slvm/builtins.def: rebuild when the table changes.
 set_property(SOURCE compiler/builtins.cpp APPEND PROPERTY OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/builtins.def)
 

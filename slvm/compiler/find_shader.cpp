@@ -2,6 +2,9 @@
 
 #include <sys/stat.h>
 
+#include <filesystem>
+#include <system_error>
+
 #include "slvm/compiler/compiler.h"
 #include "slvm/slo.h"
 
@@ -49,6 +52,17 @@ bool FindShader(const std::string& name, const std::vector<std::string>& dirs, P
   for (const std::string& d : dirs) joined += (joined.empty() ? "" : ":") + d;
   *error = "not found in the shader search path \"" + joined + "\"";
   return false;
+}
+
+std::string StandardShaderDir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = (exe.parent_path() / REYES_SHADERS_FROM_BIN).lexically_normal();
+    if (fs::is_directory(installed, ec)) return installed.string();
+  }
+  return REYES_SHADER_SOURCE_DIR;
 }
 
 }  // namespace slvm::compiler

@@ -18,4 +18,9 @@ namespace slvm::compiler {
 bool FindShader(const std::string& name, const std::vector<std::string>& dirs, Program& prog,
                 std::string* path, std::string* error);
 
+/// The directory of the standard shaders: DIR/share/reyes/shaders of an
+/// installed tree, found relative to the running executable (DIR/bin), when
+/// it exists; otherwise the source tree's shaders/, as the build found it.
+std::string StandardShaderDir();
+
 }  // namespace slvm::compiler

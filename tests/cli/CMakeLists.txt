@@ -8,3 +8,6 @@ add_test(NAME cli.oiio_module COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oiio_modu
 add_test(NAME cli.shader_params
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_params.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:slc>)
 add_test(NAME cli.progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress.sh $<TARGET_FILE:reyes_cmd>)
+add_test(NAME cli.install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:reyes_cmd>)
