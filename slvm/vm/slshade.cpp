@@ -1,8 +1,10 @@
 // slshade: runs one shader on a test grid and prints what it computed.
 //   slshade [--grid WxH] [--param NAME=VALUE]... [--light "SHADER NAME=VALUE ..."]...
-//           [--print VAR]... [--iterations N] [--profile] [--texturepath PATH] SHADER(.sl|.slo)
+//           [--print VAR]... [--iterations N] [--profile] [--texturepath PATH] [--shaderpath PATH]
+//           SHADER(.sl|.slo|NAME)
 
 #include "slvm/compiler/compiler.h"
+#include "slvm/compiler/find_shader.h"
 #include "slvm/slo.h"
 #include "slvm/texture/texture_system.h"
 #include "slvm/vm/shading_grid.h"
@@ -20,35 +22,38 @@ namespace {
 using namespace slvm;
 using namespace slvm::vm;
 
-bool EndsWith(const std::string& s, const std::string& e) {
-    return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+// Splits text at each sep, keeping empty items.
+std::vector<std::string> Split(const std::string& text, char sep) {
+    std::vector<std::string> items;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, sep)) items.push_back(item);
+    return items;
 }
 
-// Finds a shader file: as given, or with .slo/.sl added, here or next to base.
-std::string ResolveShader(const std::string& name, const std::string& baseDir) {
-    namespace fs = std::filesystem;
-    std::vector<std::string> dirs = {""};
-    if (!baseDir.empty()) dirs.push_back(baseDir + "/");
-    for (const std::string& d : dirs)
-        for (const char* ext : {"", ".slo", ".sl"}) {
-            std::string p = d + name + ext;
-            if (fs::is_regular_file(p)) return p;
-        }
-    return name;
-}
-
-std::shared_ptr<const Shader> LoadShader(const std::string& path, std::string& error) {
+// Loads a shader named on the command line: a file that exists is read as
+// given (.slo read, anything else compiled); any other name is looked up in
+// the shader search path as the renderer does (DIR/NAME.slo, else DIR/NAME.sl).
+std::shared_ptr<const Shader> LoadShader(const std::string& name, const std::vector<std::string>& dirs,
+                                         std::string& error) {
     Program prog;
-    if (EndsWith(path, ".slo")) {
-        if (!LoadSlo(path, prog, &error)) return nullptr;
-    } else {
-        compiler::CompileResult r = compiler::CompileFile(path);
-        if (!r.ok || r.programs.empty()) {
-            std::string text = r.diagnostics.Format();
-            error = "cannot compile " + path + (text.empty() ? "" : ":\n" + text);
-            return nullptr;
+    if (std::filesystem::is_regular_file(name)) {
+        if (std::filesystem::path(name).extension() == ".slo") {
+            if (!LoadSlo(name, prog, &error)) return nullptr;
+        } else {
+            compiler::CompileOptions options;
+            options.preprocess.includeDirs = dirs;
+            compiler::CompileResult r = compiler::CompileFile(name, options);
+            if (!r.ok || r.programs.empty()) {
+                std::string text = r.diagnostics.Format();
+                error = "cannot compile " + name + (text.empty() ? "" : ":\n" + text);
+                return nullptr;
+            }
+            prog = std::move(r.programs[0]);
         }
-        prog = std::move(r.programs[0]);
+    } else if (!compiler::FindShader(name, dirs, prog, nullptr, &error)) {
+        error = "shader '" + name + "': " + error;
+        return nullptr;
     }
     return Shader::Create(std::move(prog), &error);
 }
@@ -69,18 +74,13 @@ bool ApplyParam(ShaderInstance& inst, const std::string& assignment, std::string
     }
     const Register& reg = prog.registers[size_t(prog.parameters[size_t(k)].reg)];
     if (reg.type.base == BaseType::String) {
-        std::vector<std::string> items;
-        std::stringstream ss(value);
-        std::string item;
-        while (std::getline(ss, item, ',')) items.push_back(item);
+        std::vector<std::string> items = Split(value, ',');
         if (items.empty()) items.push_back("");
         inst.SetString(name, items);
         return true;
     }
     std::vector<float> floats;
-    std::stringstream ss(value);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
+    for (const std::string& item : Split(value, ',')) {
         try {
             size_t used = 0;
             floats.push_back(std::stof(item, &used));
@@ -118,7 +118,7 @@ std::string FormatValue(const ValueView& v, int i) {
 
 int main(int argc, char** argv) {
     CLI::App app{"slshade: run a shader on a test grid"};
-    std::string gridSpec = "1x1", shaderPath, texturePath;
+    std::string gridSpec = "1x1", shaderName, shaderPath, texturePath;
     std::vector<std::string> params, lights, prints;
     int iterations = 0;
     bool profile = false;
@@ -130,7 +130,10 @@ int main(int argc, char** argv) {
     app.add_option("--iterations", iterations, "rerun N times and report points shaded per second");
     app.add_flag("--profile", profile, "print the execution counters");
     app.add_option("--texturepath", texturePath, "colon-separated texture search path");
-    app.add_option("shader", shaderPath, "shader source (.sl) or compiled (.slo)")->required();
+    app.add_option("--shaderpath", shaderPath,
+                   "colon-separated shader search path, searched before the standard shaders");
+    app.add_option("shader", shaderName, "shader file (.sl or .slo) or name in the shader search path")
+        ->required();
     CLI11_PARSE(app, argc, argv);
 
     int w = 1, h = 1;
@@ -138,10 +141,20 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "slshade: bad --grid '%s' (want WxH)\n", gridSpec.c_str());
         return 2;
     }
+    // --shaderpath, then the current directory, then the directory of a
+    // shader given as a file (its lights may sit beside it), then the
+    // standard shaders.
+    std::vector<std::string> dirs;
+    for (const std::string& d : Split(shaderPath, ':'))
+        if (!d.empty()) dirs.push_back(d);
+    dirs.push_back(".");
+    if (std::filesystem::is_regular_file(shaderName)) {
+        std::string beside = std::filesystem::path(shaderName).parent_path().string();
+        if (!beside.empty()) dirs.push_back(beside);
+    }
+    dirs.push_back(compiler::StandardShaderDir());
     std::string error;
-    std::string path = ResolveShader(shaderPath, "");
-    std::string baseDir = std::filesystem::path(path).parent_path().string();
-    auto shader = LoadShader(path, error);
+    auto shader = LoadShader(shaderName, dirs, error);
     if (!shader) {
         std::fprintf(stderr, "slshade: %s\n", error.c_str());
         return 1;
@@ -157,7 +170,7 @@ int main(int argc, char** argv) {
         std::stringstream ss(spec);
         std::string name, item;
         ss >> name;
-        auto ls = LoadShader(ResolveShader(name, baseDir), error);
+        auto ls = LoadShader(name, dirs, error);
         if (!ls) {
             std::fprintf(stderr, "slshade: light %s: %s\n", name.c_str(), error.c_str());
             return 1;

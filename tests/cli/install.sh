@@ -71,7 +71,7 @@ grep -q '"file": *"plastic.sl"' profile.json && ! grep -q "$root/shaders" profil
 out=$("$p/bin/imgdiff" installed.exr built.exr 2>&1); rc=$?
 [ $rc -eq 0 ] && ok || bad "installed and build-tree renders differ: $out"
 
-# A shader that only the moved prefix holds is found by name.
+# A shader that only the moved prefix holds is found by name, by reyes and slshade.
 printf 'surface installmark() { Ci = color(0.25, 0.5, 0.75); Oi = 1; }\n' >"$shaders/installmark.sl"
 cat >mark.rib <<RIB
 Display "mark.exr" "openexr" "rgba"
@@ -89,6 +89,14 @@ out=$("$p/bin/reyes" mark.rib 2>&1); rc=$?
 "$buildReyes" --quiet constant.rib || bad "constant render failed"
 out=$("$p/bin/imgdiff" mark.exr constant.exr 2>&1); rc=$?
 [ $rc -eq 0 ] && ok || bad "installmark is not the constant colour (0.25, 0.5, 0.75): $out"
+out=$("$p/bin/slshade" --print Ci installmark 2>&1)
+[ "$out" = "0.25 0.5 0.75" ] && ok || bad "slshade installmark: $out"
+
+# slshade from the install, the issue's command: plastic by name under the
+# standard distant light by name. Light and view are head-on (N.L = N.H = 1),
+# so Ci = Kd * intensity + Ks * intensity = 0.3 * 2 + 0.1 * 2.
+out=$("$p/bin/slshade" --param Kd=0.3 --param Ks=0.1 --light "distantlight intensity=2" --print Ci plastic 2>&1)
+[ "$out" = "0.8 0.8 0.8" ] && ok || bad "slshade plastic under distantlight: $out"
 
 # The installed module serves the displays that need OpenImageIO; it is the
 # moved prefix's: a broken one there is named in the error.
@@ -106,6 +114,9 @@ rm "$shaders"/plastic.sl*
 out=$("$p/bin/reyes" installed.rib 2>&1); rc=$?
 [ $rc -eq 1 ] && grep -q "shader \"plastic\": not found in the shader search path \"$shaders\"" <<<"$out" && ok ||
   bad "plastic removed from the install: rc=$rc $out"
+out=$("$p/bin/slshade" plastic 2>&1); rc=$?
+[ $rc -ne 0 ] && grep -q "not found in the shader search path \".:$shaders\"" <<<"$out" && ok ||
+  bad "slshade, plastic removed from the install: rc=$rc $out"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
