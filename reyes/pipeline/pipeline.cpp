@@ -47,7 +47,7 @@ constexpr double kMaxRootRate = 32768.0;
 /// A root dices at most this many times the micropolygons the whole image
 /// needs at its shading rate (and at least kMinBudget may): a bound on the
 /// work of any finite input, far above what a visible surface needs.
-constexpr double kBudgetScreens = 16.0;
+constexpr double kBudgetScreens = 64.0;
 constexpr double kMinBudget = 65536.0;
 /// Re-measurements of under-diced pieces along one line of descent.
 constexpr int kRemeasureLimit = 12;

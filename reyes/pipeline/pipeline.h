@@ -60,7 +60,7 @@
 // Parts in front have a raster bound, so occlusion culling treats them like
 // any piece.
 //
-// Bounded work. Every root dices at most its micropolygon budget: 16 times
+// Bounded work. Every root dices at most its micropolygon budget: 64 times
 // what the whole image needs at its shading rate (parts measured again
 // share their parent's); a root measured denser is diced coarser, by a power
 // of two (RenderStats::overBudget). Before a piece is diced, a 4 x 4 test

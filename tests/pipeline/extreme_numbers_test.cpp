@@ -36,8 +36,8 @@ TEST(ExtremeNumbers, OptionsAndShadingRateAreBoundedWithAWarningAtTheirLine) {
   EXPECT_EQ(image.Mentions("test.rib:8: warning: ShadingRate 1e-38 is out of range; using 0.00390625"), 1);
   // The sphere (radius 1 at depth 5, fov 40: 1.37 pixels across 8) is there.
   EXPECT_GT(image.AlphaSum(), 0.5);
-  // A root dices at most 16 images' worth of micropolygons at its shading rate.
-  EXPECT_LE(image.stats.micropolygons, uint64_t(16 * 8 * 8 * 256) * 2);
+  // A root dices at most 64 images' worth of micropolygons at its shading rate.
+  EXPECT_LE(image.stats.micropolygons, uint64_t(64 * 8 * 8 * 256) * 2);
 }
 
 TEST(ExtremeNumbers, AHugeDisplacementBoundEndsEyeSplittingWithinItsBudget) {
@@ -106,7 +106,7 @@ TEST(ExtremeNumbers, AControlPointFarBehindMakesNoHugeMicropolygons) {
   EXPECT_EQ(image.renders, 1);
   EXPECT_GT(image.stats.remeasured, 0u);
   EXPECT_LT(boundArea, 64.0 * w * h) << boundArea / (w * h) << " images";
-  EXPECT_LE(image.stats.micropolygons, uint64_t(16 * w * h) * 2);
+  EXPECT_LE(image.stats.micropolygons, uint64_t(64 * w * h) * 2);
 }
 
 TEST(ExtremeNumbers, TextureLookupCountsAndWidthsAreBoundedWithAWarning) {

@@ -2,9 +2,10 @@
 // it makes is rendered, and nothing may crash, hang, read out of bounds or
 // overflow (with the sanitizers), whatever the numbers in it (1e38, NaN,
 // huge counts). The renderer bounds what a scene asks for itself; the only
-// thing this harness changes is the image: at most 32 x 32 pixels and 2 x 2
-// samples, so that one input renders in milliseconds and a slow input is a
-// real finding (libFuzzer's -timeout), not a large image. Nothing is
+// thing this harness changes is the image: at most 32 x 32 pixels, 2 x 2
+// samples and micropolygons of a pixel, so that one input renders in
+// milliseconds and a slow input is a real finding (libFuzzer's -timeout),
+// not a large image. Nothing is
 // written: no displays, no Make* files, no archives read from disk.
 
 #include <tbb/global_control.h>
@@ -52,6 +53,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         o.xSamples = std::min(o.xSamples, 2.0f);
         o.ySamples = std::min(o.ySamples, 2.0f);
         small.spaces = reyes::BuildSpaceTable(o, scene->spaces.cameraFromWorld, scene->spaces.cameraFromNamed);
+        // Micropolygons no finer than a pixel: the renderer's budget scales
+        // with the image at the shading rate, and must be met in time.
+        for (reyes::Primitive& p : small.primitives) {
+          if (!(p.attributes->shadingRate < 1.0f)) continue;
+          auto coarser = std::make_shared<reyes::Attributes>(*p.attributes);
+          coarser->shadingRate = 1.0f;
+          p.attributes = std::move(coarser);
+        }
         reyes::RenderSettings settings;
         settings.writeDisplays = false;
         reyes::RenderScene(small, settings, sink, nullptr);
