@@ -38,7 +38,7 @@ constexpr int kEyeSplitLimit = 40;
 /// Halvings of one root across the eye plane in all: bounds the work when
 /// halving resolves nothing (a displacement bound larger than the distance
 /// to the eye keeps every part spanning the plane).
-constexpr int kEyeSplitBudget = 4096;
+constexpr int kEyeSplitBudget = 1024;
 /// The parts of an eye split are halved further until each reaches no
 /// farther than this many times its nearest depth.
 constexpr double kEyeSplitDepthRatio = 1.5;
@@ -48,7 +48,7 @@ constexpr double kMaxRootRate = 32768.0;
 /// needs at its shading rate (and at least kMinBudget may): a bound on the
 /// work of any finite input, far above what a visible surface needs.
 constexpr double kBudgetScreens = 64.0;
-constexpr double kMinBudget = 65536.0;
+constexpr double kMinBudget = 4096.0;
 /// Re-measurements of under-diced pieces along one line of descent.
 constexpr int kRemeasureLimit = 12;
 /// A piece is under-diced when a micropolygon of it would be longer on

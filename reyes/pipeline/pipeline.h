@@ -70,7 +70,7 @@
 // perspective), and its halves are measured again as roots of their own
 // (RenderStats::remeasured; at most 12 times down one line, and such parts
 // may crack against each other). Eye splitting stops at 40 halvings deep and
-// 4096 per root. So splitting, dicing and hiding end after a bounded number
+// 1024 per root. So splitting, dicing and hiding end after a bounded number
 // of steps on any finite input.
 //
 // Scheduling. Buckets are visited in scan order by one serial "geometry"

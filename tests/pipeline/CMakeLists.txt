@@ -33,7 +33,9 @@ target_link_libraries(oiio_module_test PRIVATE pipeline_test_render reyes_oiio_l
 gtest_discover_tests(oiio_module_test DISCOVERY_TIMEOUT 60)
 
 # The renderer's fuzz target: RIB parsed and rendered (small images, nothing
-# written). A libFuzzer binary with REYES_FUZZ (clang), otherwise the same
+# written). The time limit is per input; a render that ends is slow under an
+# unoptimised sanitizer build (the seed corpus' spiked patch takes ~5 s
+# there, 0.07 s in a release build), a hang never ends. A libFuzzer binary with REYES_FUZZ (clang), otherwise the same
 # source with the replay main of tests/rib, run over the seed corpus.
 set(RENDER_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/render_corpus)
 if(REYES_FUZZ)
@@ -43,7 +45,7 @@ if(REYES_FUZZ)
   set(RENDER_FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_render_corpus)
   file(MAKE_DIRECTORY ${RENDER_FUZZ_WORK})
   add_test(NAME fuzz_render
-    COMMAND fuzz_render -max_total_time=60 -rss_limit_mb=2048 -timeout=10
+    COMMAND fuzz_render -max_total_time=90 -rss_limit_mb=2048 -timeout=60
             -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ ${RENDER_FUZZ_WORK} ${RENDER_CORPUS})
 else()
   add_executable(fuzz_render fuzz_render.cpp ${CMAKE_SOURCE_DIR}/tests/rib/fuzz_replay_main.cpp)

@@ -49,7 +49,7 @@ TEST(ExtremeNumbers, AHugeDisplacementBoundEndsEyeSplittingWithinItsBudget) {
       "Translate 0 0 5\nSphere 1 -1 1 360\nWorldEnd\n";
   const RenderedImage image = pipelinetest::Render(rib);
   EXPECT_EQ(image.errors, 0) << image.FirstLine();
-  EXPECT_LE(image.stats.eyeSplits, 4096u);
+  EXPECT_LE(image.stats.eyeSplits, 1024u);
   // The silhouette: radius tan(asin(1/5)) / tan(20 degrees) * 16 pixels.
   const double radius = std::tan(std::asin(0.2)) / std::tan(20.0 * M_PI / 180.0) * 16.0;
   auto inside = [&](double x, double y) { return std::hypot(x - 16.0, y - 16.0) < radius; };

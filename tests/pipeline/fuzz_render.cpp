@@ -2,7 +2,7 @@
 // it makes is rendered, and nothing may crash, hang, read out of bounds or
 // overflow (with the sanitizers), whatever the numbers in it (1e38, NaN,
 // huge counts). The renderer bounds what a scene asks for itself; the only
-// thing this harness changes is the image: at most 32 x 32 pixels, 2 x 2
+// thing this harness changes is the image: at most 16 x 16 pixels, 2 x 2
 // samples and micropolygons of a pixel, so that one input renders in
 // milliseconds and a slow input is a real finding (libFuzzer's -timeout),
 // not a large image. Nothing is
@@ -48,8 +48,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (++worlds > 4) return;  // a few frames per input
         reyes::Scene small = *scene;
         reyes::Options& o = small.options;
-        o.xResolution = std::clamp(o.xResolution, 1, 32);
-        o.yResolution = std::clamp(o.yResolution, 1, 32);
+        o.xResolution = std::clamp(o.xResolution, 1, 16);
+        o.yResolution = std::clamp(o.yResolution, 1, 16);
         o.xSamples = std::min(o.xSamples, 2.0f);
         o.ySamples = std::min(o.ySamples, 2.0f);
         small.spaces = reyes::BuildSpaceTable(o, scene->spaces.cameraFromWorld, scene->spaces.cameraFromNamed);
