@@ -198,39 +198,12 @@ void Bucket::Insert(const ShadedGrid& grid) {
     val = bigValues.data();
   }
 
-  // Writes the shaded values (Ci Oi aovs) at barycentrics `b` of vertices
-  // `v` (Smooth grids).
-  auto shade = [&](const int* v, const double* b) {
-    const float b0 = float(b[0]), b1 = float(b[1]), b2 = float(b[2]);
+  // Writes the shaded values (Ci Oi aovs) into val, each plane's value
+  // given by at(plane).
+  auto write = [&](auto at) {
     for (int c = 0; c < 3; ++c) {
-      const float* p = grid.ci[c];
-      val[c] = b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]];
-      const float* o = grid.oi[c];
-      val[3 + c] = b0 * o[v[0]] + b1 * o[v[1]] + b2 * o[v[2]];
-    }
-    int out = 6;
-    for (int a = 0; a < aovCount; ++a) {
-      const int comps = opt.aovs[std::size_t(a)].Components();
-      const int g = aovMap_[std::size_t(a)];
-      if (g < 0) {
-        for (int c = 0; c < comps; ++c) val[out++] = 0.0f;
-        continue;
-      }
-      const GridAov& ga = grid.aovs[std::size_t(g)];
-      for (int c = 0; c < comps; ++c) {
-        const float* p = ga.data + std::size_t(std::min(c, ga.components - 1)) * vertexCount;
-        val[out++] = b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]];
-      }
-    }
-  };
-  // Writes the values at the centre of the micropolygon with corners `v`,
-  // the mean of the four (Constant grids: one value for the micropolygon,
-  // unbiased, where a corner's would be shifted by half a micropolygon).
-  auto shadeCentre = [&](const int* v) {
-    auto mean = [&](const float* p) { return 0.25f * ((p[v[0]] + p[v[1]]) + (p[v[2]] + p[v[3]])); };
-    for (int c = 0; c < 3; ++c) {
-      val[c] = mean(grid.ci[c]);
-      val[3 + c] = mean(grid.oi[c]);
+      val[c] = at(grid.ci[c]);
+      val[3 + c] = at(grid.oi[c]);
     }
     int out = 6;
     for (int a = 0; a < aovCount; ++a) {
@@ -242,8 +215,19 @@ void Bucket::Insert(const ShadedGrid& grid) {
       }
       const GridAov& ga = grid.aovs[std::size_t(g)];
       for (int c = 0; c < comps; ++c)
-        val[out++] = mean(ga.data + std::size_t(std::min(c, ga.components - 1)) * vertexCount);
+        val[out++] = at(ga.data + std::size_t(std::min(c, ga.components - 1)) * vertexCount);
     }
+  };
+  // Smooth grids: the values at barycentrics `b` of vertices `v`.
+  auto shade = [&](const int* v, const double* b) {
+    const float b0 = float(b[0]), b1 = float(b[1]), b2 = float(b[2]);
+    write([&](const float* p) { return b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]]; });
+  };
+  // Constant grids: the values at the centre of the micropolygon with
+  // corners `v`, the mean of the four (one value for the micropolygon,
+  // unbiased, where a corner's would be shifted by half a micropolygon).
+  auto shadeCentre = [&](const int* v) {
+    write([&](const float* p) { return 0.25f * ((p[v[0]] + p[v[1]]) + (p[v[2]] + p[v[3]])); });
   };
 
   // Rows of micropolygons whose vertices' bound misses the sample region
