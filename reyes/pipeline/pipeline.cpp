@@ -1044,6 +1044,12 @@ double LatticeDensity(double extent) {
 struct LeafDice {
   const primitives::ParametricSurface* surface = nullptr;
   double du = 1.0, dv = 1.0;
+  /// The micropolygons it dices at du x dv (0 when not parametric).
+  double Micropolygons() const {
+    if (!surface) return 0.0;
+    const primitives::ParamRange& r = surface->Range();
+    return du * (r.u1 - r.u0) * dv * (r.v1 - r.v0);
+  }
 };
 
 /// Two parts whose sides meet: along u at v = line (or along v at u =
@@ -1149,11 +1155,7 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
   }
   // All the parts together dice at most the budget of one root.
   double total = 0.0;
-  for (const LeafDice& l : dice) {
-    if (!l.surface) continue;
-    const primitives::ParamRange& r = l.surface->Range();
-    total += l.du * (r.u1 - r.u0) * l.dv * (r.v1 - r.v0);
-  }
+  for (const LeafDice& l : dice) total += l.Micropolygons();
   const double budget = leaves.empty() ? 0.0 : MicropolygonBudget(leaves.front());
   if (total > budget) {
     const double f = std::sqrt(budget / total);
@@ -1188,11 +1190,7 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
     if (db > da) snapsOf[e.b].push_back({e.alongU, e.line, e.lo, e.hi, da});
   }
   total = 0.0;
-  for (const LeafDice& l : dice) {
-    if (!l.surface) continue;
-    const primitives::ParamRange& r = l.surface->Range();
-    total += l.du * (r.u1 - r.u0) * l.dv * (r.v1 - r.v0);
-  }
+  for (const LeafDice& l : dice) total += l.Micropolygons();
   for (size_t i = leaves.size(); i-- > 0;) {
     auto snaps = std::make_shared<std::vector<EdgeSnap>>(std::move(snapsOf[i]));
     auto density = std::make_shared<RootDensity>();
@@ -1202,10 +1200,7 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
     if (!snaps->empty()) leaves[i].snaps = std::move(snaps);
     // A part measured again later divides its own share, so the parts
     // together stay within the root's budget.
-    if (dice[i].surface && total > 0.0) {
-      const primitives::ParamRange& r = dice[i].surface->Range();
-      leaves[i].budgetShare *= dice[i].du * (r.u1 - r.u0) * dice[i].dv * (r.v1 - r.v0) / total;
-    }
+    if (dice[i].surface && total > 0.0) leaves[i].budgetShare *= dice[i].Micropolygons() / total;
     stack.push_back(std::move(leaves[i]));
   }
 }
