@@ -60,4 +60,20 @@ void BasisWeights(const Matrix4& basis, double t, double w[4], double dw[4]) {
   }
 }
 
+void BezierOf(const reyes::Matrix4& basis, const reyes::Vec4 c[4], double a, double b, reyes::Vec4 out[4]) {
+  reyes::Vec4 coef[4];  // coefficients of t^3, t^2, t, 1
+  for (int r = 0; r < 4; ++r)
+    coef[r] = basis(r, 0) * c[0] + basis(r, 1) * c[1] + basis(r, 2) * c[2] + basis(r, 3) * c[3];
+  const reyes::Vec4 &A = coef[0], &B = coef[1], &C = coef[2], &D = coef[3];
+  double h = b - a;
+  reyes::Vec4 d3 = A * (h * h * h);
+  reyes::Vec4 d2 = (3.0 * a * h * h) * A + (h * h) * B;
+  reyes::Vec4 d1 = (3.0 * a * a * h) * A + (2.0 * a * h) * B + h * C;
+  reyes::Vec4 d0 = (a * a * a) * A + (a * a) * B + a * C + D;
+  out[0] = d0;
+  out[1] = d0 + d1 / 3.0;
+  out[2] = d0 + (2.0 / 3.0) * d1 + d2 / 3.0;
+  out[3] = d0 + d1 + d2 + d3;
+}
+
 }  // namespace primitives

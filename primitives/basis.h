@@ -21,4 +21,9 @@ reyes::Matrix4 BezierBasisMatrix();
 /// Weights w[k] of the four control values at t, and their t-derivatives dw[k].
 void BasisWeights(const reyes::Matrix4& basis, double t, double w[4], double dw[4]);
 
+/// The Bezier control values of c(t), t in [a, b], for a segment with
+/// control values c[0..3] in `basis` (power form, then reparametrised): their
+/// hull bounds that part of the segment.
+void BezierOf(const reyes::Matrix4& basis, const reyes::Vec4 c[4], double a, double b, reyes::Vec4 out[4]);
+
 }  // namespace primitives

@@ -51,24 +51,6 @@ void LocateForVariables(double x, double lo, double hi, int patches, bool period
   Locate(x, patches, periodic, patch, local);
 }
 
-// The Bezier control values of c(t), t in [a, b], for a segment with
-// control values c[0..3] in `basis` (power form, then reparametrised).
-void BezierOf(const Matrix4& basis, const Vec4 c[4], double a, double b, Vec4 out[4]) {
-  Vec4 coef[4];  // coefficients of t^3, t^2, t, 1
-  for (int r = 0; r < 4; ++r)
-    coef[r] = basis(r, 0) * c[0] + basis(r, 1) * c[1] + basis(r, 2) * c[2] + basis(r, 3) * c[3];
-  const Vec4 &A = coef[0], &B = coef[1], &C = coef[2], &D = coef[3];
-  double h = b - a;
-  Vec4 d3 = A * (h * h * h);
-  Vec4 d2 = (3.0 * a * h * h) * A + (h * h) * B;
-  Vec4 d1 = (3.0 * a * a * h) * A + (2.0 * a * h) * B + h * C;
-  Vec4 d0 = (a * a * a) * A + (a * a) * B + a * C + D;
-  out[0] = d0;
-  out[1] = d0 + d1 / 3.0;
-  out[2] = d0 + (2.0 / 3.0) * d1 + d2 / 3.0;
-  out[3] = d0 + d1 + d2 + d3;
-}
-
 Vec3 Project(const Vec4& h) { return h.w != 0.0 ? Vec3(h) / h.w : Vec3(h); }
 
 class MeshSurface final : public ParametricSurface {
