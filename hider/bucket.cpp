@@ -153,6 +153,10 @@ void Bucket::SampleRegion(float* x0, float* y0, float* x1, float* y1) const {
 }
 
 void Bucket::Insert(const ShadedGrid& grid) {
+  if (grid.radius) {
+    InsertPoints(grid);
+    return;
+  }
   if (grid.nu <= 0 || grid.nv <= 0 || !grid.x || !grid.y || !grid.z || strataW_ == 0 || strataH_ == 0)
     return;
   for (int c = 0; c < 3; ++c)
@@ -387,6 +391,96 @@ void Bucket::Insert(const ShadedGrid& grid) {
     }
   }
   stats_.micropolygons += micropolygons;
+  stats_.samplesTested += tested;
+  stats_.samplesHit += hits;
+}
+
+void Bucket::InsertPoints(const ShadedGrid& grid) {
+  if (grid.nu < 0 || grid.nv < 0 || !grid.x || !grid.y || !grid.z || !grid.radius || strataW_ == 0 ||
+      strataH_ == 0)
+    return;
+  for (int c = 0; c < 3; ++c)
+    if (!grid.ci[c] || !grid.oi[c]) return;
+  const FrameOptions& opt = frame_.Options();
+  const std::size_t vertexCount = grid.VertexCount();
+  const int aovCount = int(opt.aovs.size());
+  std::vector<int> aovMap(std::size_t(aovCount), -1);
+  for (int a = 0; a < aovCount; ++a)
+    for (std::size_t g = 0; g < grid.aovs.size(); ++g)
+      if (grid.aovs[g].name == opt.aovs[std::size_t(a)].name && grid.aovs[g].data) {
+        aovMap[std::size_t(a)] = int(g);
+        break;
+      }
+  const float rx0 = float(samplePixels_.x0), ry0 = float(samplePixels_.y0);
+  const float rx1 = float(samplePixels_.x1), ry1 = float(samplePixels_.y1);
+  const double fxs = double(xs_), fys = double(ys_);
+  const double padX = (xs_ & (xs_ - 1)) == 0 ? 0.0 : 1.0;
+  const double padY = (ys_ & (ys_ - 1)) == 0 ? 0.0 : 1.0;
+  const float* thr = opt.opacityThreshold;
+  std::vector<float> val(static_cast<std::size_t>(stride_));
+  std::uint64_t tested = 0, hits = 0, disks = 0;
+  for (std::size_t k = 0; k < vertexCount; ++k) {
+    const float px = grid.x[k], py = grid.y[k], pz = grid.z[k], r = grid.radius[k];
+    // The negated comparisons reject NaN as well.
+    if (!(r > 0.0f) || !std::isfinite(r) || !std::isfinite(px) || !std::isfinite(py)) continue;
+    if (!(pz >= opt.nearClip && pz <= opt.farClip)) continue;
+    const float xmin = px - r, xmax = px + r, ymin = py - r, ymax = py + r;
+    if (!(xmax >= rx0 && xmin < rx1 && ymax >= ry0 && ymin < ry1)) continue;
+    ++disks;
+    const int c0 = ClampedIndex((double(xmin) - rx0) * fxs - padX, strataW_ - 1);
+    const int c1 = ClampedIndex((double(xmax) - rx0) * fxs + padX, strataW_ - 1);
+    const int r0 = ClampedIndex((double(ymin) - ry0) * fys - padY, strataH_ - 1);
+    const int r1 = ClampedIndex((double(ymax) - ry0) * fys + padY, strataH_ - 1);
+    bool opaque = true;
+    for (int ch = 0; ch < 3; ++ch) {
+      val[std::size_t(ch)] = grid.ci[ch][k];
+      val[std::size_t(3 + ch)] = grid.oi[ch][k];
+      if (!(grid.oi[ch][k] >= thr[ch])) opaque = false;
+    }
+    int out = 6;
+    for (int a = 0; a < aovCount; ++a) {
+      const int comps = opt.aovs[std::size_t(a)].Components();
+      const int g = aovMap[std::size_t(a)];
+      for (int c = 0; c < comps; ++c) {
+        if (g < 0) {
+          val[std::size_t(out++)] = 0.0f;
+          continue;
+        }
+        const GridAov& ga = grid.aovs[std::size_t(g)];
+        val[std::size_t(out++)] = ga.data[std::size_t(std::min(c, ga.components - 1)) * vertexCount + k];
+      }
+    }
+    if (!opaque) anyTransparent_ = true;
+    const double rr = double(r) * double(r);
+    for (int row = r0; row <= r1; ++row) {
+      std::size_t s = std::size_t(row) * std::size_t(strataW_) + std::size_t(c0);
+      for (int col = c0; col <= c1; ++col, ++s) {
+        ++tested;
+        const double dx = double(sampleX_[s]) - double(px), dy = double(sampleY_[s]) - double(py);
+        if (!(dx * dx + dy * dy < rr)) continue;
+        ++hits;
+        if (!(pz < opaqueZ_[s])) continue;
+        if (opaque) {
+          opaqueZ_[s] = pz;
+          opaqueMatte_[s] = grid.matte ? 1 : 0;
+          float* dst = &opaqueData_[s * std::size_t(stride_)];
+          if (grid.matte) std::fill(dst, dst + stride_, 0.0f);
+          else std::copy(val.begin(), val.end(), dst);
+        } else {
+          ListNode node;
+          node.z = pz;
+          node.next = listHead_[s];
+          node.seq = seq_++;
+          node.matte = grid.matte;
+          node.data = std::uint32_t(listData_.size());
+          listData_.insert(listData_.end(), val.begin(), val.end());
+          listHead_[s] = std::int32_t(nodes_.size());
+          nodes_.push_back(node);
+        }
+      }
+    }
+  }
+  stats_.micropolygons += disks;
   stats_.samplesTested += tested;
   stats_.samplesHit += hits;
 }

@@ -26,6 +26,10 @@
 // would shift the image by half a micropolygon); its opacity class is that
 // mean's.
 //
+// Points. A points grid (ShadedGrid::radius) is a set of raster-space disks,
+// one per vertex, sampled by InsertPoints: a sample strictly inside a disk
+// is covered with that vertex's values.
+//
 // Visibility. Micropolygons with every opacity channel >= othreshold (and
 // matte ones that are opaque) go to the opaque fast path: per sample, the
 // nearest one wins (first inserted on equal depth). Others append a visible
@@ -66,7 +70,8 @@ class Bucket {
   const PixelRect& SamplePixels() const { return samplePixels_; }
   /// Raster-space rectangle a grid must overlap to matter: [x0, x1) x [y0, y1).
   void SampleRegion(float* x0, float* y0, float* x1, float* y1) const;
-  /// Samples and records the micropolygons of a grid that overlap the sample region.
+  /// Samples and records the micropolygons of a grid that overlap the sample
+  /// region (the disks of a points grid: InsertPoints).
   void Insert(const ShadedGrid& grid);
   /// True when nothing lying in the raster rectangle [x0, x1] x [y0, y1] at
   /// depth zmin or farther can show in this bucket: every sample of the
@@ -91,6 +96,11 @@ class Bucket {
     std::uint32_t data;  // offset of Ci(3) Oi(3) aovs in listData_
   };
   void ResolveSamples();
+  /// Insert for a points grid (grid.radius set): vertex k covers the
+  /// samples strictly inside its disk, (sx-x)^2 + (sy-y)^2 < r^2, at depth
+  /// z[k] with its own Ci, Oi and AOVs (no interpolation); depth clipping,
+  /// opacity classes, matte and the visible-point lists as for micropolygons.
+  void InsertPoints(const ShadedGrid& grid);
   const Frame& frame_;
   int bx_ = 0, by_ = 0;
   PixelRect pixels_, samplePixels_;

@@ -13,6 +13,7 @@ void ShadedGridStorage::Resize(int nuIn, int nvIn) {
     ci[c].assign(n, 0.0f);
     oi[c].assign(n, 1.0f);
   }
+  radius.clear();
   for (auto& aov : aovData) aov.second.assign(n * std::size_t(aovComponents[&aov - aovData.data()]), 0.0f);
 }
 
@@ -50,6 +51,7 @@ ShadedGrid ShadedGridStorage::View() const {
     g.aovs.push_back({aovData[a].first, aovComponents[a], aovData[a].second.data()});
   g.matte = matte;
   g.interpolation = interpolation;
+  g.radius = radius.empty() ? nullptr : radius.data();
   return g;
 }
 

@@ -40,6 +40,10 @@ struct ShadedGrid {
   std::vector<GridAov> aovs;  ///< extra outputs; unnamed by the display = ignored
   bool matte = false;         ///< Matte: occludes, contributes nothing
   ShadingInterpolation interpolation = ShadingInterpolation::Smooth;
+  /// Non-null: the grid is points. Vertex k is a disk of raster radius
+  /// radius[k] centred at (x[k], y[k]) at depth z[k] with the vertex's Ci,
+  /// Oi and AOVs; nu and nv only give the vertex count (nv is 0).
+  const float* radius = nullptr;
 
   /// Number of vertices, (nu+1)*(nv+1).
   std::size_t VertexCount() const { return std::size_t(nu + 1) * std::size_t(nv + 1); }
@@ -55,8 +59,11 @@ struct ShadedGridStorage {
   std::vector<int> aovComponents;                                    ///< per aovData entry
   bool matte = false;
   ShadingInterpolation interpolation = ShadingInterpolation::Smooth;
+  /// Points only (ShadedGrid::radius): raster radius per vertex; empty for micropolygon grids.
+  std::vector<float> radius;
 
-  /// Sizes every plane for nu x nv micropolygons (colour 0, opacity 1).
+  /// Sizes every plane for nu x nv micropolygons (colour 0, opacity 1);
+  /// empties radius.
   void Resize(int nuIn, int nvIn);
   /// Adds an AOV of `components` planes, zero-filled; returns its data.
   float* AddAov(const std::string& name, int components);
