@@ -1,8 +1,10 @@
 # The primitive families: bound, split and dice into reyes::Grid.
 add_library(primitives
   basis.cpp
+  curves.cpp
   parametric.cpp
   patches.cpp
+  points.cpp
   polygons.cpp
   primitive.cpp
   primvars.cpp

@@ -1,7 +1,9 @@
 #include "primitives/primitive.h"
 
 #include "primitives/basis.h"
+#include "primitives/curves.h"
 #include "primitives/patches.h"
+#include "primitives/points.h"
 #include "primitives/polygons.h"
 #include "primitives/quadrics.h"
 #include "primitives/subdivision.h"
@@ -38,6 +40,8 @@ constexpr Family kFamilies[] = {
     {rib::RequestId::PointsPolygons, &PointsPolygons::Create},
     {rib::RequestId::PointsGeneralPolygons, &PointsGeneralPolygons::Create},
     {rib::RequestId::SubdivisionMesh, &SubdivisionMesh::Create},
+    {rib::RequestId::Points, &Points::Create},
+    {rib::RequestId::Curves, &Curves::Create},
 };
 
 const Family* FindFamily(rib::RequestId id) {

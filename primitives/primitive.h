@@ -58,6 +58,10 @@ struct PrimitiveSetup {
   Color color{1.0f};    ///< the Color attribute (used when there is no "Cs")
   Color opacity{1.0f};  ///< the Opacity attribute (used when there is no "Os")
   std::string name;     ///< Attribute "identifier" "name", or "": names the primitive in diagnostics
+  /// The projection is orthographic: the view direction is (0, 0, 1)
+  /// everywhere (else it runs from the eye at the origin to the point).
+  /// Camera-facing curves and points need it.
+  bool orthographic = false;
 
   PrimitiveSetup();
 };
@@ -79,6 +83,21 @@ class Primitive {
   virtual void Split(SplitDirection direction, std::vector<std::unique_ptr<Primitive>>& out) const = 0;
   /// Evaluates an nu x nv grid (nu, nv >= 1) of the fields in `wanted`.
   virtual void Dice(int nu, int nv, const GridFields& wanted, Grid& out) const = 0;
+  /// Micropolygons across u however large the piece is on screen (a curve
+  /// piece: 1, a strip along v); 0 when the pipeline measures the rate.
+  virtual int FixedRateU() const { return 0; }
+  /// Aggregates only: true when the parts must share one dice density (mesh
+  /// faces share edges); false when each part is measured on its own
+  /// (separate curves).
+  virtual bool PartsShareDensity() const { return true; }
+  /// True, with the grid's size, for a piece that dices at a size of its own
+  /// and is never measured or split further (a chunk of points: one vertex
+  /// per point, Dice ignores the rates it is given).
+  virtual bool FixedDice(int* nu, int* nv) const {
+    (void)nu;
+    (void)nv;
+    return false;
+  }
 };
 
 /// Makes the primitive of a geometric request (Sphere, Patch, PointsPolygons,

@@ -1,5 +1,7 @@
 #include "primitives/primvars.h"
 
+#include <cmath>
+#include <cstdio>
 #include <string_view>
 
 namespace primitives {
@@ -259,6 +261,61 @@ void FillPrimVars(const PrimVarSet& vars, const PrimitiveSetup& setup, const Mat
     }
     grid.variables.push_back(std::move(out));
   }
+}
+
+bool TakeWidths(const rib::Request& request, PrimVarSet* vars, Widths* out, rib::DiagnosticSink& sink) {
+  *out = Widths{};
+  const std::string name(rib::RequestName(request.id));
+  bool ok = true;
+  for (size_t i = vars->vars.size(); i-- > 0;) {
+    PrimVar& var = vars->vars[i];
+    const bool perItem = var.name == "width", constant = var.name == "constantwidth";
+    if (!perItem && !constant) continue;
+    if (var.decl.type != DataType::Float || var.Components() != 1 || var.values.empty()) {
+      sink.Warning(request.loc, name + ": parameter '" + var.name + "' must be a float; ignored");
+    } else {
+      for (size_t k = 0; k < var.values.size() && ok; ++k) {
+        const float w = var.values[k];
+        if (!(w >= 0.0f && w <= 1e30f)) {
+          char value[32];
+          std::snprintf(value, sizeof value, "%g", double(w));
+          sink.Error(request.loc, name + ": " + var.name + " value " + std::to_string(k) + " (" + value +
+                                      ") is negative, not finite or beyond 1e30; not rendered");
+          ok = false;
+        }
+      }
+      if (perItem) {
+        out->storage = var.decl.storage;
+        out->values = var.values;
+      } else {
+        out->constant = var.values[0];
+      }
+    }
+    vars->vars.erase(vars->vars.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  return ok;
+}
+
+double LengthScale(const Matrix4& cameraFromObject) {
+  const Matrix4& m = cameraFromObject;
+  const double det = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) -
+                     m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+                     m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+  const double s = std::cbrt(std::fabs(det));
+  return std::isfinite(s) ? s : 0.0;
+}
+
+bool PositionsUsable(const rib::Request& request, const rib::Parameter* p, rib::DiagnosticSink& sink) {
+  if (!p) return true;
+  for (size_t k = 0; k < p->floats.size(); ++k) {
+    const float x = p->floats[k];
+    if (!(std::fabs(x) <= 1e30f)) {
+      sink.Error(request.loc, std::string(rib::RequestName(request.id)) + ": " + p->name + " value " +
+                                  std::to_string(k) + " is not finite or beyond 1e30; not rendered");
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace primitives

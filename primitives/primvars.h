@@ -91,4 +91,25 @@ void FillPrimVars(const PrimVarSet& vars, const PrimitiveSetup& setup, const Mat
                   const VertexStencil* stencils, const std::vector<double>& defaultS,
                   const std::vector<double>& defaultT, const GridFields& wanted, Grid& grid);
 
+/// The widths of curves and points: "width" (one per item of its storage
+/// class) or "constantwidth", default 1; object-space lengths.
+struct Widths {
+  std::vector<float> values;  ///< "width", empty when not given
+  rib::StorageClass storage = rib::StorageClass::Varying;  ///< of "width"
+  float constant = 1.0f;      ///< "constantwidth", or 1
+};
+
+/// Moves "width" and "constantwidth" out of vars.vars into *out. False (an
+/// error reported at the request) when a width is negative, not finite or
+/// beyond 1e30.
+bool TakeWidths(const rib::Request& request, PrimVarSet* vars, Widths* out, rib::DiagnosticSink& sink);
+
+/// The factor that turns an object-space length into a camera-space one:
+/// the cube root of the transform's determinant (exact for uniform scaling).
+double LengthScale(const Matrix4& cameraFromObject);
+
+/// False (an error reported at the request) when a position of P is not
+/// finite or beyond 1e30 in magnitude; *p then names the first one.
+bool PositionsUsable(const rib::Request& request, const rib::Parameter* p, rib::DiagnosticSink& sink);
+
 }  // namespace primitives

@@ -106,6 +106,11 @@ class Grid {
   std::vector<float> u, v, du, dv, s, t;    ///< 1 plane each
   std::vector<float> Cs, Os;                ///< 3 planes each
   std::vector<GridVariable> variables;      ///< named primitive variables
+  /// A grid of points (Points): every vertex is a camera-facing disk of
+  /// diameter width[k] (camera space), nv is 0 and nu + 1 the point count;
+  /// there are no micropolygons between the vertices.
+  bool points = false;
+  std::vector<float> width;  ///< points only: one plane, camera-space diameters
 
   /// Vertices per row (along u).
   int RowLength() const { return nu + 1; }
@@ -141,6 +146,8 @@ class Grid {
     size(Cs, GridField::Cs, 3);
     size(Os, GridField::Os, 3);
     variables.clear();
+    points = false;
+    width.clear();
   }
 
   /// Reads vertex i of a 3-plane field.

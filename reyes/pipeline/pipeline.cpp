@@ -441,6 +441,29 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hide
   return runs;
 }
 
+/// A points grid: the disks that cannot be drawn get radius 0 (cover
+/// nothing): behind the eye plane (perspective, z <= eyeEpsilon), or with a
+/// non-finite position, radius, colour or opacity. Returns how many had a
+/// non-finite value.
+uint64_t DropPoints(const Grid& grid, double eyeEpsilon, bool perspective, hider::ShadedGridStorage& shaded) {
+  const size_t n = shaded.x.size();
+  uint64_t bad = 0;
+  for (size_t k = 0; k < n && k < shaded.radius.size(); ++k) {
+    if (perspective && grid.P.size() >= 3 * n && !(grid.P[2 * n + k] > eyeEpsilon)) {
+      shaded.radius[k] = 0.0f;
+      continue;
+    }
+    bool finite = std::isfinite(shaded.x[k]) && std::isfinite(shaded.y[k]) && std::isfinite(shaded.z[k]) &&
+                  std::isfinite(shaded.radius[k]);
+    for (int c = 0; c < 3; ++c) finite = finite && std::isfinite(shaded.ci[c][k]) && std::isfinite(shaded.oi[c][k]);
+    if (!finite) {
+      shaded.radius[k] = 0.0f;
+      ++bad;
+    }
+  }
+  return bad;
+}
+
 /// Moves the vertices of a grid's edges that meet a coarser neighbour
 /// (EdgeSnap) onto that neighbour's edge: a vertex between two of the
 /// neighbour's vertices becomes their linear blend. Those two are vertices
@@ -563,6 +586,11 @@ class Renderer {
   void StartGeometryLocked();
   void Geometry(int k);
   void Process(Piece piece, int k, std::vector<Piece>& stack);
+  /// Process for a piece that dices at a size of its own (Primitive::FixedDice: a chunk of points).
+  void ProcessFixed(Piece piece, const Bound3& b, bool spansEye, int nu, int nv, int k);
+  /// Gives a piece its job number and rates and puts it in bucket k's ready list.
+  void MakeReady(Piece piece, int nu, int nv, const BucketRange& range, const Bound3& b, double x0, double y0,
+                 double x1, double y1, int k);
   /// Halves a root that spans the eye plane until its parts lie in front,
   /// are culled or reach kEyeSplitLimit; pushes the parts onto `stack` as
   /// roots of their own, each with its dice density and its EdgeSnaps.
@@ -724,6 +752,7 @@ void Renderer::Prepare() {
     setup.color = a.color;
     setup.opacity = a.opacity;
     setup.name = a.Identifier();
+    setup.orthographic = !perspective_;
     info.shading.flipNormals = setup.flipNormals;
     std::unique_ptr<primitives::Primitive> prim =
         primitives::CreatePrimitive(rec.Request(), setup, sink_);
@@ -914,6 +943,7 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, boo
   if (onScreenOnly && longestU == 0.0 && longestV == 0.0) return nullptr;
   density->u = rate(longestU, extentU, turnsU);
   density->v = rate(longestV, extentV, turnsV);
+  if (const int fixedU = piece.prim->FixedRateU(); fixedU > 0) density->u = fixedU / std::max(extentU, 1e-300);
   // However a root bends in raster space, it dices at most its budget.
   const double budget = MicropolygonBudget(piece);
   const double total = density->u * extentU * density->v * extentV;
@@ -1004,6 +1034,7 @@ bool Renderer::UnderDiced(const Piece& piece, double nu, double nv) {
     ok[k] = ok[k] && std::isfinite(rx[k] + ry[k]);
   }
   double most = 0.0;
+  const bool fixedU = piece.prim->FixedRateU() > 0;  // a strip: its width is not diced
   auto edge = [&](size_t a, size_t b, double micropolygons) {
     if (!ok[a] || !ok[b] || std::max(rx[a], rx[b]) < regionX0_ || std::min(rx[a], rx[b]) > regionX1_ ||
         std::max(ry[a], ry[b]) < regionY0_ || std::min(ry[a], ry[b]) > regionY1_)
@@ -1012,7 +1043,7 @@ bool Renderer::UnderDiced(const Piece& piece, double nu, double nv) {
   };
   for (int j = 0; j <= t; ++j)
     for (int i = 0; i < t; ++i) {
-      edge(size_t(j * (t + 1) + i), size_t(j * (t + 1) + i + 1), nu / t);
+      if (!fixedU) edge(size_t(j * (t + 1) + i), size_t(j * (t + 1) + i + 1), nu / t);
       edge(size_t(i * (t + 1) + j), size_t((i + 1) * (t + 1) + j), nv / t);
     }
   return most > kUnderDiceFactor * std::sqrt(piece.info->shadingRate) + kUnderDiceSlack;
@@ -1222,11 +1253,19 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   // it came with: an aggregate's faces that span it are measured there.
   const bool aggregate = !piece.prim->Diceable();
   const bool spansEye = SpansEye(b);
+  int fixedNu = 0, fixedNv = 0;
+  if (!aggregate && piece.prim->FixedDice(&fixedNu, &fixedNv)) {
+    ProcessFixed(std::move(piece), b, spansEye, fixedNu, fixedNv, k);
+    return;
+  }
+  // The parts of an aggregate that shares no edges (curves, points) are
+  // measured each on its own, as roots.
+  const bool sharedDensity = !aggregate || piece.prim->PartsShareDensity();
   if (spansEye && !aggregate && piece.eyeSplits < kEyeSplitLimit) {
     EyeSplit(std::move(piece), stack);
     return;
   }
-  if (!piece.root) {
+  if (!piece.root && sharedDensity) {
     if (aggregate) {
       piece.root = MeasureAggregate(piece);
     } else {
@@ -1255,7 +1294,7 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
     }
   }
   if (aggregate) {
-    split(primitives::SplitDirection::Auto, true, piece.eyeSplits);
+    split(primitives::SplitDirection::Auto, sharedDensity, piece.eyeSplits);
     return;
   }
   double extentU = 1.0, extentV = 1.0;
@@ -1307,10 +1346,49 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
     ++remeasured_;
     return;
   }
+  MakeReady(std::move(piece), static_cast<int>(nuExact), static_cast<int>(nvExact), range, b, x0, y0, x1, y1, k);
+}
+
+void Renderer::ProcessFixed(Piece piece, const Bound3& b, bool spansEye, int nu, int nv, int k) {
+  BucketRange range;
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  if (!spansEye) {
+    if (!RasterBound(b, &x0, &y0, &x1, &y1)) {
+      ++culled_;
+      return;
+    }
+    range = RangeOf(x0, y0, x1, y1);
+    const int first = range.by0 * bucketsX_ + range.bx0;
+    if (range.Empty()) {
+      ++culled_;
+      return;
+    }
+    if (first > k) {
+      slots_[first].queue.push_back(std::move(piece));
+      return;
+    }
+  } else {
+    // Diced whole; what lies behind the eye is left out (DiceShade).
+    ++eyeClipped_;
+    piece.spansEye = true;
+    range.bx0 = 0;
+    range.by0 = 0;
+    range.bx1 = bucketsX_ - 1;
+    range.by1 = bucketsY_ - 1;
+    if (range.Empty()) {
+      ++culled_;
+      return;
+    }
+  }
+  MakeReady(std::move(piece), nu, nv, range, b, x0, y0, x1, y1, k);
+}
+
+void Renderer::MakeReady(Piece piece, int nu, int nv, const BucketRange& range, const Bound3& b, double x0,
+                         double y0, double x1, double y1, int k) {
   ReadyPiece ready;
   ready.id = nextJob_++;
-  ready.nu = static_cast<int>(nuExact);
-  ready.nv = static_cast<int>(nvExact);
+  ready.nu = nu;
+  ready.nv = nv;
   ready.range = range;
   ready.occludable = !piece.spansEye;
   if (ready.occludable) {
@@ -1347,7 +1425,9 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
       piece.prim->Dice(nu, nv, piece.info->fields, grid);
       AddTime(diceNs_, t0);
       ++gridCount_;
-      micropolygons_ += static_cast<uint64_t>(nu) * static_cast<uint64_t>(nv);
+      // A points grid counts its points (one disk each).
+      micropolygons_ += grid.points ? static_cast<uint64_t>(grid.VertexCount())
+                                    : static_cast<uint64_t>(nu) * static_cast<uint64_t>(nv);
       Clock::time_point t1 = Clock::now();
       if (piece.info->oneSided && AllBackfacing(grid, perspective_)) {
         ++culled_;
@@ -1383,6 +1463,20 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
         shadedPoints_ += static_cast<uint64_t>(grid.VertexCount());
         storage->matte = piece.info->matte;
         storage->interpolation = piece.info->interpolation;
+        if (grid.points) {
+          // Disks behind the eye or with a non-finite value cover nothing.
+          const uint64_t bad = DropPoints(grid, eyeEpsilon_, perspective_, *storage);
+          if (bad) {
+            nonFinitePoints_ += bad;
+            nonFiniteMicropolygons_ += bad;
+            firstNonFinite_.Note(id, piece.info->record->Loc());
+          }
+          out.actual = RangeOf(x0, y0, x1, y1);
+          out.grids.push_back(Held(std::move(storage)));
+          AddTime(shadeNs_, t1);
+          piece.prim.reset();
+          return out;
+        }
         out.actual = RangeOf(x0, y0, x1, y1);
         DroppedMicropolygons dropped;
         if (piece.info->oneSided) DropBackfacing(grid, perspective_, dropped);
@@ -1423,7 +1517,9 @@ void Renderer::Attach(uint64_t id, const ShadedPiece& shaded, const BucketRange&
 }
 
 std::shared_ptr<const hider::ShadedGridStorage> Renderer::Held(std::shared_ptr<const hider::ShadedGridStorage> grid) {
-  const int64_t n = static_cast<int64_t>(grid->nu) * grid->nv;
+  // A points grid holds one disk per vertex.
+  const int64_t n = grid->radius.empty() ? static_cast<int64_t>(grid->nu) * grid->nv
+                                         : static_cast<int64_t>(grid->x.size());
   const int64_t now = held_ += n;
   int64_t peak = peakHeld_.load();
   while (now > peak && !peakHeld_.compare_exchange_weak(peak, now)) {

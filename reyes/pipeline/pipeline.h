@@ -60,6 +60,17 @@
 // Parts in front have a raster bound, so occlusion culling treats them like
 // any piece.
 //
+// Curves and points. An aggregate whose parts share no edges
+// (Primitive::PartsShareDensity false: Curves, Points) is not measured as a
+// whole: each part is a root of its own. A curve piece dices one
+// micropolygon across (Primitive::FixedRateU) and as many along v as its
+// screen length asks, and is not remeasured for its width. A chunk of
+// points (Primitive::FixedDice) is never measured or split: it dices to one
+// points grid, whose widths ProjectGrid turns into raster radii for the
+// hider's disk path; disks behind the eye or with non-finite values get
+// radius 0 (non-finite ones are counted like non-finite vertices), and a
+// points grid counts its points as micropolygons (--stats, held counts).
+//
 // Bounded work. Every root dices at most its micropolygon budget: 64 times
 // what the whole image needs at its shading rate (parts measured again
 // share their parent's); a root measured denser is diced coarser, by a power

@@ -57,6 +57,9 @@ void ProjectGrid(const Grid& grid, const Matrix4& m, hider::ShadedGridStorage& o
   const double m00 = m(0, 0), m01 = m(0, 1), m03 = m(0, 3), m10 = m(1, 0), m11 = m(1, 1),
                m13 = m(1, 3), m20 = m(2, 0), m21 = m(2, 1), m23 = m(2, 3), m30 = m(3, 0),
                m31 = m(3, 1), m33 = m(3, 3);
+  const bool points = grid.points && grid.width.size() >= n;
+  if (points) out.radius.assign(n, 0.0f);
+  const double scale = std::sqrt(std::fabs(m00 * m11 - m01 * m10));
   for (size_t k = 0; k < n; ++k) {
     double x = P[k], y = P[n + k], z = P[2 * n + k];
     double hx = x * m00 + y * m10 + z * m20 + m30;
@@ -67,10 +70,18 @@ void ProjectGrid(const Grid& grid, const Matrix4& m, hider::ShadedGridStorage& o
     out.x[k] = rx;
     out.y[k] = ry;
     out.z[k] = static_cast<float>(z);
-    bx0 = std::min(bx0, rx);
-    by0 = std::min(by0, ry);
-    bx1 = std::max(bx1, rx);
-    by1 = std::max(by1, ry);
+    float reach = 0.0f;
+    if (points) {
+      // A camera-space length d across the view at this depth spans d *
+      // sqrt(|det|) / |w| pixels (the raster scale, equal in x and y for
+      // square pixels): perspective divides by depth, orthographic does not.
+      reach = static_cast<float>(0.5 * grid.width[k] * scale * std::fabs(inv));
+      out.radius[k] = reach;
+    }
+    bx0 = std::min(bx0, rx - reach);
+    by0 = std::min(by0, ry - reach);
+    bx1 = std::max(bx1, rx + reach);
+    by1 = std::max(by1, ry + reach);
   }
   *x0 = bx0;
   *y0 = by0;

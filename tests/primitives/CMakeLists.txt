@@ -1,5 +1,6 @@
 # Unit tests of the primitive families and the grid.
 add_executable(primitives_tests
+  curves_points_test.cpp
   grid_test.cpp
   quadrics_test.cpp
   patches_test.cpp

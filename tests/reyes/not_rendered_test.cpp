@@ -19,8 +19,8 @@ const char* kWorld =
     "NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 \"Pw\" [0 0 0 1 1 0 0 1 0 1 0 1 1 1 0 1]\n"  // 3
     "SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [\"interpolateboundary\"] [0 0] [] [] \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]\n"  // 4 renders
     "NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 \"Pw\" [0 0 0 1 1 0 0 1 0 1 0 1 1 1 0 1]\n"  // 5
-    "Curves \"linear\" [2] \"nonperiodic\" \"P\" [0 0 0 1 1 1] \"constantwidth\" [0.1]\n"     // 6
-    "Points \"P\" [0 0 0 1 1 1] \"constantwidth\" [0.1]\n"                                    // 7
+    "Curves \"linear\" [2] \"nonperiodic\" \"P\" [0 0 0 1 1 1] \"constantwidth\" [0.1]\n"     // 6 renders
+    "Points \"P\" [0 0 0 1 1 1] \"constantwidth\" [0.1]\n"                                    // 7 renders
     "Blobby 1 [1001 0] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [\"\"]\n"                            // 8
     "Procedural \"DelayedReadArchive\" [\"x.rib\"] [-1 1 -1 1 -1 1]\n"                        // 9
     "MotionBegin [0 1]\nTranslate 0 0 0\nTranslate 1 0 0\nMotionEnd\n"      // 10-13
@@ -35,35 +35,35 @@ TEST(NotRendered, EachKindIsOneWarningWithItsCountAtItsFirstRequest) {
   EXPECT_EQ(p.sink.ErrorCount(), 0) << p.All();
   EXPECT_EQ(p.At(3, "warning", "NuPatch is not rendered yet; 3 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(4, "warning", "SubdivisionMesh"), 0) << p.All();  // rendered
-  EXPECT_EQ(p.At(6, "warning", "Curves is not rendered yet; 1 skipped"), 1) << p.All();
-  EXPECT_EQ(p.At(7, "warning", "Points is not rendered yet; 1 skipped"), 1) << p.All();
+  EXPECT_EQ(p.At(6, "warning", "Curves"), 0) << p.All();  // rendered
+  EXPECT_EQ(p.At(7, "warning", "Points"), 0) << p.All();  // rendered
   EXPECT_EQ(p.At(8, "warning", "Blobby is not rendered yet; 1 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(9, "warning", "Procedural is not rendered yet; 1 skipped"), 1) << p.All();
   // A motion block renders its first time's key: the warning says so.
   EXPECT_EQ(p.At(10, "warning", "MotionBegin is not rendered yet; 2 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(10, "warning", "first time"), 1) << p.All();
-  EXPECT_EQ(p.sink.WarningCount(), 6) << p.All();
+  EXPECT_EQ(p.sink.WarningCount(), 4) << p.All();
   ASSERT_EQ(p.scenes.size(), 1u);
   const std::vector<NotRendered>& skipped = p.scenes[0]->notRendered;
-  ASSERT_EQ(skipped.size(), 6u);
+  ASSERT_EQ(skipped.size(), 4u);
   EXPECT_EQ(skipped[0].what, "NuPatch");
   EXPECT_EQ(skipped[0].count, 3);
   EXPECT_EQ(skipped[0].first.line, 3);
   int total = 0;
   for (const NotRendered& n : skipped) total += n.count;
-  EXPECT_EQ(total, 9);
+  EXPECT_EQ(total, 7);
 }
 
 TEST(NotRendered, TheCountIsPerRender) {
   Parsed p;
   testing::ParseRib(p, std::string(kWorld) +
-                           "WorldBegin\nPoints \"P\" [0 0 0] \"constantwidth\" [0.1]\n"  // 22
-                           "Points \"P\" [1 1 1] \"constantwidth\" [0.1]\nWorldEnd\n");
+                           "WorldBegin\nBlobby 1 [1001 0] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [\"\"]\n"  // 22
+                           "Blobby 1 [1001 0] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [\"\"]\nWorldEnd\n");
   ASSERT_EQ(p.scenes.size(), 2u);
-  EXPECT_EQ(p.At(22, "warning", "Points is not rendered yet; 2 skipped"), 1) << p.All();
+  EXPECT_EQ(p.At(22, "warning", "Blobby is not rendered yet; 2 skipped"), 1) << p.All();
   ASSERT_EQ(p.scenes[1]->notRendered.size(), 1u);
   EXPECT_EQ(p.scenes[1]->notRendered[0].count, 2);
-  EXPECT_EQ(p.sink.WarningCount(), 7) << p.All();
+  EXPECT_EQ(p.sink.WarningCount(), 5) << p.All();
 }
 
 TEST(NotRendered, AFrameWithoutAWorldBlockRendersNothingToReport) {
