@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "glm/geometric.hpp"
 #include "primitives/parametric.h"
@@ -12,10 +13,12 @@ namespace {
 
 using rib::StorageClass;
 
-// Every point of one request, in camera space.
+// Every point of one request, in camera space, in chunk order: slot k
+// holds point order[k] of the request (its variables' item).
 struct PointsData {
   std::vector<Vec3> positions;
   std::vector<float> diameters;  // camera space, per point
+  std::vector<uint32_t> order;
   std::vector<Bound3> chunkBounds;
   bool orthographic = false;
   PrimitiveSetup setup;
@@ -24,6 +27,48 @@ struct PointsData {
 };
 
 size_t ChunkCount(size_t points) { return (points + Points::kPointsPerChunk - 1) / Points::kPointsPerChunk; }
+
+// Spreads the low 16 bits of x to the even bits.
+uint32_t Spread(uint32_t x) {
+  x &= 0xffff;
+  x = (x | (x << 8)) & 0x00ff00ff;
+  x = (x | (x << 4)) & 0x0f0f0f0f;
+  x = (x | (x << 2)) & 0x33333333;
+  x = (x | (x << 1)) & 0x55555555;
+  return x;
+}
+
+// The order that makes chunks compact on screen: the points sorted along a
+// Morton (Z-order) curve over their projection (x/z, y/z in perspective;
+// points behind the eye last), ties by index (deterministic).
+std::vector<uint32_t> ScreenOrder(const std::vector<Vec3>& p, bool orthographic) {
+  const size_t n = p.size();
+  std::vector<double> sx(n), sy(n);
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (size_t k = 0; k < n; ++k) {
+    const bool front = orthographic || p[k].z > 0.0;
+    sx[k] = front ? (orthographic ? p[k].x : p[k].x / p[k].z) : NAN;
+    sy[k] = front ? (orthographic ? p[k].y : p[k].y / p[k].z) : NAN;
+    if (std::isfinite(sx[k]) && std::isfinite(sy[k])) {
+      x0 = std::min(x0, sx[k]);
+      x1 = std::max(x1, sx[k]);
+      y0 = std::min(y0, sy[k]);
+      y1 = std::max(y1, sy[k]);
+    }
+  }
+  std::vector<uint64_t> key(n);  // 33 bits of Morton code; stable_sort keeps index order on ties
+  const double fx = x1 > x0 ? 65535.0 / (x1 - x0) : 0.0, fy = y1 > y0 ? 65535.0 / (y1 - y0) : 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    uint64_t code = uint64_t(1) << 32;  // behind the eye or not finite: last
+    if (std::isfinite(sx[k]) && std::isfinite(sy[k]))
+      code = Spread(uint32_t((sx[k] - x0) * fx)) | (Spread(uint32_t((sy[k] - y0) * fy)) << 1);
+    key[k] = code;
+  }
+  std::vector<uint32_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = uint32_t(k);
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] < key[b]; });
+  return order;
+}
 
 // Points [first, last): one grid.
 class PointsChunk final : public Primitive {
@@ -83,7 +128,7 @@ class PointsChunk final : public Primitive {
     std::vector<VertexStencil> stencils(n);
     for (size_t k = 0; k < n; ++k) {
       VertexStencil& st = stencils[k];
-      const int item = static_cast<int>(first_ + k);
+      const int item = static_cast<int>(d.order[first_ + k]);
       for (int c = 0; c < 4; ++c) st.varying[c] = st.faceVarying[c] = item;
       st.vertexCount = 1;
       st.vertexItems[0] = item;
@@ -157,6 +202,10 @@ std::unique_ptr<Primitive> Points::Create(const rib::Request& request, const Pri
   if (!PositionsUsable(request, position, sink)) return nullptr;
   const size_t n = position->floats.size() / 3;
   if (n == 0) return nullptr;
+  if (n > size_t(INT32_MAX)) {
+    sink.Error(request.loc, "Points: more than 2^31 points; not rendered");
+    return nullptr;
+  }
   auto data = std::make_shared<PointsData>();
   ReadPrimVars(request, counts, true, &data->vars, sink);
   Widths widths;
@@ -171,9 +220,14 @@ std::unique_ptr<Primitive> Points::Create(const rib::Request& request, const Pri
   const bool perPoint = !widths.values.empty() && widths.storage != StorageClass::Constant &&
                         widths.storage != StorageClass::Uniform;
   const double all = !widths.values.empty() && !perPoint ? widths.values[0] : widths.constant;
+  std::vector<Vec3> positions(n);
+  for (size_t k = 0; k < n; ++k)
+    positions[k] = setup.cameraFromObject.TransformPoint(Vec3(f[3 * k], f[3 * k + 1], f[3 * k + 2]));
+  data->order = ScreenOrder(positions, setup.orthographic);
   for (size_t k = 0; k < n; ++k) {
-    data->positions[k] = setup.cameraFromObject.TransformPoint(Vec3(f[3 * k], f[3 * k + 1], f[3 * k + 2]));
-    data->diameters[k] = static_cast<float>((perPoint ? double(widths.values[k]) : all) * scale);
+    const uint32_t item = data->order[k];
+    data->positions[k] = positions[item];
+    data->diameters[k] = static_cast<float>((perPoint ? double(widths.values[item]) : all) * scale);
   }
   const size_t chunks = ChunkCount(n);
   data->chunkBounds.resize(chunks);

@@ -4,7 +4,9 @@
 // Each point's diameter is "width" (varying or vertex: one per point) or
 // "constantwidth" (default 1), an object-space length scaled to camera
 // space like a curve's width (curves.h). A Points request is an aggregate
-// of chunks of kPointsPerChunk points (PartRange); a chunk dices to one
+// of chunks of kPointsPerChunk points (PartRange), taken along a Morton
+// curve over the points' projection so that a chunk is compact on screen
+// (it reaches few buckets and is freed soon); a chunk dices to one
 // points grid (Grid::points): one vertex per point, nv = 0, P at the point,
 // N and Ng towards the eye, dPdu and dPdv an orthonormal pair across the
 // view (dPdu ^ dPdv = N), u = v = 0.5, du = dv = 0 (so Du and Dv are 0),

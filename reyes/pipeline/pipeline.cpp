@@ -604,6 +604,11 @@ class Renderer {
   /// how it bends in raster space (a control point far behind the rest,
   /// seen in perspective). Geometry step only (uses testGrid_).
   bool UnderDiced(const Piece& piece, double nu, double nv);
+  /// True for a strip (a curve piece, Primitive::FixedRateU) reaching over
+  /// more than two buckets across or down, that can still be halved exactly
+  /// along v into pieces of at least 4 micropolygons: such a piece is halved
+  /// so that memory follows the buckets in flight.
+  bool LongStrip(const primitives::Primitive& prim, const BucketRange& range, double nv, bool evenV) const;
   /// The most micropolygons one root may dice: its share of kBudgetScreens
   /// times what the whole image needs at the primitive's shading rate (a
   /// scene primitive has it all; parts measured again divide their parent's).
@@ -1016,6 +1021,14 @@ void Renderer::SplitInto(const Piece& piece, primitives::SplitDirection directio
   }
 }
 
+bool Renderer::LongStrip(const primitives::Primitive& prim, const BucketRange& range, double nv, bool evenV) const {
+  // A hair spanning a few rows of buckets would be held from its first
+  // bucket to its last; pieces of about two buckets are held while those
+  // are in flight. Not below 8 micropolygons along (per-grid costs).
+  return prim.FixedRateU() > 0 && evenV && nv >= 8.0 && !range.Empty() &&
+         (range.by1 - range.by0 >= 2 || range.bx1 - range.bx0 >= 2);
+}
+
 bool Renderer::UnderDiced(const Piece& piece, double nu, double nv) {
   // A coarse test grid of the piece itself: each of its edges spans
   // nu / kCheckRate micropolygons; edges whose raster bound meets the
@@ -1332,6 +1345,10 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   }
   if (nuExact * nvExact > gridSize_ && (evenU || evenV)) {
     exactSplit();
+    return;
+  }
+  if (LongStrip(*piece.prim, range, nvExact, evenV)) {
+    split(primitives::SplitDirection::V, true, piece.eyeSplits);
     return;
   }
   if (!spansEye && piece.remeasures < kRemeasureLimit && UnderDiced(piece, nuExact, nvExact)) {

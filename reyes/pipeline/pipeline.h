@@ -64,7 +64,11 @@
 // (Primitive::PartsShareDensity false: Curves, Points) is not measured as a
 // whole: each part is a root of its own. A curve piece dices one
 // micropolygon across (Primitive::FixedRateU) and as many along v as its
-// screen length asks, and is not remeasured for its width. A chunk of
+// screen length asks, and is not remeasured for its width; one reaching
+// over more than two buckets across or down is halved along v (while it
+// keeps 4 micropolygons a half), since a grid is held from its first bucket
+// to its last: 100,000 hairs held 4.8M micropolygons at once unsplit,
+// 0.49M split (make_bench_rib hair 100000). A chunk of
 // points (Primitive::FixedDice) is never measured or split: it dices to one
 // points grid, whose widths ProjectGrid turns into raster radii for the
 // hider's disk path; disks behind the eye or with non-finite values get

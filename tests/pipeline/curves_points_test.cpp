@@ -217,6 +217,27 @@ TEST(Curves, ManyHairsRenderInBoundedMemory) {
   EXPECT_LT(image.stats.peakHeldMicropolygons * 4, image.stats.micropolygons);
 }
 
+TEST(Curves, HairAndPointsAreTheSameImageForAnyThreadCount) {
+  std::string P, nverts, pts;
+  for (int k = 0; k < 3000; ++k) {
+    const double x = -1.9 + 3.8 * ((k * 7919) % 3000) / 3000.0, y = -1.9 + 3.8 * k / 3000.0;
+    P += Num(x) + " " + Num(y) + " 2 " + Num(x + 0.1) + " " + Num(y - 0.2) + " 1.5 " + Num(x) + " " + Num(y - 0.5) +
+         " 1 " + Num(x + 0.2) + " " + Num(y - 0.9) + " 1 ";
+    nverts += "4 ";
+    pts += Num(y) + " " + Num(x) + " " + Num(1.0 + 0.3 * (k % 7)) + " ";
+  }
+  const std::string rib = "Format 96 96 1\nPixelSamples 2 2\nProjection \"perspective\" \"fov\" 90\nTranslate 0 0 1\n"
+                          "WorldBegin\nLightSource \"distantlight\" 1\nSurface \"plastic\"\nCurves \"cubic\" [" +
+                          nverts + "] \"nonperiodic\" \"P\" [" + P +
+                          "] \"constantwidth\" [0.01]\nPoints \"P\" [" + pts + "] \"constantwidth\" [0.02]\nWorldEnd\n";
+  pipelinetest::RenderOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  Image a = pipelinetest::RenderClean(rib, one), b = pipelinetest::RenderClean(rib, three);
+  EXPECT_GT(a.AlphaSum(), 100.0);
+  EXPECT_TRUE(a.rgba == b.rgba);
+}
+
 TEST(Curves, BadRequestsAreLocatedErrors) {
   struct Case {
     const char* rib;
