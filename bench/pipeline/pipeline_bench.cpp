@@ -83,10 +83,12 @@ void BM_TenThousandSmallPrimitives(benchmark::State& state) {
 // One rolling heightfield (at least 4096 faces) as a Catmull-Clark
 // SubdivisionMesh and as the B-spline PatchMesh of the same control points:
 // the same surface, so the same micropolygons, through two primitives.
-std::string FieldRib(bool asPatchMesh) {
+// The text a generator of generated_scenes.h writes.
+template <class Write>
+std::string Generated(Write write) {
   std::string text;
   if (std::FILE* f = std::tmpfile()) {
-    speedbench::WriteSubdivisionFieldRib(4096, asPatchMesh, f);
+    write(f);
     std::rewind(f);
     char buf[65536];
     for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
@@ -94,14 +96,31 @@ std::string FieldRib(bool asPatchMesh) {
   }
   return text;
 }
+std::string FieldRib(bool asPatchMesh) {
+  return Generated([&](std::FILE* f) { speedbench::WriteSubdivisionFieldRib(4096, asPatchMesh, f); });
+}
 void BM_SubdivisionField(benchmark::State& state) { RenderBenchmark(state, FieldRib(false)); }
 void BM_BSplinePatchField(benchmark::State& state) { RenderBenchmark(state, FieldRib(true)); }
+
+// 10,000 sub-pixel cubic hairs on a head (make_bench_rib hair) and 100,000
+// particles (make_bench_rib points); "items/s" counts curves or points.
+constexpr long kHairs = 10000, kParticles = 100000;
+void BM_Hair(benchmark::State& state) {
+  RenderBenchmark(state, Generated([](std::FILE* f) { speedbench::WriteHairRib(kHairs, f); }));
+  state.SetItemsProcessed(int64_t(state.iterations()) * kHairs);
+}
+void BM_Points(benchmark::State& state) {
+  RenderBenchmark(state, Generated([](std::FILE* f) { speedbench::WritePointsRib(kParticles, f); }));
+  state.SetItemsProcessed(int64_t(state.iterations()) * kParticles);
+}
 
 BENCHMARK(BM_PlasticSpheres)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_DisplacedBicubicPatch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TenThousandSmallPrimitives)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SubdivisionField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BSplinePatchField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Hair)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Points)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -210,4 +210,73 @@ bool WriteFigurineRib(std::FILE* out) {
   return std::ferror(out) == 0;
 }
 
+namespace {
+
+// A hash of (i, salt) in [0, 1).
+double Unit(long i, std::uint32_t salt) {
+  return (hider::HashU32(std::uint32_t(i) * 2654435761u + salt) >> 8) / double(1u << 24);
+}
+
+}  // namespace
+
+bool WriteHairRib(long count, std::FILE* out) {
+  if (count < 1) return false;
+  char comment[160];
+  std::snprintf(comment, sizeof comment, "Benchmark: %ld hairs, cubic Curves on a head (generated).", count);
+  // At z = 12 and fov 40 a pixel is about 0.018 units: widths 0.3 to 0.08 pixel.
+  WriteHeader(out, comment, "Projection \"perspective\" \"fov\" [40]\nTranslate 0 -1 12\n");
+  std::fprintf(out, "  Surface \"plastic\" \"Ks\" [0.6] \"roughness\" [0.05]\n");
+  std::fprintf(out, "  AttributeBegin Color [0.35 0.2 0.1] Sphere 2.9 -2.9 2.9 360 AttributeEnd\n");
+  std::fprintf(out, "  Curves \"cubic\" [");
+  for (long i = 0; i < count; ++i) std::fputs(i % 64 == 63 ? "4\n" : "4 ", out);
+  std::fprintf(out, "] \"nonperiodic\"\n  \"P\" [");
+  for (long i = 0; i < count; ++i) {
+    // Root direction over the upper half sphere, uniform in area.
+    const double z = Unit(i, 1), phi = 2.0 * 3.14159265358979 * Unit(i, 2);
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double dx = r * std::cos(phi), dy = z, dz = r * std::sin(phi);
+    const double len = 1.2 + 0.8 * Unit(i, 3);
+    double p[4][3];
+    for (int k = 0; k < 4; ++k) {
+      const double t = k / 3.0, reach = 2.95 + len * t;
+      p[k][0] = dx * reach;
+      p[k][1] = dy * reach - 1.1 * len * t * t;  // droops under gravity
+      p[k][2] = dz * reach;
+    }
+    for (int k = 0; k < 4; ++k) std::fprintf(out, "%.4f %.4f %.4f ", p[k][0], p[k][1], p[k][2]);
+    std::fputc('\n', out);
+  }
+  std::fprintf(out, "]\n  \"width\" [");
+  for (long i = 0; i < count; ++i) std::fputs("0.0055 0.0014\n", out);
+  std::fprintf(out, "]\n  \"uniform color Cs\" [");
+  for (long i = 0; i < count; ++i) {
+    const double shade = 0.6 + 0.4 * Unit(i, 4);
+    std::fprintf(out, "%.3f %.3f %.3f\n", 0.55 * shade, 0.35 * shade, 0.15 * shade);
+  }
+  std::fprintf(out, "]\nWorldEnd\n");
+  return std::ferror(out) == 0;
+}
+
+bool WritePointsRib(long count, std::FILE* out) {
+  if (count < 1) return false;
+  char comment[160];
+  std::snprintf(comment, sizeof comment, "Benchmark: %ld particles in a cloud, one Points (generated).", count);
+  WriteHeader(out, comment, "Projection \"perspective\" \"fov\" [40]\nTranslate 0 0 12\n");
+  std::fprintf(out, "  Surface \"plastic\" \"Ks\" [0.3] \"roughness\" [0.2]\n");
+  std::fprintf(out, "  Points \"P\" [");
+  for (long i = 0; i < count; ++i) {
+    // A ball of radius 4, denser towards its centre, swirled.
+    const double z = 2.0 * Unit(i, 11) - 1.0, phi = 2.0 * 3.14159265358979 * Unit(i, 12);
+    const double rr = 4.0 * std::cbrt(Unit(i, 13)) * (0.6 + 0.4 * Unit(i, 14));
+    const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double x = rr * s * std::cos(phi), y = rr * z, w = rr * s * std::sin(phi);
+    std::fprintf(out, "%.4f %.4f %.4f\n", x + 0.3 * std::sin(2.0 * y), y, w);
+  }
+  std::fprintf(out, "]\n  \"constantwidth\" [0.014]\n  \"varying color Cs\" [");
+  for (long i = 0; i < count; ++i)
+    std::fprintf(out, "%.3f %.3f %.3f\n", 0.3 + 0.7 * Unit(i, 15), 0.3 + 0.5 * Unit(i, 16), 0.8);
+  std::fprintf(out, "]\nWorldEnd\n");
+  return std::ferror(out) == 0;
+}
+
 }  // namespace speedbench

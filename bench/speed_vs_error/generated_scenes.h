@@ -1,6 +1,7 @@
 #pragma once
 // Benchmark scenes too big to commit, written at bench time: plastic spheres
-// on a lattice (any count) and a heightfield of triangles (any count).
+// on a lattice (any count), a heightfield of triangles (any count), hair
+// curves and particle clouds (any count).
 
 #include <cstdio>
 
@@ -26,5 +27,15 @@ bool WriteSubdivisionFieldRib(long faces, bool asPatchMesh, std::FILE* out);
 /// with a seam where the revolution closes, painted by
 /// scenes/bench/shaders/figurine.sl.
 bool WriteFigurineRib(std::FILE* out);
+
+/// `count` hairs on a head: cubic Bezier Curves (4 vertices each, one
+/// request) rooted over the upper half of a sphere, drooping, tapering from
+/// about 0.3 to 0.08 pixel wide ("width" per segment end), a uniform Cs per
+/// hair, plastic. Same header as the spheres (640x480, PixelSamples 4 4).
+bool WriteHairRib(long count, std::FILE* out);
+
+/// `count` particles in a ball-shaped cloud (one Points request), each
+/// about a pixel wide ("constantwidth"), a varying Cs per particle, plastic.
+bool WritePointsRib(long count, std::FILE* out);
 
 }  // namespace speedbench

@@ -1,7 +1,8 @@
-// make_bench_rib spheres N | trimesh N | subdiv N | subdivpatch N | figurine:
+// make_bench_rib spheres N | trimesh N | subdiv N | subdivpatch N | hair N | points N | figurine:
 // writes a generated benchmark scene (RIB) to standard output. subdiv and
 // subdivpatch write the same surface, a Catmull-Clark SubdivisionMesh of at
-// least N faces and the B-spline PatchMesh of its control points.
+// least N faces and the B-spline PatchMesh of its control points; hair N is
+// N cubic curves on a head, points N a cloud of N particles.
 
 #include <cstdio>
 #include <cstdlib>
@@ -11,7 +12,8 @@
 
 int main(int argc, char** argv) {
   const char* usage =
-      "usage: make_bench_rib spheres COUNT | trimesh TRIANGLES | subdiv FACES | subdivpatch FACES | figurine\n";
+      "usage: make_bench_rib spheres COUNT | trimesh TRIANGLES | subdiv FACES | subdivpatch FACES | hair COUNT |\n"
+      "       points COUNT | figurine\n";
   if (argc == 2 && std::strcmp(argv[1], "figurine") == 0) return speedbench::WriteFigurineRib(stdout) ? 0 : 1;
   if (argc != 3) {
     std::fputs(usage, stderr);
@@ -28,6 +30,8 @@ int main(int argc, char** argv) {
   else if (std::strcmp(argv[1], "trimesh") == 0) ok = speedbench::WriteTriangleMeshRib(n, stdout);
   else if (std::strcmp(argv[1], "subdiv") == 0) ok = speedbench::WriteSubdivisionFieldRib(n, false, stdout);
   else if (std::strcmp(argv[1], "subdivpatch") == 0) ok = speedbench::WriteSubdivisionFieldRib(n, true, stdout);
+  else if (std::strcmp(argv[1], "hair") == 0) ok = speedbench::WriteHairRib(n, stdout);
+  else if (std::strcmp(argv[1], "points") == 0) ok = speedbench::WritePointsRib(n, stdout);
   else {
     std::fputs(usage, stderr);
     return 2;
