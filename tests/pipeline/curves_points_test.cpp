@@ -298,6 +298,22 @@ TEST(Points, PerPointWidthAndColour) {
   EXPECT_NEAR(image.At(96, 64, 1), 1.0, 1e-4);  // x = 1: the green one's
 }
 
+TEST(Points, UserVariablesReachTheShader) {
+  // A vertex float per point and a uniform colour for all, read by a shader.
+  const std::string dir = pipelinetest::ShaderDir(
+      "points_vars", {{"showk.sl", "surface showk(varying float k = 0; uniform color tint = 0) {\n"
+                                   "  Oi = 1; Ci = color(k, 0, 0) + tint;\n}\n"}});
+  pipelinetest::RenderOptions how;
+  how.shaderPath = dir;
+  Image image = pipelinetest::RenderClean(Ortho() + "WorldBegin\nSurface \"showk\"\nPoints \"P\" [-1 0 1 1 0 1] "
+                                                    "\"constantwidth\" [0.5] \"vertex float k\" [0.25 0.75] "
+                                                    "\"uniform color tint\" [0 0 0.5]\nWorldEnd\n",
+                                          how);
+  EXPECT_NEAR(image.At(32, 64, 0), 0.25, 1e-5);  // x = -1
+  EXPECT_NEAR(image.At(96, 64, 0), 0.75, 1e-5);  // x = 1
+  EXPECT_NEAR(image.At(96, 64, 2), 0.5, 1e-5);
+}
+
 TEST(Points, PerspectiveKeepsDisksRound) {
   // fov 90 on 128 pixels: 64 pixels per unit at z = 1. A point of width 1 at
   // (1.5, 1, 4), off the axis where a sphere's projection would stretch:
