@@ -5,6 +5,7 @@ add_executable(hider_test
   filter_test.cpp
   frame_test.cpp
   image_files.cpp
+  points_test.cpp
   quantize_test.cpp
   reference_hider_test.cpp
   sampler_test.cpp
