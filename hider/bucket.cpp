@@ -153,6 +153,13 @@ void Bucket::SampleRegion(float* x0, float* y0, float* x1, float* y1) const {
 }
 
 void Bucket::Insert(const ShadedGrid& grid) {
+  // The trim test is chosen once per grid; the unmasked loop has none.
+  if (grid.mask && grid.maskU && grid.maskV) InsertGrid<true>(grid);
+  else InsertGrid<false>(grid);
+}
+
+template <bool kMasked>
+void Bucket::InsertGrid(const ShadedGrid& grid) {
   if (grid.nu <= 0 || grid.nv <= 0 || !grid.x || !grid.y || !grid.z || strataW_ == 0 || strataH_ == 0)
     return;
   for (int c = 0; c < 3; ++c)
@@ -264,7 +271,7 @@ void Bucket::Insert(const ShadedGrid& grid) {
   Triangle tri[2];
   // The five edges of a micropolygon: 0 = v00->v10, 1 = v10->v11,
   // 2 = v11->v01, 3 = v01->v00, 4 = the diagonal v00->v11.
-  Edge edge[5];
+  Edge edge[5] = {};  // set up per micropolygon before use (zeroed: no maybe-uninitialized)
   for (int j = 0; j < grid.nv; ++j) {
     {
       const float* ra = &rowBound_[std::size_t(j) * 4];
@@ -355,6 +362,16 @@ void Bucket::Insert(const ShadedGrid& grid) {
           }
           double bary[3];
           Barycentrics(*hit, e, bary);
+          if constexpr (kMasked) {
+            // Trimmed surface: (u, v) at the sample, like depth; a removed
+            // point is not covered.
+            const int* vt = hit->vert;
+            const float su = float(bary[0] * double(grid.maskU[vt[0]]) + bary[1] * double(grid.maskU[vt[1]]) +
+                                   bary[2] * double(grid.maskU[vt[2]]));
+            const float sv = float(bary[0] * double(grid.maskV[vt[0]]) + bary[1] * double(grid.maskV[vt[1]]) +
+                                   bary[2] * double(grid.maskV[vt[2]]));
+            if (!grid.mask->Keeps(su, sv)) continue;
+          }
           ++hits;
           const float sz = float(bary[0] * double(z[hit->vert[0]]) + bary[1] * double(z[hit->vert[1]]) +
                                  bary[2] * double(z[hit->vert[2]]));

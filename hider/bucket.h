@@ -26,6 +26,11 @@
 // would shift the image by half a micropolygon); its opacity class is that
 // mean's.
 //
+// Trimming. A grid with a mask (ShadedGrid::mask) keeps a covered sample
+// only where mask->Keeps(u, v), (u, v) interpolated from maskU, maskV with
+// the triangle's barycentric coordinates like depth, so a trimmed edge is as
+// sharp as a silhouette; removed samples do not count as hits.
+//
 // Visibility. Micropolygons with every opacity channel >= othreshold (and
 // matte ones that are opaque) go to the opaque fast path: per sample, the
 // nearest one wins (first inserted on equal depth). Others append a visible
@@ -91,6 +96,9 @@ class Bucket {
     std::uint32_t data;  // offset of Ci(3) Oi(3) aovs in listData_
   };
   void ResolveSamples();
+  /// Insert's body; kMasked: the grid has a trim mask, tested per covered sample.
+  template <bool kMasked>
+  void InsertGrid(const ShadedGrid& grid);
   const Frame& frame_;
   int bx_ = 0, by_ = 0;
   PixelRect pixels_, samplePixels_;

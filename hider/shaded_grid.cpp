@@ -50,6 +50,11 @@ ShadedGrid ShadedGridStorage::View() const {
     g.aovs.push_back({aovData[a].first, aovComponents[a], aovData[a].second.data()});
   g.matte = matte;
   g.interpolation = interpolation;
+  if (mask && maskU.size() == g.VertexCount() && maskV.size() == g.VertexCount()) {
+    g.mask = mask.get();
+    g.maskU = maskU.data();
+    g.maskV = maskV.data();
+  }
   return g;
 }
 

@@ -9,8 +9,11 @@
 // storage and must stay alive during Bucket::Insert.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "reyes/core/sample_mask.h"
 
 namespace hider {
 
@@ -40,6 +43,11 @@ struct ShadedGrid {
   std::vector<GridAov> aovs;  ///< extra outputs; unnamed by the display = ignored
   bool matte = false;         ///< Matte: occludes, contributes nothing
   ShadingInterpolation interpolation = ShadingInterpolation::Smooth;
+  /// Null, or the trim test: a covered sample is kept only where
+  /// mask->Keeps(u, v), with u, v interpolated from maskU, maskV like depth.
+  const reyes::SampleMask* mask = nullptr;
+  const float* maskU = nullptr;  ///< surface u per vertex (with mask)
+  const float* maskV = nullptr;  ///< surface v per vertex (with mask)
 
   /// Number of vertices, (nu+1)*(nv+1).
   std::size_t VertexCount() const { return std::size_t(nu + 1) * std::size_t(nv + 1); }
@@ -55,6 +63,8 @@ struct ShadedGridStorage {
   std::vector<int> aovComponents;                                    ///< per aovData entry
   bool matte = false;
   ShadingInterpolation interpolation = ShadingInterpolation::Smooth;
+  std::shared_ptr<const reyes::SampleMask> mask;  ///< null, or the trim test (see ShadedGrid)
+  std::vector<float> maskU, maskV;                ///< with mask: surface u, v per vertex
 
   /// Sizes every plane for nu x nv micropolygons (colour 0, opacity 1).
   void Resize(int nuIn, int nvIn);

@@ -13,6 +13,7 @@
 
 #include "reyes/core/bound3.h"
 #include "reyes/core/matrix4.h"
+#include "reyes/core/trim_curves.h"
 #include "reyes/core/space_table.h"
 #include "reyes/core/vec.h"
 #include "reyes/user_params.h"
@@ -46,15 +47,6 @@ std::optional<Basis> StandardBasis(std::string_view name);
 /// RiBezierBasis with step 3, the default of both directions.
 Basis BezierBasis();
 
-/// One TrimCurve request (all loops), as RI lists it.
-struct TrimCurves {
-  std::vector<int> curvesPerLoop;  ///< ncurves per loop
-  std::vector<int> order;
-  std::vector<float> knot;
-  std::vector<float> min, max;
-  std::vector<int> n;
-  std::vector<float> u, v, w;
-};
 
 /// Attribute "displacementbound".
 struct DisplacementBound {

@@ -6,10 +6,12 @@
 // are filled; `present` says which.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "reyes/core/sample_mask.h"
 #include "reyes/core/vec.h"
 
 namespace reyes {
@@ -106,6 +108,10 @@ class Grid {
   std::vector<float> u, v, du, dv, s, t;    ///< 1 plane each
   std::vector<float> Cs, Os;                ///< 3 planes each
   std::vector<GridVariable> variables;      ///< named primitive variables
+  /// Null, or the per-sample test of a trimmed surface: the hider keeps a
+  /// covered sample only where mask->Keeps(u, v) at the sample (the dicer
+  /// then fills the u and v planes).
+  std::shared_ptr<const SampleMask> mask;
 
   /// Vertices per row (along u).
   int RowLength() const { return nu + 1; }
@@ -141,6 +147,7 @@ class Grid {
     size(Cs, GridField::Cs, 3);
     size(Os, GridField::Os, 3);
     variables.clear();
+    mask.reset();
   }
 
   /// Reads vertex i of a 3-plane field.

@@ -417,6 +417,12 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hide
       for (size_t a = 0; a < shaded.aovData.size(); ++a) part->AddAov(shaded.aovData[a].first, shaded.aovComponents[a]);
       part->matte = shaded.matte;
       part->interpolation = shaded.interpolation;
+      const bool masked = shaded.mask && shaded.maskU.size() == n && shaded.maskV.size() == n;
+      if (masked) {
+        part->mask = shaded.mask;
+        part->maskU.resize(part->x.size());
+        part->maskV.resize(part->x.size());
+      }
       const int width = end - i + 1;
       for (int r = 0; r < 2; ++r)
         for (int c = 0; c < width; ++c) {
@@ -425,6 +431,10 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hide
           part->x[to] = shaded.x[from];
           part->y[to] = shaded.y[from];
           part->z[to] = shaded.z[from];
+          if (masked) {
+            part->maskU[to] = shaded.maskU[from];
+            part->maskV[to] = shaded.maskV[from];
+          }
           for (int ch = 0; ch < 3; ++ch) {
             part->ci[ch][to] = shaded.ci[ch][from];
             part->oi[ch][to] = shaded.oi[ch][from];

@@ -72,6 +72,16 @@ void ProjectGrid(const Grid& grid, const Matrix4& m, hider::ShadedGridStorage& o
     bx1 = std::max(bx1, rx);
     by1 = std::max(by1, ry);
   }
+  // A trimmed grid carries its mask and the (u, v) the mask is tested at.
+  out.mask = grid.mask;
+  if (grid.mask && grid.u.size() == n && grid.v.size() == n) {
+    out.maskU = grid.u;
+    out.maskV = grid.v;
+  } else {
+    out.mask.reset();
+    out.maskU.clear();
+    out.maskV.clear();
+  }
   *x0 = bx0;
   *y0 = by0;
   *x1 = bx1;

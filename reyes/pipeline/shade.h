@@ -23,7 +23,8 @@ void ShadeFallback(const Grid& grid, FallbackSurface kind, bool perspective,
                    hider::ShadedGridStorage& out);
 
 /// Projects P of `grid` into raster x, y and camera depth z of `out`
-/// (resized to the grid); returns the raster bound in *x0..*y1.
+/// (resized to the grid), and its trim mask with the u, v planes it reads;
+/// returns the raster bound in *x0..*y1.
 void ProjectGrid(const Grid& grid, const Matrix4& rasterFromCamera, hider::ShadedGridStorage& out,
                  float* x0, float* y0, float* x1, float* y1);
 

@@ -139,3 +139,47 @@ TEST(Coverage, BowtieCoversTheUnionOfItsTriangles) {
 }
 
 }  // namespace
+
+namespace {
+
+// Keeps (u, v) inside the disk of radius r about (0.5, 0.5).
+class DiskMask final : public reyes::SampleMask {
+ public:
+  explicit DiskMask(double r) : r_(r) {}
+  bool Keeps(float u, float v) const override {
+    const double du = u - 0.5, dv = v - 0.5;
+    return du * du + dv * dv < r_ * r_;
+  }
+
+ private:
+  double r_;
+};
+
+TEST(Coverage, MaskIsTestedPerSampleInsideOneMicropolygon) {
+  // One micropolygon over the whole 64 x 64 image with u, v running 0..1
+  // across it and a mask keeping the disk of radius 0.35 in (u, v): the
+  // covered area is the disk's (a per-micropolygon decision would give all
+  // or nothing), and the same grid without the mask covers everything.
+  const hider::Frame frame(BoxOptions(64, 64, 4));
+  hider::ShadedGridStorage g;
+  g.Resize(1, 1);
+  const float xs[4] = {0, 64, 0, 64}, ys[4] = {0, 0, 64, 64};
+  for (std::size_t k = 0; k < 4; ++k) {
+    g.x[k] = xs[k];
+    g.y[k] = ys[k];
+    g.SetColor(k, 1, 1, 1);
+  }
+  const auto full = hidertest::RenderImage(frame, {g.View()});
+  EXPECT_NEAR(SumAlpha(frame, full), 64.0 * 64.0, 1e-3);
+  g.mask = std::make_shared<DiskMask>(0.35);
+  g.maskU = {0, 1, 0, 1};
+  g.maskV = {0, 0, 1, 1};
+  const auto masked = hidertest::RenderImage(frame, {g.View()});
+  const double area = std::numbers::pi * std::pow(0.35 * 64.0, 2);
+  // 16 stratified samples per pixel along a 141-pixel outline: 0.5%.
+  EXPECT_NEAR(SumAlpha(frame, masked), area, 0.005 * area);
+  EXPECT_EQ(hidertest::PixelOf(frame, masked, 32, 32, hider::kChanA), 1.0f);
+  EXPECT_EQ(hidertest::PixelOf(frame, masked, 2, 2, hider::kChanA), 0.0f);
+}
+
+}  // namespace
