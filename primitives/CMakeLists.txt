@@ -1,6 +1,8 @@
 # The primitive families: bound, split and dice into reyes::Grid.
 add_library(primitives
   basis.cpp
+  nurbs.cpp
+  nurbs_basis.cpp
   parametric.cpp
   patches.cpp
   polygons.cpp
@@ -9,6 +11,7 @@ add_library(primitives
   quadrics.cpp
   subdivision.cpp
   triangulate.cpp
+  trim.cpp
 )
 target_link_libraries(primitives PUBLIC reyes_core rib)
 # SubdivisionMesh through OpenSubdiv's Far (the CPU library holds it).

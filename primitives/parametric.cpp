@@ -34,6 +34,15 @@ double ParametricSurface::SplitPoint(bool alongU) const {
   return alongU ? 0.5 * (range_.u0 + range_.u1) : 0.5 * (range_.v0 + range_.v1);
 }
 
+double ParametricSurface::InwardOffset(double x, bool alongU) const {
+  return x <= 0.5 * (alongU ? DomainU() : DomainV()) ? DegenerateOffset() : -DegenerateOffset();
+}
+
+double ParametricSurface::DegenerateStart(double x, bool alongU) const {
+  const double domain = alongU ? DomainU() : DomainV();
+  return std::max(0.0, std::min(std::floor(x), domain - 1.0));
+}
+
 bool ParametricSurface::LongerInU() const {
   double us[9], vs[9];
   Vec3 P[9], dPdu[9], dPdv[9];
@@ -123,18 +132,16 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
         size_t m = degenerate.size();
         std::vector<double> ou(2 * m), ov(2 * m);
         std::vector<Vec3> oP(2 * m), oU(2 * m), oV(2 * m);
-        auto patchStart = [](double x, double domain) { return std::max(0.0, std::min(std::floor(x), domain - 1.0)); };
         for (size_t d = 0; d < m; ++d) {
           size_t k = degenerate[d];
           ou[d] = ou[m + d] = us[k];
           ov[d] = ov[m + d] = vs[k];
-          const double step = DegenerateOffset();
           if (glm::length(dPdu[k]) < glm::length(dPdv[k])) {
-            ov[d] = ov[m + d] = vs[k] + (vs[k] <= 0.5 * domainV ? step : -step);
-            ou[m + d] = patchStart(us[k], domainU);
+            ov[d] = ov[m + d] = vs[k] + InwardOffset(vs[k], false);
+            ou[m + d] = DegenerateStart(us[k], true);
           } else {
-            ou[d] = ou[m + d] = us[k] + (us[k] <= 0.5 * domainU ? step : -step);
-            ov[m + d] = patchStart(vs[k], domainV);
+            ou[d] = ou[m + d] = us[k] + InwardOffset(us[k], true);
+            ov[m + d] = DegenerateStart(vs[k], false);
           }
         }
         EvaluateGeometry(ou.data(), ov.data(), 2 * m, oP.data(), oU.data(), oV.data());
@@ -169,10 +176,10 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
 
   // Parameters as the shaders see them.
   for (size_t k = 0; k < n; ++k) {
-    if (wanted.Has(GridField::u)) out.u[k] = static_cast<float>(us[k] / domainU);
-    if (wanted.Has(GridField::v)) out.v[k] = static_cast<float>(vs[k] / domainV);
-    if (wanted.Has(GridField::du)) out.du[k] = static_cast<float>((range_.u1 - range_.u0) / nu / domainU);
-    if (wanted.Has(GridField::dv)) out.dv[k] = static_cast<float>((range_.v1 - range_.v0) / nv / domainV);
+    if (wanted.Has(GridField::u)) out.u[k] = static_cast<float>(ShaderU(us[k]));
+    if (wanted.Has(GridField::v)) out.v[k] = static_cast<float>(ShaderV(vs[k]));
+    if (wanted.Has(GridField::du)) out.du[k] = static_cast<float>(ShaderStepU(nu));
+    if (wanted.Has(GridField::dv)) out.dv[k] = static_cast<float>(ShaderStepV(nv));
   }
 
   const bool wantsVars = wanted.Has(GridField::s) || wanted.Has(GridField::t) ||
@@ -192,8 +199,8 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
       defaultS[k] = (1.0 - v) * ((1.0 - u) * tc[0] + u * tc[2]) + v * ((1.0 - u) * tc[4] + u * tc[6]);
       defaultT[k] = (1.0 - v) * ((1.0 - u) * tc[1] + u * tc[3]) + v * ((1.0 - u) * tc[5] + u * tc[7]);
     } else {
-      defaultS[k] = u;
-      defaultT[k] = v;
+      defaultS[k] = ShaderU(us[k]);
+      defaultT[k] = ShaderV(vs[k]);
     }
   }
   FillPrimVars(shared.vars, shared.setup, shared.normalMatrix, stencils.data(), defaultS, defaultT,

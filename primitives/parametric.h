@@ -7,10 +7,10 @@
 // Normals. Ng = dPdu ^ dPdv in camera space (flipped by setup.flipNormals).
 // Where that cross product vanishes (sphere poles, cone apex, a bilinear
 // patch with coincident corners) both derivatives are re-evaluated at a
-// nearby parameter, DegenerateOffset() inward along the other
+// nearby parameter, InwardOffset() (by default DegenerateOffset()) inward along the other
 // direction (along v when dPdu is the shorter derivative, else along u), and
 // Ng is their cross product; where that agrees (within 2.6 degrees) with the
-// same evaluated at the start of the patch along the degenerate direction,
+// same evaluated at DegenerateStart() (the start of the patch) along the degenerate direction,
 // that one is used instead, so that all the vertices that are one point
 // with one normal (a sphere's pole) share it exactly and stay one point when
 // displaced (a cusp such as a cone's apex keeps a normal per side). If that
@@ -67,6 +67,15 @@ class ParametricSurface : public Primitive {
   virtual std::unique_ptr<ParametricSurface> WithRange(const ParamRange& range) const = 0;
   /// Where to cut the range in u (or v): by default its midpoint.
   virtual double SplitPoint(bool alongU) const;
+  /// The shaders' u (and v) at a parameter of the surface: by default
+  /// param / DomainU(). The grid's u, v, du, dv and (without
+  /// TextureCoordinates) default s, t are these; dPdu, dPdv are
+  /// EvaluateGeometry's derivatives times DomainU(), DomainV().
+  virtual double ShaderU(double param) const { return param / DomainU(); }
+  virtual double ShaderV(double param) const { return param / DomainV(); }
+  /// The shaders' du (dv) of a grid of n micropolygons along u (v).
+  virtual double ShaderStepU(int n) const { return (range_.u1 - range_.u0) / n / DomainU(); }
+  virtual double ShaderStepV(int n) const { return (range_.v1 - range_.v0) / n / DomainV(); }
   /// True when default s,t come from TextureCoordinates (else s=u, t=v).
   virtual bool UsesTextureCoordinates() const { return true; }
   /// The normal (camera space, before flipping) used where even the offset
@@ -75,6 +84,14 @@ class ParametricSurface : public Primitive {
   /// How far (in parameter units: a quadric or one patch spans 1) degenerate
   /// normals look inward.
   static constexpr double DegenerateOffset() { return 1.0 / 4096.0; }
+
+  /// The signed step from parameter x (along u or v) a little inward, where
+  /// degenerate normals are re-evaluated: by default DegenerateOffset(),
+  /// towards the middle of [0, DomainU()] (or V).
+  virtual double InwardOffset(double x, bool alongU) const;
+  /// Where along u (or v) the shared normal of a degenerate edge through x
+  /// is evaluated: by default the start of x's patch (floor, within the domain).
+  virtual double DegenerateStart(double x, bool alongU) const;
 
   /// The direction Split(Auto) cuts: by default the longer side in camera space.
   virtual bool AutoSplitAlongU() const { return LongerInU(); }

@@ -1,6 +1,7 @@
 #include "primitives/primitive.h"
 
 #include "primitives/basis.h"
+#include "primitives/nurbs.h"
 #include "primitives/patches.h"
 #include "primitives/polygons.h"
 #include "primitives/quadrics.h"
@@ -33,6 +34,7 @@ constexpr Family kFamilies[] = {
     {rib::RequestId::Torus, &Torus::Create},
     {rib::RequestId::Patch, &Patch::Create},
     {rib::RequestId::PatchMesh, &PatchMesh::Create},
+    {rib::RequestId::NuPatch, &NuPatch::Create},
     {rib::RequestId::Polygon, &Polygon::Create},
     {rib::RequestId::GeneralPolygon, &GeneralPolygon::Create},
     {rib::RequestId::PointsPolygons, &PointsPolygons::Create},

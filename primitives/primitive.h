@@ -31,6 +31,7 @@
 #include "reyes/core/bound3.h"
 #include "reyes/core/grid.h"
 #include "reyes/core/matrix4.h"
+#include "reyes/core/trim_curves.h"
 #include "reyes/core/vec.h"
 #include "rib/request.h"
 
@@ -58,6 +59,10 @@ struct PrimitiveSetup {
   Color color{1.0f};    ///< the Color attribute (used when there is no "Cs")
   Color opacity{1.0f};  ///< the Opacity attribute (used when there is no "Os")
   std::string name;     ///< Attribute "identifier" "name", or "": names the primitive in diagnostics
+  /// TrimCurve in force (checked by the graphics state), or null: trims NuPatch.
+  std::shared_ptr<const reyes::TrimCurves> trimCurves;
+  /// Attribute "trimcurve" "sense": true for "inside" (the default, the inside of the loops is kept).
+  bool trimKeepsInside = true;
 
   PrimitiveSetup();
 };

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "primitives/trim.h"
 #include "reyes/camera.h"
 #include "reyes/known_options.h"
 #include "reyes/make_texture.h"
@@ -816,20 +817,9 @@ void Context::Impl::TrimCurve(const Request& r) {
   t->u = ArgFloats(r, 6);
   t->v = ArgFloats(r, 7);
   t->w = ArgFloats(r, 8);
-  size_t curves = 0;
-  for (int c : t->curvesPerLoop) curves += static_cast<size_t>(std::max(c, 0));
-  bool ok = t->order.size() == curves && t->n.size() == curves && t->min.size() == curves &&
-            t->max.size() == curves;
-  size_t knots = 0, points = 0;
-  for (size_t i = 0; ok && i < curves; ++i) {
-    if (t->order[i] < 2 || t->n[i] < t->order[i]) ok = false;
-    knots += static_cast<size_t>(t->order[i]) + static_cast<size_t>(t->n[i]);
-    points += static_cast<size_t>(t->n[i]);
-  }
-  ok = ok && t->knot.size() == knots && t->u.size() == points && t->v.size() == points &&
-       t->w.size() == points;
-  if (!ok) {
-    Error(r, "TrimCurve array sizes do not agree with ncurves, order and n");
+  std::string error;
+  if (!primitives::TrimRegion::Check(*t, &error)) {
+    Error(r, "TrimCurve: " + error + "; the trim curves in force are unchanged");
     return;
   }
   MutableAttributes().trimCurves = std::move(t);

@@ -734,6 +734,8 @@ void Renderer::Prepare() {
     setup.color = a.color;
     setup.opacity = a.opacity;
     setup.name = a.Identifier();
+    setup.trimCurves = a.trimCurves;
+    setup.trimKeepsInside = a.user.String("trimcurve", "sense", "inside") != "outside";
     info.shading.flipNormals = setup.flipNormals;
     std::unique_ptr<primitives::Primitive> prim =
         primitives::CreatePrimitive(rec.Request(), setup, sink_);

@@ -1,6 +1,7 @@
 # Unit tests of the primitive families and the grid.
 add_executable(primitives_tests
   grid_test.cpp
+  nurbs_test.cpp
   quadrics_test.cpp
   patches_test.cpp
   polygons_test.cpp

@@ -479,11 +479,17 @@ TEST(Context, BasisByNameAndMatrix) {
 
 TEST(Context, TrimCurveIsValidated) {
   Harness h;
-  // One loop of one linear (order 2) curve with 2 control points: 4 knots.
-  h.Do("TrimCurve", {IA({1}), IA({2}), FA({0, 0, 1, 1}), FA({0}), FA({1}), IA({2}),
-                     FA({0, 1}), FA({0, 1}), FA({1, 1})});
+  // One closed loop (a triangle) of one linear (order 2) curve with 4 control points: 6 knots.
+  h.Do("TrimCurve", {IA({1}), IA({2}), FA({0, 0, 1, 2, 3, 3}), FA({0}), FA({3}), IA({4}),
+                     FA({0, 1, 0, 0}), FA({0, 0, 1, 0}), FA({1, 1, 1, 1})});
   ASSERT_TRUE(h.context.CurrentAttributes().trimCurves);
   EXPECT_TRUE(h.sink.lines.empty());
+  // An open loop (a segment from (0,0) to (1,1)) is an error at its line.
+  h.Do("TrimCurve", {IA({1}), IA({2}), FA({0, 0, 1, 1}), FA({0}), FA({1}), IA({2}), FA({0, 1}),
+                     FA({0, 1}), FA({1, 1})},
+       {}, 7);
+  EXPECT_TRUE(IsErrorAt(h.LastLine(), 7));
+  EXPECT_NE(h.LastLine().find("not closed"), std::string::npos) << h.LastLine();
   h.Do("TrimCurve", {IA({1}), IA({2}), FA({0, 1}), FA({0}), FA({1}), IA({2}), FA({0, 1}),
                      FA({0, 1}), FA({1, 1})},
        {}, 8);

@@ -12,7 +12,8 @@ namespace {
 using Parsed = testing::ParsedRib;
 
 // One world block holding each kind of request that is parsed but not
-// rendered, some of them more than once, between geometry that renders.
+// rendered, some of them more than once, between geometry that renders
+// (NuPatch renders since issue 15).
 const char* kWorld =
     "WorldBegin\n"                                                                            // 1
     "Sphere 1 -1 1 360\n"                                                                     // 2
@@ -33,7 +34,7 @@ TEST(NotRendered, EachKindIsOneWarningWithItsCountAtItsFirstRequest) {
   Parsed p;
   testing::ParseRib(p, kWorld);
   EXPECT_EQ(p.sink.ErrorCount(), 0) << p.All();
-  EXPECT_EQ(p.At(3, "warning", "NuPatch is not rendered yet; 3 skipped"), 1) << p.All();
+  EXPECT_EQ(p.At(3, "warning", "NuPatch"), 0) << p.All();  // rendered
   EXPECT_EQ(p.At(4, "warning", "SubdivisionMesh"), 0) << p.All();  // rendered
   EXPECT_EQ(p.At(6, "warning", "Curves is not rendered yet; 1 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(7, "warning", "Points is not rendered yet; 1 skipped"), 1) << p.All();
@@ -42,16 +43,16 @@ TEST(NotRendered, EachKindIsOneWarningWithItsCountAtItsFirstRequest) {
   // A motion block renders its first time's key: the warning says so.
   EXPECT_EQ(p.At(10, "warning", "MotionBegin is not rendered yet; 2 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(10, "warning", "first time"), 1) << p.All();
-  EXPECT_EQ(p.sink.WarningCount(), 6) << p.All();
+  EXPECT_EQ(p.sink.WarningCount(), 5) << p.All();
   ASSERT_EQ(p.scenes.size(), 1u);
   const std::vector<NotRendered>& skipped = p.scenes[0]->notRendered;
-  ASSERT_EQ(skipped.size(), 6u);
-  EXPECT_EQ(skipped[0].what, "NuPatch");
-  EXPECT_EQ(skipped[0].count, 3);
-  EXPECT_EQ(skipped[0].first.line, 3);
+  ASSERT_EQ(skipped.size(), 5u);
+  EXPECT_EQ(skipped[0].what, "Curves");
+  EXPECT_EQ(skipped[0].count, 1);
+  EXPECT_EQ(skipped[0].first.line, 6);
   int total = 0;
   for (const NotRendered& n : skipped) total += n.count;
-  EXPECT_EQ(total, 9);
+  EXPECT_EQ(total, 6);
 }
 
 TEST(NotRendered, TheCountIsPerRender) {
@@ -63,7 +64,7 @@ TEST(NotRendered, TheCountIsPerRender) {
   EXPECT_EQ(p.At(22, "warning", "Points is not rendered yet; 2 skipped"), 1) << p.All();
   ASSERT_EQ(p.scenes[1]->notRendered.size(), 1u);
   EXPECT_EQ(p.scenes[1]->notRendered[0].count, 2);
-  EXPECT_EQ(p.sink.WarningCount(), 7) << p.All();
+  EXPECT_EQ(p.sink.WarningCount(), 6) << p.All();
 }
 
 TEST(NotRendered, AFrameWithoutAWorldBlockRendersNothingToReport) {
