@@ -95,6 +95,8 @@ std::string FieldRib(bool asPatchMesh) {
   return text;
 }
 void BM_SubdivisionField(benchmark::State& state) { RenderBenchmark(state, FieldRib(false)); }
+// Trimmed NURBS (scenes/nurbs.rib): per-sample trim tests on the pieces the loops cross.
+void BM_TrimmedNurbs(benchmark::State& state) { RenderBenchmark(state, ReadScene("nurbs.rib")); }
 void BM_BSplinePatchField(benchmark::State& state) { RenderBenchmark(state, FieldRib(true)); }
 
 BENCHMARK(BM_PlasticSpheres)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -102,6 +104,7 @@ BENCHMARK(BM_DisplacedBicubicPatch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecon
 BENCHMARK(BM_TenThousandSmallPrimitives)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SubdivisionField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BSplinePatchField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrimmedNurbs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

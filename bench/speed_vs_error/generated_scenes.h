@@ -27,4 +27,9 @@ bool WriteSubdivisionFieldRib(long faces, bool asPatchMesh, std::FILE* out);
 /// scenes/bench/shaders/figurine.sl.
 bool WriteFigurineRib(std::FILE* out);
 
+/// Trimmed NURBS: three rational NuPatch spheres with round holes and three
+/// bicubic NuPatch sheets (non-uniform knots) with lattices of circular
+/// holes, plastic, Attribute "trimcurve" "sense" "outside".
+bool WriteNurbsRib(std::FILE* out);
+
 }  // namespace speedbench

@@ -1,4 +1,4 @@
-// make_bench_rib spheres N | trimesh N | subdiv N | subdivpatch N | figurine:
+// make_bench_rib spheres N | trimesh N | subdiv N | subdivpatch N | figurine | nurbs:
 // writes a generated benchmark scene (RIB) to standard output. subdiv and
 // subdivpatch write the same surface, a Catmull-Clark SubdivisionMesh of at
 // least N faces and the B-spline PatchMesh of its control points.
@@ -11,8 +11,9 @@
 
 int main(int argc, char** argv) {
   const char* usage =
-      "usage: make_bench_rib spheres COUNT | trimesh TRIANGLES | subdiv FACES | subdivpatch FACES | figurine\n";
+      "usage: make_bench_rib spheres COUNT | trimesh TRIANGLES | subdiv FACES | subdivpatch FACES | figurine | nurbs\n";
   if (argc == 2 && std::strcmp(argv[1], "figurine") == 0) return speedbench::WriteFigurineRib(stdout) ? 0 : 1;
+  if (argc == 2 && std::strcmp(argv[1], "nurbs") == 0) return speedbench::WriteNurbsRib(stdout) ? 0 : 1;
   if (argc != 3) {
     std::fputs(usage, stderr);
     return 2;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,8 @@ TEST(NuPatchRender, RationalSphereCoversTheDiskAndShadesLikeTheQuadric) {
   EXPECT_NEAR(nurbs.AlphaSum(), disk, 0.0005 * disk);
   EXPECT_NEAR(quadric.AlphaSum(), disk, 0.0005 * disk);
   EXPECT_LE(Rms(nurbs, quadric), 0.003);
+  std::printf("measured: disk %.1f px, NuPatch sphere %.1f px, Sphere %.1f px, RMS difference %.5f\n", disk,
+              nurbs.AlphaSum(), quadric.AlphaSum(), Rms(nurbs, quadric));
   EXPECT_GT(nurbs.Red(128, 128), 0.2f);  // lit, not black
 }
 
@@ -149,6 +152,8 @@ TEST(NuPatchRender, CircularTrimKeepsTheDiskOrRemovesItWithOutside) {
   // A loop of two curves is the same disk.
   const Image two = RenderWorld(Header(), TwoCurveCircleTrim(0.5, 0.5, 0.3) + FlatSquare());
   EXPECT_NEAR(two.AlphaSum(), disk, 0.002 * disk);
+  std::printf("measured: disk %.1f px: inside %.1f, two-curve loop %.1f; square - disk %.1f px: outside %.1f\n", disk,
+              inside.AlphaSum(), two.AlphaSum(), square - disk, outside.AlphaSum());
 }
 
 TEST(NuPatchRender, TrimIsDecidedPerSampleNotPerMicropolygon) {
@@ -156,6 +161,7 @@ TEST(NuPatchRender, TrimIsDecidedPerSampleNotPerMicropolygon) {
   const double disk = DiskPixels(0.3);
   const Image coarse = RenderWorld(Header(4, 64.0), CircleTrim(0.5, 0.5, 0.3) + FlatSquare());
   EXPECT_NEAR(coarse.AlphaSum(), disk, 0.002 * disk);
+  std::printf("measured: disk %.1f px at shading rate 64: %.1f px\n", disk, coarse.AlphaSum());
 }
 
 TEST(NuPatchRender, WhollyTrimmedPiecesAreCulled) {
@@ -166,6 +172,11 @@ TEST(NuPatchRender, WhollyTrimmedPiecesAreCulled) {
   EXPECT_NEAR(small.AlphaSum(), DiskPixels(0.05), 0.01 * DiskPixels(0.05));
   EXPECT_GT(small.stats.culled, 0u);
   EXPECT_LT(small.stats.micropolygons * 4, full.stats.micropolygons);
+  std::printf("measured: untrimmed %llu grids %llu micropolygons; small disk kept: %llu grids %llu micropolygons, "
+              "%llu pieces culled, %.1f px (disk %.1f)\n",
+              (unsigned long long)full.stats.grids, (unsigned long long)full.stats.micropolygons,
+              (unsigned long long)small.stats.grids, (unsigned long long)small.stats.micropolygons,
+              (unsigned long long)small.stats.culled, small.AlphaSum(), DiskPixels(0.05));
 }
 
 TEST(NuPatchRender, BadLoopsAndPatchesGiveLocatedErrorsAndTheRenderGoesOn) {
