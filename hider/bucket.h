@@ -29,6 +29,10 @@
 // Points. A points grid (ShadedGrid::radius) is a set of raster-space disks,
 // one per vertex, sampled by InsertPoints: a sample strictly inside a disk
 // is covered with that vertex's values.
+// Trimming. A grid with a mask (ShadedGrid::mask) keeps a covered sample
+// only where mask->Keeps(u, v), (u, v) interpolated from maskU, maskV with
+// the triangle's barycentric coordinates like depth, so a trimmed edge is as
+// sharp as a silhouette; removed samples do not count as hits.
 //
 // Visibility. Micropolygons with every opacity channel >= othreshold (and
 // matte ones that are opaque) go to the opaque fast path: per sample, the
@@ -101,6 +105,9 @@ class Bucket {
   /// z[k] with its own Ci, Oi and AOVs (no interpolation); depth clipping,
   /// opacity classes, matte and the visible-point lists as for micropolygons.
   void InsertPoints(const ShadedGrid& grid);
+  /// Insert's body; kMasked: the grid has a trim mask, tested per covered sample.
+  template <bool kMasked>
+  void InsertGrid(const ShadedGrid& grid);
   const Frame& frame_;
   int bx_ = 0, by_ = 0;
   PixelRect pixels_, samplePixels_;

@@ -52,6 +52,11 @@ ShadedGrid ShadedGridStorage::View() const {
   g.matte = matte;
   g.interpolation = interpolation;
   g.radius = radius.empty() ? nullptr : radius.data();
+  if (mask && maskU.size() == g.VertexCount() && maskV.size() == g.VertexCount()) {
+    g.mask = mask.get();
+    g.maskU = maskU.data();
+    g.maskV = maskV.data();
+  }
   return g;
 }
 

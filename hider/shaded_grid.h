@@ -9,8 +9,11 @@
 // storage and must stay alive during Bucket::Insert.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "reyes/core/sample_mask.h"
 
 namespace hider {
 
@@ -44,6 +47,11 @@ struct ShadedGrid {
   /// radius[k] centred at (x[k], y[k]) at depth z[k] with the vertex's Ci,
   /// Oi and AOVs; nu and nv only give the vertex count (nv is 0).
   const float* radius = nullptr;
+  /// Null, or the trim test: a covered sample is kept only where
+  /// mask->Keeps(u, v), with u, v interpolated from maskU, maskV like depth.
+  const reyes::SampleMask* mask = nullptr;
+  const float* maskU = nullptr;  ///< surface u per vertex (with mask)
+  const float* maskV = nullptr;  ///< surface v per vertex (with mask)
 
   /// Number of vertices, (nu+1)*(nv+1).
   std::size_t VertexCount() const { return std::size_t(nu + 1) * std::size_t(nv + 1); }
@@ -61,6 +69,8 @@ struct ShadedGridStorage {
   ShadingInterpolation interpolation = ShadingInterpolation::Smooth;
   /// Points only (ShadedGrid::radius): raster radius per vertex; empty for micropolygon grids.
   std::vector<float> radius;
+  std::shared_ptr<const reyes::SampleMask> mask;  ///< null, or the trim test (see ShadedGrid)
+  std::vector<float> maskU, maskV;                ///< with mask: surface u, v per vertex
 
   /// Sizes every plane for nu x nv micropolygons (colour 0, opacity 1);
   /// empties radius.

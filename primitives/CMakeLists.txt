@@ -2,6 +2,8 @@
 add_library(primitives
   basis.cpp
   curves.cpp
+  nurbs.cpp
+  nurbs_basis.cpp
   parametric.cpp
   patches.cpp
   points.cpp
@@ -11,6 +13,7 @@ add_library(primitives
   quadrics.cpp
   subdivision.cpp
   triangulate.cpp
+  trim.cpp
 )
 target_link_libraries(primitives PUBLIC reyes_core rib)
 # SubdivisionMesh through OpenSubdiv's Far (the CPU library holds it).

@@ -2,6 +2,7 @@
 
 #include "primitives/basis.h"
 #include "primitives/curves.h"
+#include "primitives/nurbs.h"
 #include "primitives/patches.h"
 #include "primitives/points.h"
 #include "primitives/polygons.h"
@@ -35,6 +36,7 @@ constexpr Family kFamilies[] = {
     {rib::RequestId::Torus, &Torus::Create},
     {rib::RequestId::Patch, &Patch::Create},
     {rib::RequestId::PatchMesh, &PatchMesh::Create},
+    {rib::RequestId::NuPatch, &NuPatch::Create},
     {rib::RequestId::Polygon, &Polygon::Create},
     {rib::RequestId::GeneralPolygon, &GeneralPolygon::Create},
     {rib::RequestId::PointsPolygons, &PointsPolygons::Create},

@@ -31,6 +31,7 @@
 #include "reyes/core/bound3.h"
 #include "reyes/core/grid.h"
 #include "reyes/core/matrix4.h"
+#include "reyes/core/trim_curves.h"
 #include "reyes/core/vec.h"
 #include "rib/request.h"
 
@@ -62,6 +63,10 @@ struct PrimitiveSetup {
   /// everywhere (else it runs from the eye at the origin to the point).
   /// Camera-facing curves and points need it.
   bool orthographic = false;
+  /// TrimCurve in force (checked by the graphics state), or null: trims NuPatch.
+  std::shared_ptr<const reyes::TrimCurves> trimCurves;
+  /// Attribute "trimcurve" "sense": true for "inside" (the default, the inside of the loops is kept).
+  bool trimKeepsInside = true;
 
   PrimitiveSetup();
 };

@@ -100,6 +100,8 @@ std::string FieldRib(bool asPatchMesh) {
   return Generated([&](std::FILE* f) { speedbench::WriteSubdivisionFieldRib(4096, asPatchMesh, f); });
 }
 void BM_SubdivisionField(benchmark::State& state) { RenderBenchmark(state, FieldRib(false)); }
+// Trimmed NURBS (scenes/nurbs.rib): per-sample trim tests on the pieces the loops cross.
+void BM_TrimmedNurbs(benchmark::State& state) { RenderBenchmark(state, ReadScene("nurbs.rib")); }
 void BM_BSplinePatchField(benchmark::State& state) { RenderBenchmark(state, FieldRib(true)); }
 
 // 10,000 sub-pixel cubic hairs on a head (make_bench_rib hair) and 100,000
@@ -121,6 +123,7 @@ BENCHMARK(BM_SubdivisionField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->U
 BENCHMARK(BM_BSplinePatchField)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Hair)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Points)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrimmedNurbs)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

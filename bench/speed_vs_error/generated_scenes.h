@@ -37,5 +37,9 @@ bool WriteHairRib(long count, std::FILE* out);
 /// `count` particles in a ball-shaped cloud (one Points request), each
 /// about a pixel wide ("constantwidth"), a varying Cs per particle, plastic.
 bool WritePointsRib(long count, std::FILE* out);
+/// Trimmed NURBS: three rational NuPatch spheres with round holes and three
+/// bicubic NuPatch sheets (non-uniform knots) with lattices of circular
+/// holes, plastic, Attribute "trimcurve" "sense" "outside".
+bool WriteNurbsRib(std::FILE* out);
 
 }  // namespace speedbench

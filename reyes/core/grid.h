@@ -6,10 +6,12 @@
 // are filled; `present` says which.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "reyes/core/sample_mask.h"
 #include "reyes/core/vec.h"
 
 namespace reyes {
@@ -111,6 +113,10 @@ class Grid {
   /// there are no micropolygons between the vertices.
   bool points = false;
   std::vector<float> width;  ///< points only: one plane, camera-space diameters
+  /// Null, or the per-sample test of a trimmed surface: the hider keeps a
+  /// covered sample only where mask->Keeps(u, v) at the sample (the dicer
+  /// then fills the u and v planes).
+  std::shared_ptr<const SampleMask> mask;
 
   /// Vertices per row (along u).
   int RowLength() const { return nu + 1; }
@@ -148,6 +154,7 @@ class Grid {
     variables.clear();
     points = false;
     width.clear();
+    mask.reset();
   }
 
   /// Reads vertex i of a 3-plane field.

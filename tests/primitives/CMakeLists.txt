@@ -2,6 +2,7 @@
 add_executable(primitives_tests
   curves_points_test.cpp
   grid_test.cpp
+  nurbs_test.cpp
   quadrics_test.cpp
   patches_test.cpp
   polygons_test.cpp
