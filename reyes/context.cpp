@@ -1185,7 +1185,14 @@ void Context::Impl::HandleAttribute(const Request& r) {
       rib::ParamList known = KnownParams(r);
       if (known.empty()) return;
       Attributes& a = MutableAttributes();
-      for (const rib::Parameter& p : known) a.user.Set(category, p);
+      for (const rib::Parameter& p : known) {
+        if (category == "trimcurve" && p.name == "sense" &&
+            (p.strings.size() != 1 || (p.strings[0] != "inside" && p.strings[0] != "outside"))) {
+          Error(r, "Attribute \"trimcurve\" \"sense\" must be \"inside\" or \"outside\"; the sense in force is kept");
+          continue;
+        }
+        a.user.Set(category, p);
+      }
       return;
     }
     default: return;

@@ -47,6 +47,7 @@ std::vector<BenchScene> Scenes() {
       {"trimesh1m", "", [](std::FILE* f) { return speedbench::WriteTriangleMeshRib(1000000, f); }},
       {"transparency", "scenes/bench/transparency.rib", nullptr},
       {"figurine", "scenes/bench/figurine.rib", nullptr},
+      {"nurbs", "", [](std::FILE* f) { return speedbench::WriteNurbsRib(f); }},
       {"hair100k", "", [](std::FILE* f) { return speedbench::WriteHairRib(100000, f); }},
       {"points1m", "", [](std::FILE* f) { return speedbench::WritePointsRib(1000000, f); }},
   };
@@ -295,7 +296,7 @@ std::vector<double> ParseList(const std::string& text) {
 int main(int argc, char** argv) {
   CLI::App app{"Speed against error: renders benchmark scenes over ShadingRate x PixelSamples"};
   Config cfg;
-  std::string sceneList = "spheres1,spheres100,spheres10000,landscape,teapot,trimesh1m,transparency,figurine,hair100k,points1m";
+  std::string sceneList = "spheres1,spheres100,spheres10000,landscape,teapot,trimesh1m,transparency,figurine,nurbs,hair100k,points1m";
   std::string rates = "4,2,1,0.5,0.25", samples = "1,2,4,8", res = "320x240", out = "speed_vs_error";
   bool quick = false, list = false;
   app.add_option("--scenes", sceneList, "comma-separated scenes (see --list)");

@@ -123,5 +123,20 @@ TEST(UnknownOptions, MalformedRequestsStayErrors) {
     EXPECT_EQ(p.At(line, "error", ""), 1) << line << "\n" << p.All();
 }
 
+TEST(UnknownOptions, ATrimSenseOtherThanInsideOrOutsideIsAnErrorAndKeepsTheSense) {
+  Parsed p;
+  Parse(p,
+        "WorldBegin\n"
+        "Attribute \"trimcurve\" \"sense\" [\"outside\"]\n"  // 2
+        "Attribute \"trimcurve\" \"sense\" [\"inverse\"]\n"  // 3: not a sense
+        "Sphere 1 -1 1 360\n"
+        "WorldEnd\n");
+  EXPECT_EQ(p.sink.ErrorCount(), 1) << p.All();
+  EXPECT_EQ(p.At(3, "error", "\"inside\" or \"outside\""), 1) << p.All();
+  ASSERT_EQ(p.scenes.size(), 1u);
+  ASSERT_FALSE(p.scenes[0]->primitives.empty());
+  EXPECT_EQ(p.scenes[0]->primitives[0].attributes->user.String("trimcurve", "sense", "inside"), "outside");
+}
+
 }  // namespace
 }  // namespace reyes
