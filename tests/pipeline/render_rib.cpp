@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -12,6 +13,12 @@
 #include "rib/parser.h"
 
 namespace pipelinetest {
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
 
 double RenderedImage::AlphaSum() const {
   double sum = 0;
@@ -67,7 +74,10 @@ RenderedImage Render(const std::string& rib, const RenderOptions& how) {
 }
 
 std::string ShaderDir(const std::string& name, const std::vector<std::pair<std::string, std::string>>& files) {
-  const std::string dir = ::testing::TempDir() + "/" + name;
+  // One folder a test (ctest runs tests as parallel processes that must not
+  // rewrite each other's shaders mid-compile).
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = ::testing::TempDir() + "/" + name + (test ? std::string(".") + test->name() : "");
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   EXPECT_FALSE(error) << dir << ": " << error.message();

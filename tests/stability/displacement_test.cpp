@@ -16,7 +16,10 @@ using namespace stability;
 const int kSize = 64;
 
 std::string ShaderDir() {
-  const std::string dir = testing::TempDir() + "/stability_displacement";
+  // One folder a test: ctest runs the tests of this file as parallel
+  // processes, which must not rewrite each other's shaders mid-compile.
+  const std::string dir = testing::TempDir() + "/stability_displacement." +
+                          testing::UnitTest::GetInstance()->current_test_info()->name();
   std::string mkdir = "mkdir -p '" + dir + "'";
   EXPECT_EQ(std::system(mkdir.c_str()), 0);
   // Along N by amp * sin(20 s) sin(20 t): on a square facing an

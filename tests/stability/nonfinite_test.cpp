@@ -17,7 +17,10 @@ const int kSize = 64;
 
 /// Writes the test shaders into a temporary directory; returns it.
 std::string ShaderDir() {
-  const std::string dir = testing::TempDir() + "/stability_nonfinite";
+  // One folder a test: ctest runs the tests of this file as parallel
+  // processes, which must not rewrite each other's shaders mid-compile.
+  const std::string dir = testing::TempDir() + "/stability_nonfinite." +
+                          testing::UnitTest::GetInstance()->current_test_info()->name();
   std::string mkdir = "mkdir -p '" + dir + "'";
   EXPECT_EQ(std::system(mkdir.c_str()), 0);
   std::ofstream(dir + "/poison.sl")
