@@ -152,6 +152,18 @@ void Bucket::SampleRegion(float* x0, float* y0, float* x1, float* y1) const {
   *y1 = float(samplePixels_.y1);
 }
 
+int Bucket::MapAovs(const ShadedGrid& grid) {
+  const std::vector<AovChannel>& aovs = frame_.Options().aovs;
+  aovMap_.assign(aovs.size(), -1);
+  for (std::size_t a = 0; a < aovs.size(); ++a)
+    for (std::size_t g = 0; g < grid.aovs.size(); ++g)
+      if (grid.aovs[g].name == aovs[a].name && grid.aovs[g].data) {
+        aovMap_[a] = int(g);
+        break;
+      }
+  return int(aovs.size());
+}
+
 void Bucket::Insert(const ShadedGrid& grid) {
   if (grid.radius) {
     InsertPoints(grid);
@@ -170,17 +182,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
     if (!grid.ci[c] || !grid.oi[c]) return;
   const FrameOptions& opt = frame_.Options();
   const std::size_t vertexCount = grid.VertexCount();
-  // Match the frame's AOVs to the grid's planes once per grid.
-  const int aovCount = int(opt.aovs.size());
-  aovMap_.assign(std::size_t(aovCount), -1);
-  for (int a = 0; a < aovCount; ++a) {
-    for (std::size_t g = 0; g < grid.aovs.size(); ++g) {
-      if (grid.aovs[g].name == opt.aovs[std::size_t(a)].name && grid.aovs[g].data) {
-        aovMap_[std::size_t(a)] = int(g);
-        break;
-      }
-    }
-  }
+  const int aovCount = MapAovs(grid);
   const float* x = grid.x;
   const float* y = grid.y;
   const float* z = grid.z;
@@ -420,14 +422,7 @@ void Bucket::InsertPoints(const ShadedGrid& grid) {
     if (!grid.ci[c] || !grid.oi[c]) return;
   const FrameOptions& opt = frame_.Options();
   const std::size_t vertexCount = grid.VertexCount();
-  const int aovCount = int(opt.aovs.size());
-  std::vector<int> aovMap(std::size_t(aovCount), -1);
-  for (int a = 0; a < aovCount; ++a)
-    for (std::size_t g = 0; g < grid.aovs.size(); ++g)
-      if (grid.aovs[g].name == opt.aovs[std::size_t(a)].name && grid.aovs[g].data) {
-        aovMap[std::size_t(a)] = int(g);
-        break;
-      }
+  const int aovCount = MapAovs(grid);
   const float rx0 = float(samplePixels_.x0), ry0 = float(samplePixels_.y0);
   const float rx1 = float(samplePixels_.x1), ry1 = float(samplePixels_.y1);
   const double fxs = double(xs_), fys = double(ys_);
@@ -457,7 +452,7 @@ void Bucket::InsertPoints(const ShadedGrid& grid) {
     int out = 6;
     for (int a = 0; a < aovCount; ++a) {
       const int comps = opt.aovs[std::size_t(a)].Components();
-      const int g = aovMap[std::size_t(a)];
+      const int g = aovMap_[std::size_t(a)];
       for (int c = 0; c < comps; ++c) {
         if (g < 0) {
           val[std::size_t(out++)] = 0.0f;

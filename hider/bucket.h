@@ -100,6 +100,9 @@ class Bucket {
     std::uint32_t data;  // offset of Ci(3) Oi(3) aovs in listData_
   };
   void ResolveSamples();
+  /// Matches the frame's AOVs to the grid's planes (aovMap_: index into
+  /// grid.aovs, or -1); returns the frame's AOV count.
+  int MapAovs(const ShadedGrid& grid);
   /// Insert for a points grid (grid.radius set): vertex k covers the
   /// samples strictly inside its disk, (sx-x)^2 + (sy-y)^2 < r^2, at depth
   /// z[k] with its own Ci, Oi and AOVs (no interpolation); depth clipping,

@@ -619,6 +619,10 @@ class Renderer {
   /// along v into pieces of at least 4 micropolygons: such a piece is halved
   /// so that memory follows the buckets in flight.
   bool LongStrip(const primitives::Primitive& prim, const BucketRange& range, double nv, bool evenV) const;
+  /// A piece still spanning the eye plane, diced whole: its range becomes
+  /// every bucket (its projection has no bound). False, counted as culled,
+  /// when there is no bucket.
+  bool ClipAtEye(Piece& piece, BucketRange* range);
   /// The most micropolygons one root may dice: its share of kBudgetScreens
   /// times what the whole image needs at the primitive's shading rate (a
   /// scene primitive has it all; parts measured again divide their parent's).
@@ -1033,6 +1037,18 @@ void Renderer::SplitInto(const Piece& piece, primitives::SplitDirection directio
   }
 }
 
+bool Renderer::ClipAtEye(Piece& piece, BucketRange* range) {
+  ++eyeClipped_;
+  piece.spansEye = true;
+  range->bx0 = 0;
+  range->by0 = 0;
+  range->bx1 = bucketsX_ - 1;
+  range->by1 = bucketsY_ - 1;
+  if (!range->Empty()) return true;
+  ++culled_;
+  return false;
+}
+
 bool Renderer::LongStrip(const primitives::Primitive& prim, const BucketRange& range, double nv, bool evenV) const {
   // A hair spanning a few rows of buckets would be held from its first
   // bucket to its last; pieces of about two buckets are held while those
@@ -1343,17 +1359,8 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   if (spansEye) {
     // Still spanning after kEyeSplitLimit halvings (a surface through the
     // eye point): diced whole, and only its micropolygons in front kept.
-    ++eyeClipped_;
-    piece.spansEye = true;
     // Its projection has no bound: every bucket from here on may see it.
-    range.bx0 = 0;
-    range.by0 = 0;
-    range.bx1 = bucketsX_ - 1;
-    range.by1 = bucketsY_ - 1;
-    if (range.Empty()) {
-      ++culled_;
-      return;
-    }
+    if (!ClipAtEye(piece, &range)) return;
   }
   if (nuExact * nvExact > gridSize_ && (evenU || evenV)) {
     exactSplit();
@@ -1398,16 +1405,7 @@ void Renderer::ProcessFixed(Piece piece, const Bound3& b, bool spansEye, int nu,
     }
   } else {
     // Diced whole; what lies behind the eye is left out (DiceShade).
-    ++eyeClipped_;
-    piece.spansEye = true;
-    range.bx0 = 0;
-    range.by0 = 0;
-    range.bx1 = bucketsX_ - 1;
-    range.by1 = bucketsY_ - 1;
-    if (range.Empty()) {
-      ++culled_;
-      return;
-    }
+    if (!ClipAtEye(piece, &range)) return;
   }
   MakeReady(std::move(piece), nu, nv, range, b, x0, y0, x1, y1, k);
 }

@@ -25,11 +25,7 @@ using Image = pipelinetest::RenderedImage;
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+using pipelinetest::Num;
 
 // Five standard deviations of the alpha-sum area of a shape whose boundary
 // crosses `boundaryPixels` pixels of strata rows or columns (file comment).

@@ -18,11 +18,7 @@ namespace {
 
 using Image = pipelinetest::RenderedImage;
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+using pipelinetest::Num;
 
 std::string List(const std::vector<double>& values) {
   std::string s = "[";

@@ -58,6 +58,9 @@ inline RenderedImage RenderRib(const std::string& rib, int threads = 2) {
   return Render(rib, how);
 }
 
+/// A RIB number: `v` with nine significant digits (a float reads back exactly).
+std::string Num(double v);
+
 /// Writes SL sources (file name, text) into the directory `name` under the
 /// test's temporary directory; returns that directory (for RenderOptions::shaderPath).
 std::string ShaderDir(const std::string& name, const std::vector<std::pair<std::string, std::string>>& files);

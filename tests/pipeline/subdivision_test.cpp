@@ -16,11 +16,7 @@ namespace {
 
 using Image = pipelinetest::RenderedImage;
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+using pipelinetest::Num;
 
 // Orthographic view of [-2,2]^2 over `size` pixels (size / 4 pixels per unit).
 std::string Ortho(int size, const std::string& extra = "") {
