@@ -623,6 +623,10 @@ class Renderer {
   /// every bucket (its projection has no bound). False, counted as culled,
   /// when there is no bucket.
   bool ClipAtEye(Piece& piece, BucketRange* range);
+  /// A piece in front of the eye plane: its raster bound and bucket range.
+  /// False when it is culled (off screen, counted) or queued at its first
+  /// bucket, later than k (then `piece` is moved from).
+  bool Place(Piece& piece, const Bound3& b, int k, BucketRange* range, double* x0, double* y0, double* x1, double* y1);
   /// The most micropolygons one root may dice: its share of kBudgetScreens
   /// times what the whole image needs at the primitive's shading rate (a
   /// scene primitive has it all; parts measured again divide their parent's).
@@ -1037,6 +1041,25 @@ void Renderer::SplitInto(const Piece& piece, primitives::SplitDirection directio
   }
 }
 
+bool Renderer::Place(Piece& piece, const Bound3& b, int k, BucketRange* range, double* x0, double* y0, double* x1,
+                     double* y1) {
+  if (!RasterBound(b, x0, y0, x1, y1)) {
+    ++culled_;
+    return false;
+  }
+  *range = RangeOf(*x0, *y0, *x1, *y1);
+  if (range->Empty()) {
+    ++culled_;
+    return false;
+  }
+  const int first = range->by0 * bucketsX_ + range->bx0;
+  if (first > k) {
+    slots_[first].queue.push_back(std::move(piece));
+    return false;
+  }
+  return true;
+}
+
 bool Renderer::ClipAtEye(Piece& piece, BucketRange* range) {
   ++eyeClipped_;
   piece.spansEye = true;
@@ -1318,22 +1341,7 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   }
   BucketRange range;
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
-  if (!spansEye) {
-    if (!RasterBound(b, &x0, &y0, &x1, &y1)) {
-      ++culled_;
-      return;
-    }
-    range = RangeOf(x0, y0, x1, y1);
-    if (range.Empty()) {
-      ++culled_;
-      return;
-    }
-    const int first = range.by0 * bucketsX_ + range.bx0;
-    if (first > k) {
-      slots_[first].queue.push_back(std::move(piece));
-      return;
-    }
-  }
+  if (!spansEye && !Place(piece, b, k, &range, &x0, &y0, &x1, &y1)) return;
   if (aggregate) {
     split(primitives::SplitDirection::Auto, sharedDensity, piece.eyeSplits);
     return;
@@ -1389,20 +1397,7 @@ void Renderer::ProcessFixed(Piece piece, const Bound3& b, bool spansEye, int nu,
   BucketRange range;
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
   if (!spansEye) {
-    if (!RasterBound(b, &x0, &y0, &x1, &y1)) {
-      ++culled_;
-      return;
-    }
-    range = RangeOf(x0, y0, x1, y1);
-    const int first = range.by0 * bucketsX_ + range.bx0;
-    if (range.Empty()) {
-      ++culled_;
-      return;
-    }
-    if (first > k) {
-      slots_[first].queue.push_back(std::move(piece));
-      return;
-    }
+    if (!Place(piece, b, k, &range, &x0, &y0, &x1, &y1)) return;
   } else {
     // Diced whole; what lies behind the eye is left out (DiceShade).
     if (!ClipAtEye(piece, &range)) return;

@@ -9,15 +9,7 @@
 
 namespace {
 
-hider::FrameOptions BoxOptions(int xres, int yres, int samples) {
-  hider::FrameOptions o;
-  o.xResolution = xres;
-  o.yResolution = yres;
-  o.xSamples = samples;
-  o.ySamples = samples;
-  o.filter = {"box", 1.0f, 1.0f};
-  return o;
-}
+using hidertest::BoxOptions;
 
 double SumAlpha(const hider::Frame& frame, const std::vector<float>& image) {
   double sum = 0;

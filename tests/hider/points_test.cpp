@@ -11,15 +11,7 @@
 
 namespace {
 
-hider::FrameOptions BoxOptions(int res, int samples) {
-  hider::FrameOptions o;
-  o.xResolution = res;
-  o.yResolution = res;
-  o.xSamples = samples;
-  o.ySamples = samples;
-  o.filter = {"box", 1.0f, 1.0f};
-  return o;
-}
+using hidertest::BoxOptions;
 
 // n points: centre (x, y), depth z, radius r, colour (premultiplied) and opacity o (grey).
 struct Disk {
@@ -50,7 +42,7 @@ double Sum(const hider::Frame& frame, const std::vector<float>& image, int c) {
 
 TEST(PointsHider, DisksCoverTheirArea) {
   // Three disjoint disks spanning bucket edges, one too small for any sample.
-  const hider::Frame frame(BoxOptions(64, 4));
+  const hider::Frame frame(BoxOptions(64, 64, 4));
   auto g = Points({{15.3f, 16.2f, 1, 9.0f, 1, 1}, {45.1f, 40.7f, 2, 12.5f, 1, 1}, {5.5f, 55.5f, 1, 0.0f, 1, 1}});
   const auto image = hidertest::RenderImage(frame, {g.View()});
   const double area = std::numbers::pi * (9.0 * 9.0 + 12.5 * 12.5);
@@ -59,7 +51,7 @@ TEST(PointsHider, DisksCoverTheirArea) {
 }
 
 TEST(PointsHider, NearerDiskWinsAndTransparentOnesComposite) {
-  const hider::Frame frame(BoxOptions(64, 4));
+  const hider::Frame frame(BoxOptions(64, 64, 4));
   // An opaque grey 0.2 disk at depth 2 under an opaque 1.0 disk at depth 1 (inserted second):
   // the centre shows 1.0. A half-transparent disk (colour 0.5 premultiplied, opacity 0.5) in
   // front of the grey one elsewhere gives 0.5 + 0.5 * 0.2.
@@ -72,7 +64,7 @@ TEST(PointsHider, NearerDiskWinsAndTransparentOnesComposite) {
 }
 
 TEST(PointsHider, NonFiniteOrZeroRadiusCoversNothing) {
-  const hider::Frame frame(BoxOptions(64, 4));
+  const hider::Frame frame(BoxOptions(64, 64, 4));
   auto g = Points({{20, 20, 1, NAN, 1, 1}, {30, 30, 1, 0, 1, 1}, {NAN, 30, 1, 5, 1, 1}, {40, 40, -1, 5, 1, 1}});
   const auto image = hidertest::RenderImage(frame, {g.View()});
   EXPECT_EQ(Sum(frame, image, hider::kChanA), 0.0);

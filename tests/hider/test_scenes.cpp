@@ -76,4 +76,14 @@ std::vector<hider::ShadedGrid> Views(const std::vector<hider::ShadedGridStorage>
   return out;
 }
 
+hider::FrameOptions BoxOptions(int xres, int yres, int samples) {
+  hider::FrameOptions o;
+  o.xResolution = xres;
+  o.yResolution = yres;
+  o.xSamples = samples;
+  o.ySamples = samples;
+  o.filter = {"box", 1.0f, 1.0f};
+  return o;
+}
+
 }  // namespace hidertest

@@ -27,6 +27,10 @@ std::vector<float> RenderImage(const hider::Frame& frame, const std::vector<hide
 /// Channel c of pixel (x, y) of an image RenderImage returned.
 float PixelOf(const hider::Frame& frame, const std::vector<float>& image, int x, int y, int c);
 
+/// An xres x yres frame of samples x samples per pixel and a 1 x 1 box
+/// filter (each pixel the plain mean of its own samples).
+hider::FrameOptions BoxOptions(int xres, int yres, int samples);
+
 /// Views of storages.
 std::vector<hider::ShadedGrid> Views(const std::vector<hider::ShadedGridStorage>& storages);
 
