@@ -152,6 +152,13 @@ void Bucket::SampleRegion(float* x0, float* y0, float* x1, float* y1) const {
   *y1 = float(samplePixels_.y1);
 }
 
+bool Bucket::Samplable(const ShadedGrid& grid) const {
+  if (!grid.x || !grid.y || !grid.z || strataW_ == 0 || strataH_ == 0) return false;
+  for (int c = 0; c < 3; ++c)
+    if (!grid.ci[c] || !grid.oi[c]) return false;
+  return true;
+}
+
 int Bucket::MapAovs(const ShadedGrid& grid) {
   const std::vector<AovChannel>& aovs = frame_.Options().aovs;
   aovMap_.assign(aovs.size(), -1);
@@ -176,10 +183,7 @@ void Bucket::Insert(const ShadedGrid& grid) {
 
 template <bool kMasked>
 void Bucket::InsertGrid(const ShadedGrid& grid) {
-  if (grid.nu <= 0 || grid.nv <= 0 || !grid.x || !grid.y || !grid.z || strataW_ == 0 || strataH_ == 0)
-    return;
-  for (int c = 0; c < 3; ++c)
-    if (!grid.ci[c] || !grid.oi[c]) return;
+  if (grid.nu <= 0 || grid.nv <= 0 || !Samplable(grid)) return;
   const FrameOptions& opt = frame_.Options();
   const std::size_t vertexCount = grid.VertexCount();
   const int aovCount = MapAovs(grid);
@@ -415,11 +419,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
 }
 
 void Bucket::InsertPoints(const ShadedGrid& grid) {
-  if (grid.nu < 0 || grid.nv < 0 || !grid.x || !grid.y || !grid.z || !grid.radius || strataW_ == 0 ||
-      strataH_ == 0)
-    return;
-  for (int c = 0; c < 3; ++c)
-    if (!grid.ci[c] || !grid.oi[c]) return;
+  if (grid.nu < 0 || grid.nv < 0 || !grid.radius || !Samplable(grid)) return;
   const FrameOptions& opt = frame_.Options();
   const std::size_t vertexCount = grid.VertexCount();
   const int aovCount = MapAovs(grid);

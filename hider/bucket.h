@@ -103,6 +103,9 @@ class Bucket {
   /// Matches the frame's AOVs to the grid's planes (aovMap_: index into
   /// grid.aovs, or -1); returns the frame's AOV count.
   int MapAovs(const ShadedGrid& grid);
+  /// True when the grid has its position and colour planes and the bucket
+  /// holds samples.
+  bool Samplable(const ShadedGrid& grid) const;
   /// Insert for a points grid (grid.radius set): vertex k covers the
   /// samples strictly inside its disk, (sx-x)^2 + (sy-y)^2 < r^2, at depth
   /// z[k] with its own Ci, Oi and AOVs (no interpolation); depth clipping,

@@ -302,17 +302,8 @@ std::unique_ptr<Primitive> Curves::Create(const rib::Request& request, const Pri
     return nullptr;
   }
   rib::StorageCounts counts;
-  std::string error;
-  if (!rib::ComputeStorageCounts(request, setup.uStep, setup.vStep, &counts, &error)) {
-    sink.Error(request.loc, "Curves: " + error);
-    return nullptr;
-  }
-  const rib::Parameter* position = request.Find("P");
-  if (!position || position->floats.size() != static_cast<size_t>(counts.vertex) * 3) {
-    sink.Error(request.loc, "Curves: needs " + std::to_string(counts.vertex) + " positions in P");
-    return nullptr;
-  }
-  if (!PositionsUsable(request, position, sink)) return nullptr;
+  const rib::Parameter* position = CountedPositions(request, setup, "Curves", &counts, sink);
+  if (!position) return nullptr;
   auto data = std::make_shared<CurvesData>();
   data->cubic = request.S(0) == "cubic";
   data->periodic = request.S(2) == "periodic";

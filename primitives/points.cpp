@@ -189,17 +189,8 @@ class PointsRange final : public PartRange {
 std::unique_ptr<Primitive> Points::Create(const rib::Request& request, const PrimitiveSetup& setup,
                                           rib::DiagnosticSink& sink) {
   rib::StorageCounts counts;
-  std::string error;
-  if (!rib::ComputeStorageCounts(request, setup.uStep, setup.vStep, &counts, &error)) {
-    sink.Error(request.loc, "Points: " + error);
-    return nullptr;
-  }
-  const rib::Parameter* position = request.Find("P");
-  if (!position || position->floats.size() != static_cast<size_t>(counts.vertex) * 3) {
-    sink.Error(request.loc, "Points: needs " + std::to_string(counts.vertex) + " positions in P");
-    return nullptr;
-  }
-  if (!PositionsUsable(request, position, sink)) return nullptr;
+  const rib::Parameter* position = CountedPositions(request, setup, "Points", &counts, sink);
+  if (!position) return nullptr;
   const size_t n = position->floats.size() / 3;
   if (n == 0) return nullptr;
   if (n > size_t(INT32_MAX)) {

@@ -305,6 +305,21 @@ double LengthScale(const Matrix4& cameraFromObject) {
   return std::isfinite(s) ? s : 0.0;
 }
 
+const rib::Parameter* CountedPositions(const rib::Request& request, const PrimitiveSetup& setup, const char* what,
+                                       rib::StorageCounts* counts, rib::DiagnosticSink& sink) {
+  std::string error;
+  if (!rib::ComputeStorageCounts(request, setup.uStep, setup.vStep, counts, &error)) {
+    sink.Error(request.loc, std::string(what) + ": " + error);
+    return nullptr;
+  }
+  const rib::Parameter* position = request.Find("P");
+  if (!position || position->floats.size() != static_cast<size_t>(counts->vertex) * 3) {
+    sink.Error(request.loc, std::string(what) + ": needs " + std::to_string(counts->vertex) + " positions in P");
+    return nullptr;
+  }
+  return PositionsUsable(request, position, sink) ? position : nullptr;
+}
+
 bool PositionsUsable(const rib::Request& request, const rib::Parameter* p, rib::DiagnosticSink& sink) {
   if (!p) return true;
   for (size_t k = 0; k < p->floats.size(); ++k) {

@@ -111,5 +111,10 @@ double LengthScale(const Matrix4& cameraFromObject);
 /// False (an error reported at the request) when a position of P is not
 /// finite or beyond 1e30 in magnitude; *p then names the first one.
 bool PositionsUsable(const rib::Request& request, const rib::Parameter* p, rib::DiagnosticSink& sink);
+/// The counts of each storage class of a Curves or Points request and its
+/// "P" (counts->vertex points, each usable); null after a located error
+/// that starts with `what` ("Curves", "Points").
+const rib::Parameter* CountedPositions(const rib::Request& request, const PrimitiveSetup& setup, const char* what,
+                                       rib::StorageCounts* counts, rib::DiagnosticSink& sink);
 
 }  // namespace primitives
