@@ -88,14 +88,16 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
   const double domainU = DomainU(), domainV = DomainV();
 
   // Original parameters of every vertex: exactly u0 at i = 0 and u1 at i = nu.
+  const bool lattice = lattice_ && lattice_->u.size() == static_cast<size_t>(nu) + 1 &&
+                       lattice_->v.size() == static_cast<size_t>(nv) + 1;
   std::vector<double> us(n), vs(n);
   for (int j = 0; j <= nv; ++j) {
     double g = static_cast<double>(j) / nv;
-    double v = (1.0 - g) * range_.v0 + g * range_.v1;
+    double v = lattice ? lattice_->v[static_cast<size_t>(j)] : (1.0 - g) * range_.v0 + g * range_.v1;
     for (int i = 0; i <= nu; ++i) {
       double f = static_cast<double>(i) / nu;
       size_t k = static_cast<size_t>(out.Index(i, j));
-      us[k] = (1.0 - f) * range_.u0 + f * range_.u1;
+      us[k] = lattice ? lattice_->u[static_cast<size_t>(i)] : (1.0 - f) * range_.u0 + f * range_.u1;
       vs[k] = v;
     }
   }

@@ -43,7 +43,17 @@ struct SurfaceShared {
 class ParametricSurface : public Primitive {
  public:
   void Split(SplitDirection direction, std::vector<std::unique_ptr<Primitive>>& out) const override;
+  /// Dices at nu x nv; with SetLattice (and nu + 1, nv + 1 matching its
+  /// sizes) at the lattice's parameters, else at nu, nv even steps.
   void Dice(int nu, int nv, const GridFields& wanted, Grid& out) const override;
+  /// Column and row parameters (the surface's own, increasing, first and
+  /// last the range's ends) for Dice, instead of even steps: a grid whose
+  /// edges must hold its neighbours' vertices (the pipeline's dicing plan).
+  /// The shaders' du, dv stay the mean steps. Not kept by Split.
+  struct Lattice {
+    std::vector<double> u, v;
+  };
+  void SetLattice(std::shared_ptr<const Lattice> lattice) { lattice_ = std::move(lattice); }
   /// The parameter rectangle of this piece (in the surface's own parameters).
   const ParamRange& Range() const { return range_; }
   /// True when the piece is longer along u than along v in camera space.
@@ -98,6 +108,7 @@ class ParametricSurface : public Primitive {
 
   std::shared_ptr<const SurfaceShared> shared_;
   ParamRange range_;
+  std::shared_ptr<const Lattice> lattice_;
 };
 
 /// The parts [first, last) of one primitive (a mesh's faces): while it holds

@@ -39,9 +39,14 @@ constexpr int kEyeSplitLimit = 40;
 /// halving resolves nothing (a displacement bound larger than the distance
 /// to the eye keeps every part spanning the plane).
 constexpr int kEyeSplitBudget = 1024;
-/// The parts of an eye split are halved further until each reaches no
-/// farther than this many times its nearest depth.
-constexpr double kEyeSplitDepthRatio = 1.5;
+/// Most pieces one Plan holds at once; beyond that its leaves dice larger
+/// grids, split further without measuring.
+constexpr size_t kPlanPieces = 1 << 16;
+/// Test grid of a part of a planned root (the root itself uses kTestRate).
+constexpr int kPieceTestRate = 4;
+/// The lattice two planned leaves share along an edge steps at most this
+/// many micropolygons of the coarser one, and more than half as many.
+constexpr double kLatticeSpacing = 4.0;
 /// Largest micropolygon count along one parameter direction of a root.
 constexpr double kMaxRootRate = 32768.0;
 /// A root dices at most this many times the micropolygons the whole image
@@ -125,17 +130,24 @@ struct RecordInfo {
 /// The dice density of a root, per unit of its own parameters.
 struct RootDensity {
   double u = 1.0, v = 1.0;
+  /// As measured, before rounding to the rates u, v are (per unit parameter).
+  double rawU = 1.0, rawV = 1.0;
 };
 
-/// Where an eye-split leaf meets a neighbour leaf diced more coarsely along
-/// their shared edge: the finer one moves its vertices there onto the
-/// coarser one's edge, so the two meet without a crack (T-junctions lie on
-/// the coarse edge). Parameters are the surface's own (ParamRange).
-struct EdgeSnap {
-  bool alongU = true;  ///< the edge runs along u at v = line (else along v at u = line)
-  double line = 0.0;
-  double a = 0.0, b = 0.0;  ///< the shared part of the edge
-  double coarse = 1.0;      ///< the neighbour's micropolygons per unit parameter along it (a power of two)
+/// Where a planned leaf shares an edge with another leaf: along u at
+/// v = line (or along v at u = line) over [lo, hi], both dice the lattice
+/// lo + k * step among their vertices there and move the vertices in
+/// between onto the straight line between the lattice vertices either side.
+struct LatticeSnap {
+  bool alongU = true;
+  double line = 0.0, lo = 0.0, hi = 0.0, step = 1.0;
+};
+
+/// A leaf of Renderer::Plan: the parameters it dices at (also set on its
+/// surface) and its shared edges.
+struct LeafPlan {
+  std::shared_ptr<const primitives::ParametricSurface::Lattice> lattice;
+  std::vector<LatticeSnap> snaps;
 };
 
 /// A primitive or a piece of one, waiting to be split or diced.
@@ -143,7 +155,7 @@ struct Piece {
   std::unique_ptr<primitives::Primitive> prim;
   const RecordInfo* info = nullptr;
   std::shared_ptr<const RootDensity> root;  ///< null until measured
-  std::shared_ptr<const std::vector<EdgeSnap>> snaps;  ///< eye-split leaves only; kept with the root
+  std::shared_ptr<const LeafPlan> plan;  ///< a leaf of Plan: diced as it says, never split
   int eyeSplits = 0;
   int remeasures = 0;     ///< times an ancestor was found under-diced and its parts measured again
   double budgetShare = 1.0;  ///< the share of its scene primitive's micropolygon budget a new root of it gets
@@ -245,6 +257,12 @@ double PowerOfTwoAtMost(double x) {
   double p = 1.0;
   while (p * 2.0 <= x) p *= 2.0;
   return p;
+}
+
+/// The largest power of two <= x, for any finite x > 0 (1e-300 otherwise).
+double PowerOfTwoBelow(double x) {
+  if (!(x > 0.0) || !std::isfinite(x)) return x > 0.0 ? 1e300 : 1e-300;
+  return std::ldexp(1.0, std::ilogb(x));
 }
 
 hider::DisplaySpec ToDisplaySpec(const Display& d, const Options& options) {
@@ -474,42 +492,56 @@ uint64_t DropPoints(const Grid& grid, double eyeEpsilon, bool perspective, hider
   return bad;
 }
 
-/// Moves the vertices of a grid's edges that meet a coarser neighbour
-/// (EdgeSnap) onto that neighbour's edge: a vertex between two of the
-/// neighbour's vertices becomes their linear blend. Those two are vertices
-/// of this grid as well (the densities nest), displaced alike, so the two
-/// edges are one polyline. A vertex whose neighbour vertices lie beyond this
-/// grid's ends is left where it is (EyeSplit's densities prevent that for
-/// whole leaves).
-void SnapEdges(Grid& grid, const primitives::ParamRange& range, const std::vector<EdgeSnap>& snaps) {
+/// Moves the vertices of a planned leaf's shared edges (LeafPlan) that lie
+/// between two lattice points onto the straight line between the vertices
+/// at those points: the neighbour does the same, and both evaluated and
+/// displaced the lattice vertices alike, so the two edges are one polyline.
+void SnapToLattice(Grid& grid, const LeafPlan& plan) {
   const size_t n = static_cast<size_t>(grid.VertexCount());
-  if (grid.P.size() < 3 * n) return;
-  for (const EdgeSnap& snap : snaps) {
-    const bool alongU = snap.alongU;
-    const double lo = alongU ? range.u0 : range.v0, hi = alongU ? range.u1 : range.v1;
-    const double across0 = alongU ? range.v0 : range.u0, across1 = alongU ? range.v1 : range.u1;
-    const int count = alongU ? grid.nu : grid.nv;
-    int line;  // the grid row (alongU) or column on the snapped edge
-    if (snap.line == across0) line = 0;
-    else if (snap.line == across1) line = alongU ? grid.nv : grid.nu;
+  const primitives::ParametricSurface::Lattice& lattice = *plan.lattice;
+  if (grid.P.size() < 3 * n || lattice.u.size() != size_t(grid.nu) + 1 || lattice.v.size() != size_t(grid.nv) + 1)
+    return;
+  for (const LatticeSnap& snap : plan.snaps) {
+    const std::vector<double>& along = snap.alongU ? lattice.u : lattice.v;
+    const std::vector<double>& across = snap.alongU ? lattice.v : lattice.u;
+    int line;
+    if (snap.line == across.front()) line = 0;
+    else if (snap.line == across.back()) line = snap.alongU ? grid.nv : grid.nu;
     else continue;
-    const double fine = count / (hi - lo);
-    auto index = [&](int k) {
-      return static_cast<size_t>(alongU ? grid.Index(k, line) : grid.Index(line, k));
+    auto index = [&](size_t k) {
+      return static_cast<size_t>(snap.alongU ? grid.Index(int(k), line) : grid.Index(line, int(k)));
     };
-    for (int k = 1; k < count; ++k) {
-      const double t = (1.0 - double(k) / count) * lo + (double(k) / count) * hi;  // as Dice evaluates it
-      if (t < snap.a || t > snap.b) continue;
-      const double t0 = std::floor(t * snap.coarse) / snap.coarse, t1 = t0 + 1.0 / snap.coarse;
-      if (t0 == t || t0 < lo || t1 > hi) continue;
-      const int k0 = static_cast<int>(std::lround((t0 - lo) * fine));
-      const int k1 = static_cast<int>(std::lround((t1 - lo) * fine));
-      const float w = static_cast<float>((t - t0) * snap.coarse);
+    auto find = [&](double t) {
+      auto it = std::lower_bound(along.begin(), along.end(), t);
+      return it != along.end() && *it == t ? size_t(it - along.begin()) : along.size();
+    };
+    for (size_t k = 1; k + 1 < along.size(); ++k) {
+      const double t = along[k];
+      if (t <= snap.lo || t >= snap.hi) continue;
+      const double t0 = snap.lo + std::floor((t - snap.lo) / snap.step) * snap.step, t1 = t0 + snap.step;
+      if (t0 == t) continue;
+      const size_t k0 = find(t0), k1 = find(t1);
+      if (k0 >= along.size() || k1 >= along.size()) continue;
+      const float w = static_cast<float>((t - t0) / snap.step);
       const size_t at = index(k), a = index(k0), b = index(k1);
-      for (size_t c = 0; c < 3; ++c)
-        grid.P[c * n + at] = (1.0f - w) * grid.P[c * n + a] + w * grid.P[c * n + b];
+      for (size_t c = 0; c < 3; ++c) grid.P[c * n + at] = (1.0f - w) * grid.P[c * n + a] + w * grid.P[c * n + b];
     }
   }
+}
+
+/// The raster area of a projected grid's micropolygons (each quad's, by the
+/// shoelace formula over its diagonals); non-finite quads count nothing.
+double RasterArea(const hider::ShadedGridStorage& g) {
+  double area = 0.0;
+  const int row = g.nu + 1;
+  for (int j = 0; j < g.nv; ++j)
+    for (int i = 0; i < g.nu; ++i) {
+      const size_t a = size_t(j * row + i), b = a + 1, c = a + size_t(row) + 1, d = a + size_t(row);
+      const double q = 0.5 * std::fabs((double(g.x[c]) - g.x[a]) * (double(g.y[d]) - g.y[b]) -
+                                       (double(g.x[d]) - g.x[b]) * (double(g.y[c]) - g.y[a]));
+      if (std::isfinite(q)) area += q;
+    }
+  return area;
 }
 
 /// The primitive of the lowest-numbered job that met a problem: the place a
@@ -601,12 +633,14 @@ class Renderer {
   /// Gives a piece its job number and rates and puts it in bucket k's ready list.
   void MakeReady(Piece piece, int nu, int nv, const BucketRange& range, const Bound3& b, double x0, double y0,
                  double x1, double y1, int k);
-  /// Halves a root that spans the eye plane until its parts lie in front,
-  /// are culled or reach kEyeSplitLimit; pushes the parts onto `stack` as
-  /// roots of their own, each with its dice density and its EdgeSnaps.
-  void EyeSplit(Piece root, std::vector<Piece>& stack);
+  /// Splits a parametric root (or a face spanning the eye plane) into the
+  /// leaves it dices as: halved while it spans the eye plane (up to
+  /// kEyeSplitLimit) or while its own measure asks for more than one grid;
+  /// pushes the leaves onto `stack`, each with its LeafPlan (the lattice it
+  /// dices at and the edges it shares with other leaves).
+  void Plan(Piece root, std::vector<Piece>& stack);
   /// Splits a piece and pushes its parts onto `out` (last part first); they
-  /// keep its dice density and EdgeSnaps when `keepRoot`.
+  /// keep its dice density when `keepRoot`.
   void SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
                  std::vector<Piece>& out);
   /// True when the piece's micropolygons at nu x nv would be far larger on
@@ -641,7 +675,7 @@ class Renderer {
   bool RasterBound(const Bound3& b, double* x0, double* y0, double* x1, double* y1) const;
   /// The dice density of a root; `onScreenOnly`: from edges with both ends
   /// on (or near) the screen only, null when there is none.
-  std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly = false);
+  std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly = false, int testRate = kTestRate);
   std::shared_ptr<const RootDensity> MeasureAggregate(const Piece& piece);
   /// Dices, displaces, shades and projects a piece (thread-safe).
   ShadedPiece DiceShade(ReadyPiece& ready);
@@ -705,6 +739,9 @@ class Renderer {
   std::atomic<uint64_t> primitives_{0}, splits_{0}, eyeSplits_{0}, eyeClipped_{0}, culled_{0},
       gridCount_{0}, micropolygons_{0}, shadedPoints_{0}, violations_{0}, delivered_{0}, occluded_{0},
       nonFinitePoints_{0}, nonFiniteMicropolygons_{0}, remeasured_{0}, overBudget_{0};
+  /// Micropolygons of grids wholly in front of the eye, and what their
+  /// raster area calls for at the shading rate (in 1/1024 micropolygons).
+  std::atomic<uint64_t> measuredMicropolygons_{0}, calledFor1024_{0};
   std::atomic<int64_t> boundNs_{0}, diceNs_{0}, shadeNs_{0}, hideNs_{0};
   std::atomic<int64_t> held_{0}, peakHeld_{0};  // micropolygons in shaded grids not yet released
 };
@@ -906,15 +943,15 @@ BucketRange Renderer::RangeOf(double x0, double y0, double x1, double y1) const 
   return r;
 }
 
-std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, bool onScreenOnly) {
+std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate) {
   auto density = std::make_shared<RootDensity>();
   double extentU = 1.0, extentV = 1.0;
   if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get())) {
     extentU = surface->Range().u1 - surface->Range().u0;
     extentV = surface->Range().v1 - surface->Range().v0;
   }
-  piece.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);
-  const int row = kTestRate + 1;
+  piece.prim->Dice(testRate, testRate, GridFields(GridField::P), testGrid_);
+  const int row = testRate + 1;
   const size_t n = static_cast<size_t>(testGrid_.VertexCount());
   std::vector<double> rx(n), ry(n);
   std::vector<uint8_t> ok(n);
@@ -957,17 +994,18 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, boo
   // follow its shape (a sub-pixel sphere diced 1 x 1 has no area at all).
   const double turnsU = TestGridTurning(testGrid_, true) / kMaxTurnPerMicropolygon;
   const double turnsV = TestGridTurning(testGrid_, false) / kMaxTurnPerMicropolygon;
-  auto rate = [&](double longest, double extent, double turns) {
-    double perUnit = std::max(longest * kTestRate / side, std::ceil(turns - 0.01)) / std::max(extent, 1e-300);
+  auto rate = [&](double longest, double extent, double turns, double* raw) {
+    double perUnit = std::max(longest * testRate / side, std::ceil(turns - 0.01)) / std::max(extent, 1e-300);
     // At most kMaxRootRate micropolygons along the piece (a part of an eye
     // split may be a tiny share of the original parameter range).
     double cap = std::max(1.0, PowerOfTwoAtMost(std::max(1.0, kMaxRootRate / std::max(extent, 1e-300))));
+    *raw = std::min(perUnit, cap);
     double d = binary ? PowerOfTwoAtLeast(std::max(1.0, perUnit)) : DyadicRateAtLeast(std::max(1.0, perUnit));
     return std::min(d, cap);
   };
   if (onScreenOnly && longestU == 0.0 && longestV == 0.0) return nullptr;
-  density->u = rate(longestU, extentU, turnsU);
-  density->v = rate(longestV, extentV, turnsV);
+  density->u = rate(longestU, extentU, turnsU, &density->rawU);
+  density->v = rate(longestV, extentV, turnsV, &density->rawV);
   if (const int fixedU = piece.prim->FixedRateU(); fixedU > 0) density->u = fixedU / std::max(extentU, 1e-300);
   // However a root bends in raster space, it dices at most its budget.
   const double budget = MicropolygonBudget(piece);
@@ -976,6 +1014,8 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, boo
     const double f = std::sqrt(budget / total);
     density->u = PowerOfTwoAtMost(std::max(1.0, density->u * f));
     density->v = PowerOfTwoAtMost(std::max(1.0, density->v * f));
+    density->rawU *= f;
+    density->rawV *= f;
     ++overBudget_;
   }
   return density;
@@ -1033,7 +1073,6 @@ void Renderer::SplitInto(const Piece& piece, primitives::SplitDirection directio
     child.prim = std::move(parts[i]);
     child.info = piece.info;
     child.root = keepRoot ? piece.root : nullptr;
-    child.snaps = keepRoot ? piece.snaps : nullptr;
     child.eyeSplits = eyeSplits;
     child.remeasures = piece.remeasures;
     child.budgetShare = piece.budgetShare;
@@ -1125,12 +1164,6 @@ Bound3 Renderer::WidenedBound(const Piece& piece) const {
 
 namespace {
 
-/// The smallest dice density (per unit parameter, a power of two) that
-/// puts a vertex on both ends of an extent: 1 / extent for a dyadic extent
-/// below 1, else 1.
-double LatticeDensity(double extent) {
-  return extent < 1.0 ? PowerOfTwoAtLeast(1.0 / std::max(extent, 1e-300)) : 1.0;
-}
 
 
 }  // namespace
@@ -1153,26 +1186,66 @@ struct LeafDice {
 struct SharedEdge {
   size_t a = 0, b = 0;
   bool alongU = true;
-  double line = 0.0, lo = 0.0, hi = 0.0;
+  double lineA = 0.0, lineB = 0.0;  ///< the line on each side: equal but on a closed surface's seam
+  double lo = 0.0, hi = 0.0;
 };
+
+/// Which of a root's parameter directions close on themselves: a 360-degree
+/// sweep, a periodic mesh, a closed NURBS. Read from the test grid of the
+/// root (P only): its first and last column (row) coincide.
+struct Closure {
+  bool u = false, v = false;
+  primitives::ParamRange range;
+};
+
+Closure ClosureOf(const primitives::ParametricSurface& surface, const Grid& test) {
+  Closure c;
+  c.range = surface.Range();
+  const size_t n = static_cast<size_t>(test.VertexCount());
+  if (test.P.size() < 3 * n || n == 0) return c;
+  auto at = [&](int i, int j) {
+    const size_t k = static_cast<size_t>(test.Index(i, j));
+    return Vec3(test.P[k], test.P[n + k], test.P[2 * n + k]);
+  };
+  double scale = 0.0;
+  for (size_t k = 0; k < 3 * n; ++k) scale = std::max(scale, std::fabs(double(test.P[k])));
+  const double tolerance = 1e-6 * std::max(scale, 1e-30);
+  auto same = [&](bool alongU) {
+    const int lines = (alongU ? test.nv : test.nu) + 1;
+    for (int l = 0; l < lines; ++l) {
+      const Vec3 a = alongU ? at(0, l) : at(l, 0), b = alongU ? at(test.nu, l) : at(l, test.nv);
+      if (!(glm::length(a - b) <= tolerance)) return false;
+    }
+    return true;
+  };
+  c.u = same(true);
+  c.v = same(false);
+  return c;
+}
 
 /// Every pair of parts that share a stretch of edge: per line, the sides
 /// ending there and the sides starting there, each sorted, swept together
 /// (the parts tile their surface, so this is linear in their number).
-std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice) {
+std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Closure& closure) {
   std::vector<SharedEdge> out;
   for (const bool alongU : {true, false}) {
     struct Side {
       double lo, hi;
       size_t leaf;
+      double line;  // the side's own line (a seam's end side is keyed at its start)
     };
+    // Across a closed direction the sides ending at its end meet those
+    // starting at its start.
+    const bool closed = alongU ? closure.v : closure.u;
+    const double first = alongU ? closure.range.v0 : closure.range.u0, last = alongU ? closure.range.v1 : closure.range.u1;
     std::map<double, std::pair<std::vector<Side>, std::vector<Side>>> lines;  // line: (ending, starting)
     for (size_t i = 0; i < dice.size(); ++i) {
       if (!dice[i].surface) continue;
       const primitives::ParamRange& r = dice[i].surface->Range();
       const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
-      lines[alongU ? r.v1 : r.u1].first.push_back({lo, hi, i});
-      lines[alongU ? r.v0 : r.u0].second.push_back({lo, hi, i});
+      const double end = alongU ? r.v1 : r.u1;
+      lines[closed && end == last ? first : end].first.push_back({lo, hi, i, end});
+      lines[alongU ? r.v0 : r.u0].second.push_back({lo, hi, i, alongU ? r.v0 : r.u0});
     }
     for (auto& [line, sides] : lines) {
       auto byLo = [](const Side& x, const Side& y) { return x.lo < y.lo || (x.lo == y.lo && x.leaf < y.leaf); };
@@ -1182,7 +1255,7 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice) {
       while (i < sides.first.size() && j < sides.second.size()) {
         const Side &x = sides.first[i], &y = sides.second[j];
         const double lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
-        if (hi > lo) out.push_back({x.leaf, y.leaf, alongU, line, lo, hi});
+        if (hi > lo && x.leaf != y.leaf) out.push_back({x.leaf, y.leaf, alongU, x.line, y.line, lo, hi});
         if (x.hi < y.hi) ++i;
         else ++j;
       }
@@ -1191,7 +1264,7 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice) {
   return out;
 }
 
-void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
+void Renderer::Plan(Piece root, std::vector<Piece>& stack) {
   // Halve (at parameter midpoints, so every range stays dyadic) whatever
   // still spans the eye plane; the frustum test culls the parts beside the
   // eye, behind it, or outside the view. Bounded: kEyeSplitLimit halvings
@@ -1199,8 +1272,24 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
   // Level by level, so that when a displacement bound keeps every part
   // spanning the plane (no halving resolves it) the split budget is spent
   // evenly, not down one branch.
+  // A part in front is measured on its own and halved (across its larger
+  // count) while it would dice more than one grid: each leaf then dices at
+  // the rate its own size on screen needs, not the root's densest one.
   std::vector<Piece> level, next, leaves;
+  std::vector<std::shared_ptr<const RootDensity>> measured;
   std::vector<uint8_t> spanning;
+  Closure closure;
+  if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(root.prim.get())) {
+    root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);
+    closure = ClosureOf(*surface, testGrid_);
+  }
+  // A face of a mesh (it came with the mesh's density) keeps power-of-two
+  // counts, as its neighbour faces dice.
+  const bool binary = root.info->binaryDice || root.root != nullptr;
+  auto count = [binary](double raw) {
+    const double c = std::max(1.0, std::ceil(raw - 1e-9));
+    return binary ? PowerOfTwoAtLeast(c) : c;
+  };
   level.push_back(std::move(root));
   int splitsLeft = kEyeSplitBudget;
   while (!level.empty()) {
@@ -1211,43 +1300,42 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
         continue;
       }
       const bool spans = SpansEye(b);
-      // A part in front that reaches from near the eye far away is halved
-      // too: one density for it would over-dice its far end.
-      const bool deep = !spans && b.max.z > kEyeSplitDepthRatio * std::max(b.min.z, nearClip_);
-      if ((spans || deep) && p.eyeSplits < kEyeSplitLimit && splitsLeft > 0) {
+      if (spans && p.eyeSplits < kEyeSplitLimit && splitsLeft > 0) {
         --splitsLeft;
         ++eyeSplits_;
         SplitInto(p, primitives::SplitDirection::Auto, false, p.eyeSplits + 1, next);
         continue;
       }
+      std::shared_ptr<const RootDensity> d = spans ? MeasureRoot(p, true) : nullptr;
+      if (!d) d = MeasureRoot(p, false, p.eyeSplits > 0 || leaves.size() + level.size() > 1 ? kPieceTestRate : kTestRate);
+      const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(p.prim.get());
+      if (!spans && surface && leaves.size() + level.size() + next.size() < kPlanPieces) {
+        const primitives::ParamRange& r = surface->Range();
+        const double nu = count(d->rawU * (r.u1 - r.u0)), nv = count(d->rawV * (r.v1 - r.v0));
+        if (nu * nv > gridSize_ && std::max(nu, nv) >= 2.0) {
+          SplitInto(p, nu >= nv ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
+                    p.eyeSplits, next);
+          continue;
+        }
+      }
       if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
       p.root = nullptr;
-      p.snaps = nullptr;
       spanning.push_back(spans);
+      measured.push_back(std::move(d));
       leaves.push_back(std::move(p));
     }
     level.swap(next);
     next.clear();
   }
-  // Each leaf dices at its own density: the parts near the eye are far
-  // larger on screen than those far away, and one density for all would be
-  // too coarse near or enormous far. Densities are powers of two per unit
-  // parameter, at least one micropolygon per leaf side, so the vertices of
-  // two neighbours along their shared edge nest (the coarser one's are
-  // among the finer one's, at the same parameters: bit-identical).
+  // Each leaf dices at the counts its own measure asks: the parts near the
+  // eye are far larger on screen than those far away, and one density for
+  // all would be too coarse near or enormous far.
   std::vector<LeafDice> dice(leaves.size());
   for (size_t i = 0; i < leaves.size(); ++i) {
-    std::shared_ptr<const RootDensity> d = spanning[i] ? MeasureRoot(leaves[i], true) : nullptr;
-    if (!d) d = MeasureRoot(leaves[i]);
     LeafDice& l = dice[i];
     l.surface = dynamic_cast<const primitives::ParametricSurface*>(leaves[i].prim.get());
-    l.du = PowerOfTwoAtLeast(d->u);
-    l.dv = PowerOfTwoAtLeast(d->v);
-    if (l.surface) {
-      const primitives::ParamRange& r = l.surface->Range();
-      l.du = std::max(l.du, LatticeDensity(r.u1 - r.u0));
-      l.dv = std::max(l.dv, LatticeDensity(r.v1 - r.v0));
-    }
+    l.du = measured[i]->rawU;
+    l.dv = measured[i]->rawV;
   }
   // All the parts together dice at most the budget of one root.
   double total = 0.0;
@@ -1256,48 +1344,78 @@ void Renderer::EyeSplit(Piece root, std::vector<Piece>& stack) {
   if (total > budget) {
     const double f = std::sqrt(budget / total);
     for (LeafDice& l : dice) {
-      if (!l.surface) continue;
-      const primitives::ParamRange& r = l.surface->Range();
-      l.du = std::max(LatticeDensity(r.u1 - r.u0), PowerOfTwoAtMost(std::max(1.0, l.du * f)));
-      l.dv = std::max(LatticeDensity(r.v1 - r.v0), PowerOfTwoAtMost(std::max(1.0, l.dv * f)));
+      l.du *= f;
+      l.dv *= f;
     }
     ++overBudget_;
   }
-  // Neighbours sharing an edge: each dices at least one vertex per unit of
-  // the other's lattice along it, so that the ends of the finer one's edge
-  // (and of the pieces size splits cut from it) are vertices of the coarser
-  // one; then the finer one snaps its vertices in between onto the coarser
-  // one's edge (EdgeSnap).
-  const std::vector<SharedEdge> edges = SharedEdges(dice);
-  for (const SharedEdge& e : edges) {
-    const primitives::ParamRange &a = dice[e.a].surface->Range(), &b = dice[e.b].surface->Range();
-    if (e.alongU) {
-      dice[e.a].du = std::max(dice[e.a].du, LatticeDensity(b.u1 - b.u0));
-      dice[e.b].du = std::max(dice[e.b].du, LatticeDensity(a.u1 - a.u0));
-    } else {
-      dice[e.a].dv = std::max(dice[e.a].dv, LatticeDensity(b.v1 - b.v0));
-      dice[e.b].dv = std::max(dice[e.b].dv, LatticeDensity(a.v1 - a.v0));
-    }
-  }
-  std::vector<std::vector<EdgeSnap>> snapsOf(leaves.size());
+  // Where two leaves share an edge both dice, among their vertices along it,
+  // one lattice of that edge: a power-of-two step at least kLatticeSpacing
+  // micropolygons of the coarser of the two, dividing the shared stretch.
+  // Each fills the gaps between lattice points at its own rate and, once
+  // displaced, moves the vertices in between onto the straight line between
+  // the lattice vertices on either side (SnapToLattice): the lattice
+  // vertices are the same parameters, so the same points on both sides, and
+  // the two edges become one polyline whatever each leaf's count.
+  const std::vector<SharedEdge> edges = SharedEdges(dice, closure);
+  std::vector<std::vector<LatticeSnap>> snapsOf(leaves.size());
   for (const SharedEdge& e : edges) {
     const double da = e.alongU ? dice[e.a].du : dice[e.a].dv, db = e.alongU ? dice[e.b].du : dice[e.b].dv;
-    if (da > db) snapsOf[e.a].push_back({e.alongU, e.line, e.lo, e.hi, db});
-    if (db > da) snapsOf[e.b].push_back({e.alongU, e.line, e.lo, e.hi, da});
+    const double length = e.hi - e.lo;
+    double step = PowerOfTwoBelow(kLatticeSpacing / std::max(std::min(da, db), 1e-300));
+    // Exactly divides the stretch, whose ends are on the lattice.
+    step = std::min(step, PowerOfTwoBelow(length));
+    while (step > 1e-300 && (std::fmod(length, step) != 0.0 || std::fmod(e.lo, step) != 0.0)) step *= 0.5;
+    if (!(step > 0.0)) continue;
+    snapsOf[e.a].push_back({e.alongU, e.lineA, e.lo, e.hi, step});
+    snapsOf[e.b].push_back({e.alongU, e.lineB, e.lo, e.hi, step});
   }
   total = 0.0;
   for (const LeafDice& l : dice) total += l.Micropolygons();
   for (size_t i = leaves.size(); i-- > 0;) {
-    auto snaps = std::make_shared<std::vector<EdgeSnap>>(std::move(snapsOf[i]));
-    auto density = std::make_shared<RootDensity>();
-    density->u = dice[i].du;
-    density->v = dice[i].dv;
-    leaves[i].root = std::move(density);
-    if (!snaps->empty()) leaves[i].snaps = std::move(snaps);
-    // A part measured again later divides its own share, so the parts
-    // together stay within the root's budget.
-    if (dice[i].surface && total > 0.0) leaves[i].budgetShare *= dice[i].Micropolygons() / total;
-    stack.push_back(std::move(leaves[i]));
+    Piece& leaf = leaves[i];
+    const double share = dice[i].surface && total > 0.0 ? dice[i].Micropolygons() / total : 1.0;
+    if (!dice[i].surface) {
+      // Not parametric: diced as a root of its own.
+      auto density = std::make_shared<RootDensity>(*measured[i]);
+      leaf.root = std::move(density);
+      leaf.budgetShare *= share;
+      stack.push_back(std::move(leaf));
+      continue;
+    }
+    const primitives::ParamRange& r = dice[i].surface->Range();
+    auto plan = std::make_shared<LeafPlan>();
+    auto lattice = std::make_shared<primitives::ParametricSurface::Lattice>();
+    for (const bool alongU : {true, false}) {
+      std::vector<double> points{alongU ? r.u0 : r.v0, alongU ? r.u1 : r.v1};
+      for (const LatticeSnap& s : snapsOf[i]) {
+        if (s.alongU != alongU) continue;
+        const double m = std::round((s.hi - s.lo) / s.step);
+        for (double j = 0; j <= m; ++j) points.push_back(j < m ? s.lo + j * s.step : s.hi);
+      }
+      std::sort(points.begin(), points.end());
+      points.erase(std::unique(points.begin(), points.end()), points.end());
+      // Each gap at the leaf's own density (binary: power-of-two counts of
+      // power-of-two gaps, an even lattice).
+      const double density = alongU ? dice[i].du : dice[i].dv;
+      std::vector<double>& out = alongU ? lattice->u : lattice->v;
+      for (size_t g = 0; g + 1 < points.size(); ++g) {
+        const double p = points[g], q = points[g + 1];
+        const int parts = static_cast<int>(std::min(count(density * (q - p)), kMaxRootRate));
+        for (int k = 0; k < parts; ++k) {
+          const double f = double(k) / parts;
+          out.push_back((1.0 - f) * p + f * q);
+        }
+      }
+      out.push_back(points.back());
+    }
+    plan->snaps = std::move(snapsOf[i]);
+    auto* surface = dynamic_cast<primitives::ParametricSurface*>(leaf.prim.get());
+    surface->SetLattice(lattice);
+    plan->lattice = std::move(lattice);
+    leaf.plan = std::move(plan);
+    leaf.budgetShare *= share;
+    stack.push_back(std::move(leaf));
   }
 }
 
@@ -1325,11 +1443,16 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   // The parts of an aggregate that shares no edges (curves, points) are
   // measured each on its own, as roots.
   const bool sharedDensity = !aggregate || piece.prim->PartsShareDensity();
-  if (spansEye && !aggregate && piece.eyeSplits < kEyeSplitLimit) {
-    EyeSplit(std::move(piece), stack);
+  // A parametric root (or a face spanning the eye plane) is planned: split
+  // into leaves each measured on its own (Plan).
+  const bool parametric = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get()) != nullptr;
+  if (!aggregate && !piece.plan &&
+      ((spansEye && piece.eyeSplits < kEyeSplitLimit) ||
+       (!piece.root && parametric && piece.prim->FixedRateU() == 0))) {
+    Plan(std::move(piece), stack);
     return;
   }
-  if (!piece.root && sharedDensity) {
+  if (!piece.root && !piece.plan && sharedDensity) {
     if (aggregate) {
       piece.root = MeasureAggregate(piece);
     } else {
@@ -1342,6 +1465,14 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   BucketRange range;
   double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
   if (!spansEye && !Place(piece, b, k, &range, &x0, &y0, &x1, &y1)) return;
+  if (piece.plan) {
+    // A leaf of Plan: diced at its lattice, whole.
+    if (spansEye && !ClipAtEye(piece, &range)) return;
+    const int nu = static_cast<int>(piece.plan->lattice->u.size()) - 1;
+    const int nv = static_cast<int>(piece.plan->lattice->v.size()) - 1;
+    MakeReady(std::move(piece), nu, nv, range, b, x0, y0, x1, y1, k);
+    return;
+  }
   if (aggregate) {
     split(primitives::SplitDirection::Auto, sharedDensity, piece.eyeSplits);
     return;
@@ -1468,9 +1599,7 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
             firstViolation_.Note(id, piece.info->record->Loc());
           }
         }
-        if (piece.snaps)
-          if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get()))
-            SnapEdges(grid, surface->Range(), *piece.snaps);
+        if (piece.plan) SnapToLattice(grid, *piece.plan);
         if (settings_.onGrid) {
           std::lock_guard<std::mutex> lock(blockMutex_);
           settings_.onGrid(grid);
@@ -1500,6 +1629,10 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
           return out;
         }
         out.actual = RangeOf(x0, y0, x1, y1);
+        if (!piece.spansEye) {
+          measuredMicropolygons_ += static_cast<uint64_t>(nu) * static_cast<uint64_t>(nv);
+          calledFor1024_ += static_cast<uint64_t>(1024.0 * RasterArea(*storage) / piece.info->shadingRate);
+        }
         DroppedMicropolygons dropped;
         if (piece.info->oneSided) DropBackfacing(grid, perspective_, dropped);
         if (piece.spansEye) DropBehindEye(grid, eyeEpsilon_, dropped);
@@ -1786,6 +1919,8 @@ bool Renderer::Run(RenderStats* stats) {
     stats->eyeClipped = eyeClipped_;
     stats->remeasured = remeasured_;
     stats->overBudget = overBudget_;
+    stats->areaMicropolygons = measuredMicropolygons_;
+    stats->calledForMicropolygons = double(calledFor1024_.load()) / 1024.0;
     stats->culled = culled_;
     stats->grids = gridCount_;
     stats->micropolygons = micropolygons_;
@@ -1911,6 +2046,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 "  over budget              %llu (roots diced coarser to stay within %g screens of micropolygons)\n"
                 "  grids                    %llu\n"
                 "  micropolygons            %llu (at most %llu held at once, in buckets in flight)\n"
+                "  dicing ratio             %.3f (micropolygons per raster area / ShadingRate, grids in front)\n"
                 "  shaded points            %llu\n"
                 "  displacement violations  %llu\n"
                 "  non-finite shaded points %llu (micropolygons left out %llu)\n"
@@ -1928,7 +2064,7 @@ std::string FormatRenderStats(const RenderStats& s) {
                 static_cast<unsigned long long>(s.overBudget), kBudgetScreens,
                 static_cast<unsigned long long>(s.grids),
                 static_cast<unsigned long long>(s.micropolygons),
-                static_cast<unsigned long long>(s.peakHeldMicropolygons),
+                static_cast<unsigned long long>(s.peakHeldMicropolygons), s.DicingRatio(),
                 static_cast<unsigned long long>(s.shadedPoints),
                 static_cast<unsigned long long>(s.displacementViolations),
                 static_cast<unsigned long long>(s.nonFinitePoints),

@@ -183,6 +183,13 @@ struct RenderStats {
   uint64_t occluded = 0;         ///< pieces hidden behind opaque depth in every bucket they reach, never diced
   uint64_t grids = 0;            ///< grids diced
   uint64_t micropolygons = 0;    ///< micropolygons diced
+  /// Micropolygons of the grids diced wholly in front of the eye (points
+  /// not counted), and the number their raster area calls for: that area
+  /// over the ShadingRate. Their ratio (DicingRatio) is 1 when every
+  /// micropolygon is exactly as large as the shading rate asks.
+  uint64_t areaMicropolygons = 0;
+  double calledForMicropolygons = 0;
+  double DicingRatio() const { return calledForMicropolygons > 0 ? areaMicropolygons / calledForMicropolygons : 0.0; }
   uint64_t shadedPoints = 0;     ///< grid vertices shaded
   /// The most micropolygons held at once in shaded grids waiting for (or
   /// being sampled by) their buckets: what the buckets in flight hold.

@@ -104,7 +104,6 @@ TEST(ExtremeNumbers, AControlPointFarBehindMakesNoHugeMicropolygons) {
   const RenderedImage image = pipelinetest::Render(SpikedPatch(w, h), how);
   EXPECT_EQ(image.errors, 0) << image.FirstLine();
   EXPECT_EQ(image.renders, 1);
-  EXPECT_GT(image.stats.remeasured, 0u);
   EXPECT_LT(boundArea, 64.0 * w * h) << boundArea / (w * h) << " images";
   EXPECT_LE(image.stats.micropolygons, uint64_t(64 * w * h) * 2);
 }

@@ -458,7 +458,7 @@ TEST(Seams, SphereGridsShareEdgesExactlyWithAndWithoutDisplacement) {
     DicedGrids d = RenderGrids(rib, dir);
     EXPECT_GT(d.grids.size(), 20u);
     int checked = 0;
-    EXPECT_EQ(UnsharedEdgeVertices(d, kNoOutline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_EQ(CrackVertices(d, kNoOutline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
     EXPECT_GT(checked, 200);
   }
 }
@@ -478,7 +478,7 @@ TEST(Seams, TorusAndPatchMeshGridsShareEdgesExactly) {
     DicedGrids torus = RenderGrids(kSeamOptions + "WorldBegin\n" + disp +
                                    "Translate 0 0 4\nRotate 50 1 0 0\nTorus 1 0.3 0 360 360\nWorldEnd\n", dir);
     int checked = 0;
-    EXPECT_EQ(UnsharedEdgeVertices(torus, kNoOutline, &checked, kTan45), 0);
+    EXPECT_EQ(CrackVertices(torus, kNoOutline, &checked, kTan45), 0);
     EXPECT_GT(checked, 200);
     // The mesh's own outline (x or y at +-0.75 before the camera move) is skipped.
     DicedGrids mesh = RenderGrids(kSeamOptions + "WorldBegin\n" + disp +
@@ -489,7 +489,7 @@ TEST(Seams, TorusAndPatchMeshGridsShareEdgesExactly) {
       const float r = displaced ? 0.06f : 1e-5f;
       return std::abs(std::abs(x) - 0.75f) < r || std::abs(std::abs(y) - 0.75f) < r;
     };
-    EXPECT_EQ(UnsharedEdgeVertices(mesh, outline, &checked, kTan45), 0);
+    EXPECT_EQ(CrackVertices(mesh, outline, &checked, kTan45), 0);
     EXPECT_GT(checked, 100);
   }
 }

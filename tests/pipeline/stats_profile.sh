@@ -7,12 +7,14 @@ pass=0 fail=0
 ok() { pass=$((pass + 1)); }
 bad() { echo "FAIL $*"; fail=$((fail + 1)); }
 
-printf 'Display "%s/p.exr" "openexr" "rgba"\nFormat 48 32 1\nProjection "perspective" "fov" [40]\nWorldBegin\nLightSource "distantlight" 1\nSurface "plastic"\nTranslate 0 0 5\nSphere 1 -1 1 360\nTranslate 0 0 -10\nSphere 1 -1 1 360\nWorldEnd\n' "$tmp" >"$tmp/p.rib"
+printf 'Display "%s/p.exr" "openexr" "rgba"\nFormat 48 32 1\nProjection "perspective" "fov" [40]\nWorldBegin\nLightSource "distantlight" 1\nSurface "plastic"\nTranslate 0 0 5\nSphere 2.2 -2.2 2.2 360\nTranslate 0 0 -10\nSphere 1 -1 1 360\nTranslate 0 0 14\nSphere 0.3 -0.3 0.3 360\nWorldEnd\n' "$tmp" >"$tmp/p.rib"
 
-# --stats: every counter the issue names, with the behind-the-camera sphere culled.
+# --stats: every counter the issue names, with the behind-the-camera sphere
+# culled and the small one behind the big one occlusion-culled (the big one
+# covers the two buckets around the centre).
 out=$("$reyes" --stats --shaderpath "$root/shaders" "$tmp/p.rib" 2>&1); rc=$?
 [ $rc -eq 0 ] && ok || bad "--stats: rc=$rc out=$out"
-for field in "primitives  *2" "splits" "eye splits" "culled  *[1-9]" "occlusion culled  *[1-9]" "grids  *[1-9]" "micropolygons  *[1-9]" \
+for field in "primitives  *3" "dicing ratio  *[0-9]" "splits" "eye splits" "culled  *[1-9]" "occlusion culled  *[1-9]" "grids  *[1-9]" "micropolygons  *[1-9]" \
              "shaded points  *[1-9]" "displacement violations  *0" "time bound/split" "time dice" "time shade" \
              "time hide" "time total" "peak memory"; do
   grep -q "$field" <<<"$out" && ok || bad "--stats lacks '$field': $out"

@@ -43,9 +43,12 @@ TEST(StabilitySubpixel, TenThousandTinySpheresCoverTheirProjectedDisks) {
 
 TEST(StabilitySubpixel, TinyShadingRateOnASmallSphereIsCorrectAndBounded) {
   // A sphere of radius 3 px (orthographic 32 x 32) at ShadingRate 0.01:
-  // micropolygons 0.1 px across. Around the equator 2 pi r / 0.1 = 188.5
-  // and pole to pole pi r / 0.1 = 94.2 of them; the dicer rounds each rate
-  // up to m 2^k (m in 1 3 5 7), at most 4/3 more.
+  // micropolygons 0.1 px across. No micropolygon with sides of at most
+  // 0.1 px covers more than 0.01 px^2, so the two halves' projected area,
+  // 2 pi r^2, takes at least 2 pi r^2 / 0.01 of them. Seen orthographically
+  // no edge is longer on screen than on the surface, so micropolygons
+  // 0.1 px square on the surface (4 pi r^2 / 0.01 of them) are enough: the
+  // dicer, rounding each grid's counts up, stays within 1.5 times that.
   const int size = 32;
   const double radiusPx = 3.0, side = 0.1;
   const std::string r = std::to_string(radiusPx * 2.0 / size);
@@ -56,9 +59,10 @@ TEST(StabilitySubpixel, TinyShadingRateOnASmallSphereIsCorrectAndBounded) {
   RenderedImage image = pipelinetest::Render(OrthoHeader(size, "ShadingRate 0.01\n") + "WorldBegin\nSurface \"constant\"\n"
                                "Translate 0 0 5\nSphere " + r + " -" + r + " " + r + " 360\nWorldEnd\n", how);
   ASSERT_EQ(image.errors, 0) << (image.lines.empty() ? "" : image.lines.front());
-  const double around = 2 * kPi * radiusPx / side, along = kPi * radiusPx / side;
-  EXPECT_GE(double(image.stats.micropolygons), around * along);
-  EXPECT_LE(double(image.stats.micropolygons), around * along * (4.0 / 3.0) * (4.0 / 3.0));
+  const double projected = 2 * kPi * radiusPx * radiusPx / (side * side);
+  const double surface = 4 * kPi * radiusPx * radiusPx / (side * side);
+  EXPECT_GE(double(image.stats.micropolygons), projected);
+  EXPECT_LE(double(image.stats.micropolygons), 1.5 * surface);
   // Grids hold at most "gridsize" (256) micropolygons and halving keeps
   // them above a quarter of it.
   EXPECT_GE(double(image.stats.grids) * 256.0, double(image.stats.micropolygons));
