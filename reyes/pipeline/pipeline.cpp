@@ -47,6 +47,9 @@ constexpr int kPieceTestRate = 4;
 /// The lattice two planned leaves share along an edge steps at most this
 /// many micropolygons of the coarser one, and more than half as many.
 constexpr double kLatticeSpacing = 4.0;
+/// The same for the lattice of a mesh face's side (RootSides), which the
+/// mesh's outline and silhouettes follow: at most two micropolygons.
+constexpr double kSideLatticeSpacing = 2.0;
 /// Largest micropolygon count along one parameter direction of a root.
 constexpr double kMaxRootRate = 32768.0;
 /// A root dices at most this many times the micropolygons the whole image
@@ -150,12 +153,16 @@ struct LeafPlan {
   std::vector<LatticeSnap> snaps;
 };
 
+struct Closure;
+struct RootSides;
+
 /// A primitive or a piece of one, waiting to be split or diced.
 struct Piece {
   std::unique_ptr<primitives::Primitive> prim;
   const RecordInfo* info = nullptr;
   std::shared_ptr<const RootDensity> root;  ///< null until measured
   std::shared_ptr<const LeafPlan> plan;  ///< a leaf of Plan: diced as it says, never split
+  bool meshFace = false;  ///< a part of an aggregate (a mesh's face or a half of the mesh): its sides meet others
   int eyeSplits = 0;
   int remeasures = 0;     ///< times an ancestor was found under-diced and its parts measured again
   double budgetShare = 1.0;  ///< the share of its scene primitive's micropolygon budget a new root of it gets
@@ -639,6 +646,9 @@ class Renderer {
   /// pushes the leaves onto `stack`, each with its LeafPlan (the lattice it
   /// dices at and the edges it shares with other leaves).
   void Plan(Piece root, std::vector<Piece>& stack);
+  /// The side lattices of a root from its test grid (testGrid_, diced at
+  /// kTestRate) and its closed directions.
+  RootSides SideLattices(const Closure& closure, double shadingRate) const;
   /// Splits a piece and pushes its parts onto `out` (last part first); they
   /// keep its dice density when `keepRoot`.
   void SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
@@ -676,7 +686,6 @@ class Renderer {
   /// The dice density of a root; `onScreenOnly`: from edges with both ends
   /// on (or near) the screen only, null when there is none.
   std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly = false, int testRate = kTestRate);
-  std::shared_ptr<const RootDensity> MeasureAggregate(const Piece& piece);
   /// Dices, displaces, shades and projects a piece (thread-safe).
   ShadedPiece DiceShade(ReadyPiece& ready);
   /// Hands a shaded piece to the buckets of its range after bucket k and
@@ -1021,47 +1030,6 @@ std::shared_ptr<const RootDensity> Renderer::MeasureRoot(const Piece& piece, boo
   return density;
 }
 
-std::shared_ptr<const RootDensity> Renderer::MeasureAggregate(const Piece& piece) {
-  // Every face of the aggregate, measured as a root; one power-of-two
-  // density for all of them, the same in u and v, because an edge shared by
-  // two faces can be the u side of one and the v side of the other, and
-  // linear edges evaluate identically from both ends only at dyadic
-  // parameters (primitive.h).
-  double densest = 1.0, area = 0.0;  // area: of the faces measured, in parameter units
-  std::vector<std::unique_ptr<primitives::Primitive>> todo, parts;
-  piece.prim->Split(primitives::SplitDirection::Auto, todo);
-  while (!todo.empty()) {
-    std::unique_ptr<primitives::Primitive> p = std::move(todo.back());
-    todo.pop_back();
-    if (!p) continue;
-    if (!p->Diceable()) {
-      parts.clear();
-      p->Split(primitives::SplitDirection::Auto, parts);
-      for (auto& q : parts) todo.push_back(std::move(q));
-      continue;
-    }
-    Piece face;
-    face.prim = std::move(p);
-    face.info = piece.info;
-    // An off-screen face must not set the rate of the rest; a face spanning
-    // the eye plane is eye-split and measured on its own (EyeSplit).
-    const Bound3 b = WidenedBound(face);
-    if (Culled(b) || SpansEye(b)) continue;
-    std::shared_ptr<const RootDensity> d = MeasureRoot(face);
-    densest = std::max({densest, d->u, d->v});
-    const primitives::ParametricSurface* surface = dynamic_cast<const primitives::ParametricSurface*>(face.prim.get());
-    area += surface ? (surface->Range().u1 - surface->Range().u0) * (surface->Range().v1 - surface->Range().v0) : 1.0;
-  }
-  auto density = std::make_shared<RootDensity>();
-  density->u = density->v = PowerOfTwoAtLeast(std::min(densest, kMaxRootRate));
-  const double budget = MicropolygonBudget(piece);
-  if (density->u * density->v * area > budget) {
-    density->u = density->v = PowerOfTwoAtMost(std::max(1.0, std::sqrt(budget / area)));
-    ++overBudget_;
-  }
-  return density;
-}
-
 void Renderer::SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
                          std::vector<Piece>& out) {
   std::vector<std::unique_ptr<primitives::Primitive>> parts;
@@ -1226,6 +1194,58 @@ Closure ClosureOf(const primitives::ParametricSurface& surface, const Grid& test
 /// Every pair of parts that share a stretch of edge: per line, the sides
 /// ending there and the sides starting there, each sorted, swept together
 /// (the parts tile their surface, so this is linear in their number).
+/// The power-of-two step (at most `wanted`) that divides [lo, lo + length]
+/// into whole steps with lo on a multiple of it; 0 when there is none.
+double LatticeStep(double wanted, double lo, double length) {
+  double step = std::min(PowerOfTwoBelow(wanted), PowerOfTwoBelow(length));
+  while (step > 1e-300 && (std::fmod(length, step) != 0.0 || std::fmod(lo, step) != 0.0)) step *= 0.5;
+  return step > 1e-300 ? step : 0.0;
+}
+
+/// The lattices of a mesh face's own sides (0: v = v0, 1: v = v1, 2:
+/// u = u0, 3: u = u1), per unit stretch of parameter (a whole quad of a
+/// subdivision mesh spans two, each the side of a neighbour's sub-face), each
+/// chosen from that stretch alone (its points on screen), so that the face
+/// across it chooses the same one: every leaf on the side dices it and snaps
+/// to it (SnapToLattice), so the two meet without a crack.
+struct RootSides {
+  struct Stretch {
+    double lo, hi, step;
+  };
+  primitives::ParamRange range;
+  std::vector<Stretch> stretches[4];  ///< empty: none (not a mesh face, a closed direction, a point)
+
+  /// Appends the lattices of side s over a leaf's range; false when the
+  /// leaf lies on the side but a cut of it is off the lattice.
+  bool On(int s, const primitives::ParamRange& r, std::vector<LatticeSnap>* out) const {
+    if (stretches[s].empty()) return true;
+    const bool alongU = s < 2;
+    const double line = s == 0 ? range.v0 : s == 1 ? range.v1 : s == 2 ? range.u0 : range.u1;
+    const double own = s == 0 ? r.v0 : s == 1 ? r.v1 : s == 2 ? r.u0 : r.u1;
+    if (own != line) return true;
+    const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
+    for (const Stretch& st : stretches[s]) {
+      const double a = std::max(lo, st.lo), b = std::min(hi, st.hi);
+      if (!(b > a)) continue;
+      if (std::fmod(a - st.lo, st.step) != 0.0 || std::fmod(b - st.lo, st.step) != 0.0) return false;
+      if (out) out->push_back({alongU, line, a, b, st.step});
+    }
+    return true;
+  }
+  /// True when every part [first, end) of a cut has its ends on the lattices
+  /// of the sides it lies on.
+  bool Allow(const std::vector<Piece>& parts, size_t first) const {
+    for (size_t i = first; i < parts.size(); ++i)
+      if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(parts[i].prim.get()))
+        for (int s = 0; s < 4; ++s)
+          if (!On(s, surface->Range(), nullptr)) return false;
+    return true;
+  }
+  void AddSnaps(const primitives::ParamRange& r, std::vector<LatticeSnap>& out) const {
+    for (int s = 0; s < 4; ++s) On(s, r, &out);
+  }
+};
+
 std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Closure& closure) {
   std::vector<SharedEdge> out;
   for (const bool alongU : {true, false}) {
@@ -1264,6 +1284,77 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Clo
   return out;
 }
 
+RootSides Renderer::SideLattices(const Closure& closure, double shadingRate) const {
+  RootSides sides;
+  sides.range = closure.range;
+  const Grid& g = testGrid_;
+  const size_t n = static_cast<size_t>(g.VertexCount());
+  if (g.P.size() < 3 * n || n == 0) return sides;
+  auto raster = [&](int i, int j, double* x, double* y) {
+    const size_t k = static_cast<size_t>(g.Index(i, j));
+    const Vec3 p(g.P[k], g.P[n + k], g.P[2 * n + k]);
+    const Vec4 h = rasterFromCamera_.TransformHPoint(Vec4(p, 1.0));
+    if ((perspective_ && !(p.z > eyeEpsilon_)) || h.w == 0.0) return false;
+    *x = h.x / h.w;
+    *y = h.y / h.w;
+    return std::isfinite(*x + *y);
+  };
+  const primitives::ParamRange& r = closure.range;
+  const double micropolygon = std::sqrt(shadingRate);
+  double scale = 0.0;
+  for (size_t k = 0; k < 3 * n; ++k) scale = std::max(scale, std::fabs(double(g.P[k])));
+  for (int s = 0; s < 4; ++s) {
+    if (s < 2 ? closure.v : closure.u) continue;
+    const bool alongU = s < 2;
+    const int count = alongU ? g.nu : g.nv, line = s == 0 || s == 2 ? 0 : (alongU ? g.nv : g.nu);
+    const double lo = alongU ? r.u0 : r.v0, length = alongU ? r.u1 - r.u0 : r.v1 - r.v0;
+    const int units = std::max(1, static_cast<int>(std::lround(length)));
+    if (count % units != 0) continue;
+    const int per = count / units;  // test points per unit stretch
+    auto vertex = [&](int t, int* i, int* j) {
+      *i = alongU ? t : line;
+      *j = alongU ? line : t;
+    };
+    for (int unit = 0; unit < units; ++unit) {
+      const double a = units == 1 ? lo : lo + unit, b = units == 1 ? lo + length : lo + unit + 1;
+      // Its length on screen along the test points on it (the same points
+      // seen from the other side), summed in sorted order so that traversed
+      // either way it comes out the same. A stretch that is one point (a
+      // sphere's pole, a triangle's third corner) cannot crack.
+      std::vector<double> pieces;
+      bool ok = true, point = true;
+      double xa = 0.0, ya = 0.0;
+      int i0, j0;
+      vertex(unit * per, &i0, &j0);
+      const size_t first = static_cast<size_t>(g.Index(i0, j0));
+      for (int t = unit * per; t <= (unit + 1) * per && ok; ++t) {
+        int i, j;
+        vertex(t, &i, &j);
+        const size_t k = static_cast<size_t>(g.Index(i, j));
+        for (size_t c = 0; c < 3; ++c)
+          point = point && std::fabs(double(g.P[c * n + k]) - g.P[c * n + first]) <= 1e-7 * scale;
+        double xb, yb;
+        ok = raster(i, j, &xb, &yb);
+        if (ok && t > unit * per) pieces.push_back(std::hypot(xb - xa, yb - ya));
+        xa = xb;
+        ya = yb;
+      }
+      if (point) continue;
+      double wanted = b - a;  // behind the eye: its ends only
+      if (ok) {
+        std::sort(pieces.begin(), pieces.end());
+        double onScreen = 0.0;
+        for (double d : pieces) onScreen += d;
+        const double steps = onScreen / (micropolygon * kSideLatticeSpacing);
+        if (steps > 1.0) wanted = (b - a) / std::min(steps, kMaxRootRate);
+      }
+      const double step = LatticeStep(wanted, a, b - a);
+      if (step > 0.0) sides.stretches[s].push_back({a, b, step});
+    }
+  }
+  return sides;
+}
+
 void Renderer::Plan(Piece root, std::vector<Piece>& stack) {
   // Halve (at parameter midpoints, so every range stays dyadic) whatever
   // still spans the eye plane; the frustum test culls the parts beside the
@@ -1279,13 +1370,22 @@ void Renderer::Plan(Piece root, std::vector<Piece>& stack) {
   std::vector<std::shared_ptr<const RootDensity>> measured;
   std::vector<uint8_t> spanning;
   Closure closure;
+  RootSides sides;
   if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(root.prim.get())) {
     root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);
     closure = ClosureOf(*surface, testGrid_);
+    if (root.meshFace) {
+      // kTestRate points per unit of parameter along each side.
+      const primitives::ParamRange& r = surface->Range();
+      const int nu = kTestRate * std::max(1, static_cast<int>(std::lround(r.u1 - r.u0)));
+      const int nv = kTestRate * std::max(1, static_cast<int>(std::lround(r.v1 - r.v0)));
+      if (nu <= 4 * kTestRate && nv <= 4 * kTestRate) {
+        root.prim->Dice(nu, nv, GridFields(GridField::P), testGrid_);
+        sides = SideLattices(closure, root.info->shadingRate);
+      }
+    }
   }
-  // A face of a mesh (it came with the mesh's density) keeps power-of-two
-  // counts, as its neighbour faces dice.
-  const bool binary = root.info->binaryDice || root.root != nullptr;
+  const bool binary = root.info->binaryDice;
   auto count = [binary](double raw) {
     const double c = std::max(1.0, std::ceil(raw - 1e-9));
     return binary ? PowerOfTwoAtLeast(c) : c;
@@ -1313,9 +1413,13 @@ void Renderer::Plan(Piece root, std::vector<Piece>& stack) {
         const primitives::ParamRange& r = surface->Range();
         const double nu = count(d->rawU * (r.u1 - r.u0)), nv = count(d->rawV * (r.v1 - r.v0));
         if (nu * nv > gridSize_ && std::max(nu, nv) >= 2.0) {
+          const size_t first = next.size();
           SplitInto(p, nu >= nv ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
                     p.eyeSplits, next);
-          continue;
+          if (sides.Allow(next, first)) continue;
+          // A cut off its sides' lattices would leave a neighbour's vertex
+          // out: the piece stays whole, larger than a grid.
+          next.resize(first);
         }
       }
       if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
@@ -1364,12 +1468,13 @@ void Renderer::Plan(Piece root, std::vector<Piece>& stack) {
     const double length = e.hi - e.lo;
     double step = PowerOfTwoBelow(kLatticeSpacing / std::max(std::min(da, db), 1e-300));
     // Exactly divides the stretch, whose ends are on the lattice.
-    step = std::min(step, PowerOfTwoBelow(length));
-    while (step > 1e-300 && (std::fmod(length, step) != 0.0 || std::fmod(e.lo, step) != 0.0)) step *= 0.5;
+    step = LatticeStep(step, e.lo, length);
     if (!(step > 0.0)) continue;
     snapsOf[e.a].push_back({e.alongU, e.lineA, e.lo, e.hi, step});
     snapsOf[e.b].push_back({e.alongU, e.lineB, e.lo, e.hi, step});
   }
+  for (size_t i = 0; i < leaves.size(); ++i)
+    if (dice[i].surface) sides.AddSnaps(dice[i].surface->Range(), snapsOf[i]);
   total = 0.0;
   for (const LeafDice& l : dice) total += l.Micropolygons();
   for (size_t i = leaves.size(); i-- > 0;) {
@@ -1452,10 +1557,8 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
     Plan(std::move(piece), stack);
     return;
   }
-  if (!piece.root && !piece.plan && sharedDensity) {
-    if (aggregate) {
-      piece.root = MeasureAggregate(piece);
-    } else {
+  if (!piece.root && !piece.plan && sharedDensity && !aggregate) {
+    {
       // A part left spanning the eye plane is measured on its edges well on
       // screen: those reaching towards the eye plane project without bound.
       if (spansEye) piece.root = MeasureRoot(piece, true);
@@ -1474,7 +1577,14 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
     return;
   }
   if (aggregate) {
-    split(primitives::SplitDirection::Auto, sharedDensity, piece.eyeSplits);
+    // Its parts (a mesh's faces) are planned each on its own; they share
+    // its budget.
+    const size_t first = stack.size();
+    split(primitives::SplitDirection::Auto, false, piece.eyeSplits);
+    for (size_t i = first; i < stack.size(); ++i) {
+      stack[i].budgetShare = piece.budgetShare / double(stack.size() - first);
+      stack[i].meshFace = true;
+    }
     return;
   }
   double extentU = 1.0, extentV = 1.0;

@@ -557,7 +557,7 @@ TEST(Seams, PolygonMeshFacesOfDifferentSizesShareEdgesExactly) {
              std::abs(z - 9.0f) < 1e-4f;
     };
     int checked = 0;
-    EXPECT_EQ(UnsharedEdgeVertices(d, outline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_EQ(CrackVertices(d, outline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
     EXPECT_GT(checked, 100);
   }
 }
@@ -582,14 +582,14 @@ TEST(Seams, SubdivisionFacesShareEdgesExactly) {
                                "WorldEnd\n", dir);
     EXPECT_GE(c.grids.size(), 24u);  // 6 faces, 4 grids each at least (gridsize 16)
     int checked = 0;
-    EXPECT_EQ(UnsharedEdgeVertices(c, kNoOutline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_EQ(CrackVertices(c, kNoOutline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
     EXPECT_GT(checked, 200);
     DicedGrids f = RenderGrids(kSeamOptions + "WorldBegin\n" + disp + "Translate 0 0 3\n" + fan + "WorldEnd\n", dir);
     EXPECT_GT(f.grids.size(), 8u);
     // The fan's outline: vertices on no other face. Count only what lies
     // near the inner edges (within 0.45 of the centre vertex and its spokes).
     auto outline = [&](float x, float y, float) { return std::hypot(x, y) > 0.45f; };
-    EXPECT_EQ(UnsharedEdgeVertices(f, outline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
+    EXPECT_EQ(CrackVertices(f, outline, &checked, kTan45), 0) << (displaced ? "displaced" : "plain");
     EXPECT_GT(checked, 20);
   }
 }
