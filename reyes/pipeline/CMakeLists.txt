@@ -1,6 +1,7 @@
 # The Reyes pipeline: bound, cull, split, dice, shade, and bucketed hiding.
 add_library(reyes_pipeline
   aov.cpp
+  dicing.cpp
   pipeline.cpp
   shade.cpp
   shading.cpp

@@ -1,0 +1,829 @@
+#include "reyes/pipeline/dicing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "primitives/parametric.h"
+
+namespace reyes {
+namespace {
+
+/// Halvings of one root across the eye plane in all: bounds the work when
+/// halving resolves nothing (a displacement bound larger than the distance
+/// to the eye keeps every part spanning the plane).
+constexpr int kEyeSplitBudget = 1024;
+/// Most pieces one Plan holds at once; beyond that its leaves dice larger
+/// grids, split further without measuring.
+constexpr size_t kPlanPieces = 1 << 16;
+/// Test grid of a part of a planned root (the root itself uses kTestRate).
+constexpr int kPieceTestRate = 4;
+/// The lattice two planned leaves share along an edge steps at most this
+/// many micropolygons of the coarser one, and more than half as many.
+constexpr double kLatticeSpacing = 4.0;
+/// The same for the lattice of a mesh face's side (RootSides), which the
+/// mesh's outline and silhouettes follow: at most two micropolygons.
+constexpr double kSideLatticeSpacing = 2.0;
+/// Largest micropolygon count along one parameter direction of a root.
+constexpr double kMaxRootRate = 32768.0;
+constexpr double kMinBudget = 4096.0;
+/// Re-measurements of under-diced pieces along one line of descent.
+constexpr int kRemeasureLimit = 12;
+/// A piece is under-diced when a micropolygon of it would be longer on
+/// screen than this many micropolygon sides (the square root of the shading
+/// rate) plus kUnderDiceSlack pixels, by a kCheckRate test grid.
+constexpr double kUnderDiceFactor = 8.0;
+constexpr double kUnderDiceSlack = 4.0;
+constexpr int kCheckRate = 4;
+/// Test grid used to measure a root in raster space.
+constexpr int kTestRate = 8;
+/// Largest angle (radians) a root's surface may turn across one micropolygon,
+/// however small it is on screen: a full circle takes at least 16.
+constexpr double kMaxTurnPerMicropolygon = 3.14159265358979323846 / 8.0;
+
+/// How far (radians) the test grid's rows (alongU) or columns turn: the
+/// largest over rows of the angles between consecutive non-zero edges, scaled
+/// from the rate - 1 turns between edges to the rate edges.
+double TestGridTurning(const Grid& grid, bool alongU) {
+  const int rate = alongU ? grid.nu : grid.nv, lines = (alongU ? grid.nv : grid.nu) + 1;
+  const size_t n = static_cast<size_t>(grid.VertexCount());
+  auto at = [&](int line, int k) {
+    const size_t idx = static_cast<size_t>(alongU ? line * (grid.nu + 1) + k : k * (grid.nu + 1) + line);
+    return Vec3(grid.P[idx], grid.P[n + idx], grid.P[2 * n + idx]);
+  };
+  double most = 0.0;
+  for (int line = 0; line < lines; ++line) {
+    double turning = 0.0;
+    Vec3 previous(0.0);
+    for (int k = 0; k < rate; ++k) {
+      Vec3 e = at(line, k + 1) - at(line, k);
+      const double len = glm::length(e);
+      if (!(len > 0.0) || !std::isfinite(len)) continue;
+      e /= len;
+      if (previous != Vec3(0.0)) turning += std::acos(std::clamp(glm::dot(previous, e), -1.0, 1.0));
+      previous = e;
+    }
+    most = std::max(most, turning);
+  }
+  return rate > 1 ? most * rate / (rate - 1) : most;
+}
+
+/// The smallest power of two >= x (x >= 1).
+double PowerOfTwoAtLeast(double x) {
+  double p = 1.0;
+  while (p < x && p < 1e300) p *= 2.0;
+  return p;
+}
+/// The smallest m * 2^s >= x with m in {1, 3, 5, 7}: halving such a rate s
+/// times stays exact, and it overshoots x by at most a third.
+double DyadicRateAtLeast(double x) {
+  double best = PowerOfTwoAtLeast(x);
+  for (double m : {3.0, 5.0, 7.0}) {
+    double r = m * PowerOfTwoAtLeast(std::max(1.0, x / m));
+    if (r >= x && r < best) best = r;
+  }
+  return best;
+}
+/// The largest power of two <= x (x >= 1).
+double PowerOfTwoAtMost(double x) {
+  double p = 1.0;
+  while (p * 2.0 <= x) p *= 2.0;
+  return p;
+}
+/// The largest power of two <= x, for any finite x > 0 (1e-300 otherwise).
+double PowerOfTwoBelow(double x) {
+  if (!(x > 0.0) || !std::isfinite(x)) return x > 0.0 ? 1e300 : 1e-300;
+  return std::ldexp(1.0, std::ilogb(x));
+}
+
+/// An eye-split part as diced: its surface (null when not parametric) and
+/// its densities per unit parameter.
+struct LeafDice {
+  const primitives::ParametricSurface* surface = nullptr;
+  double du = 1.0, dv = 1.0;
+  /// The micropolygons it dices at du x dv (0 when not parametric).
+  double Micropolygons() const {
+    if (!surface) return 0.0;
+    const primitives::ParamRange& r = surface->Range();
+    return du * (r.u1 - r.u0) * dv * (r.v1 - r.v0);
+  }
+};
+
+/// Two parts whose sides meet: along u at v = line (or along v at u =
+/// line), over [lo, hi] of the other parameter; a's side is the one below.
+struct SharedEdge {
+  size_t a = 0, b = 0;
+  bool alongU = true;
+  double lineA = 0.0, lineB = 0.0;  ///< the line on each side: equal but on a closed surface's seam
+  double lo = 0.0, hi = 0.0;
+};
+
+}  // namespace
+
+/// Which of a root's parameter directions close on themselves: a 360-degree
+/// sweep, a periodic mesh, a closed NURBS. Read from the test grid of the
+/// root (P only): its first and last column (row) coincide.
+struct Dicer::Closure {
+  bool u = false, v = false;
+  primitives::ParamRange range;
+};
+
+namespace {
+
+Dicer::Closure ClosureOf(const primitives::ParametricSurface& surface, const Grid& test) {
+  Dicer::Closure c;
+  c.range = surface.Range();
+  const size_t n = static_cast<size_t>(test.VertexCount());
+  if (test.P.size() < 3 * n || n == 0) return c;
+  auto at = [&](int i, int j) {
+    const size_t k = static_cast<size_t>(test.Index(i, j));
+    return Vec3(test.P[k], test.P[n + k], test.P[2 * n + k]);
+  };
+  double scale = 0.0;
+  for (size_t k = 0; k < 3 * n; ++k) scale = std::max(scale, std::fabs(double(test.P[k])));
+  const double tolerance = 1e-6 * std::max(scale, 1e-30);
+  auto same = [&](bool alongU) {
+    const int lines = (alongU ? test.nv : test.nu) + 1;
+    for (int l = 0; l < lines; ++l) {
+      const Vec3 a = alongU ? at(0, l) : at(l, 0), b = alongU ? at(test.nu, l) : at(l, test.nv);
+      if (!(glm::length(a - b) <= tolerance)) return false;
+    }
+    return true;
+  };
+  c.u = same(true);
+  c.v = same(false);
+  return c;
+}
+
+/// The power-of-two step (at most `wanted`) that divides [lo, lo + length]
+/// into whole steps with lo on a multiple of it; 0 when there is none.
+double LatticeStep(double wanted, double lo, double length) {
+  double step = std::min(PowerOfTwoBelow(wanted), PowerOfTwoBelow(length));
+  while (step > 1e-300 && (std::fmod(length, step) != 0.0 || std::fmod(lo, step) != 0.0)) step *= 0.5;
+  return step > 1e-300 ? step : 0.0;
+}
+
+}  // namespace
+
+/// The lattices of a mesh face's own sides (0: v = v0, 1: v = v1, 2:
+/// u = u0, 3: u = u1), per unit stretch of parameter (a whole quad of a
+/// subdivision mesh spans two, each the side of a neighbour's sub-face), each
+/// chosen from that stretch alone (its points on screen), so that the face
+/// across it chooses the same one: every leaf on the side dices it and snaps
+/// to it (SnapToLattice), so the two meet without a crack.
+struct Dicer::RootSides {
+  struct Stretch {
+    double lo, hi, step;
+  };
+  primitives::ParamRange range;
+  std::vector<Stretch> stretches[4];  ///< empty: none (not a mesh face, a closed direction, a point)
+
+  /// Appends the lattices of side s over a leaf's range; false when the
+  /// leaf lies on the side but a cut of it is off the lattice.
+  bool On(int s, const primitives::ParamRange& r, std::vector<LatticeSnap>* out) const {
+    if (stretches[s].empty()) return true;
+    const bool alongU = s < 2;
+    const double line = s == 0 ? range.v0 : s == 1 ? range.v1 : s == 2 ? range.u0 : range.u1;
+    const double own = s == 0 ? r.v0 : s == 1 ? r.v1 : s == 2 ? r.u0 : r.u1;
+    if (own != line) return true;
+    const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
+    for (const Stretch& st : stretches[s]) {
+      const double a = std::max(lo, st.lo), b = std::min(hi, st.hi);
+      if (!(b > a)) continue;
+      if (std::fmod(a - st.lo, st.step) != 0.0 || std::fmod(b - st.lo, st.step) != 0.0) return false;
+      if (out) out->push_back({alongU, line, a, b, st.step});
+    }
+    return true;
+  }
+  /// True when every part [first, end) of a cut has its ends on the lattices
+  /// of the sides it lies on.
+  bool Allow(const std::vector<Piece>& parts, size_t first) const {
+    for (size_t i = first; i < parts.size(); ++i)
+      if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(parts[i].prim.get()))
+        for (int s = 0; s < 4; ++s)
+          if (!On(s, surface->Range(), nullptr)) return false;
+    return true;
+  }
+  void AddSnaps(const primitives::ParamRange& r, std::vector<LatticeSnap>& out) const {
+    for (int s = 0; s < 4; ++s) On(s, r, &out);
+  }
+};
+
+namespace {
+
+/// Every pair of parts that share a stretch of edge: per line, the sides
+/// ending there and the sides starting there, each sorted, swept together
+/// (the parts tile their surface, so this is linear in their number).
+std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dicer::Closure& closure) {
+  std::vector<SharedEdge> out;
+  for (const bool alongU : {true, false}) {
+    struct Side {
+      double lo, hi;
+      size_t leaf;
+      double line;  // the side's own line (a seam's end side is keyed at its start)
+    };
+    // Across a closed direction the sides ending at its end meet those
+    // starting at its start.
+    const bool closed = alongU ? closure.v : closure.u;
+    const double first = alongU ? closure.range.v0 : closure.range.u0, last = alongU ? closure.range.v1 : closure.range.u1;
+    std::map<double, std::pair<std::vector<Side>, std::vector<Side>>> lines;  // line: (ending, starting)
+    for (size_t i = 0; i < dice.size(); ++i) {
+      if (!dice[i].surface) continue;
+      const primitives::ParamRange& r = dice[i].surface->Range();
+      const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
+      const double end = alongU ? r.v1 : r.u1;
+      lines[closed && end == last ? first : end].first.push_back({lo, hi, i, end});
+      lines[alongU ? r.v0 : r.u0].second.push_back({lo, hi, i, alongU ? r.v0 : r.u0});
+    }
+    for (auto& [line, sides] : lines) {
+      auto byLo = [](const Side& x, const Side& y) { return x.lo < y.lo || (x.lo == y.lo && x.leaf < y.leaf); };
+      std::sort(sides.first.begin(), sides.first.end(), byLo);
+      std::sort(sides.second.begin(), sides.second.end(), byLo);
+      size_t i = 0, j = 0;
+      while (i < sides.first.size() && j < sides.second.size()) {
+        const Side &x = sides.first[i], &y = sides.second[j];
+        const double lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
+        if (hi > lo && x.leaf != y.leaf) out.push_back({x.leaf, y.leaf, alongU, x.line, y.line, lo, hi});
+        if (x.hi < y.hi) ++i;
+        else ++j;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+bool Dicer::Culled(const Bound3& b) const {
+  if (b.IsEmpty() || !std::isfinite(b.min.x + b.min.y + b.min.z + b.max.x + b.max.y + b.max.z))
+    return true;
+  if (b.max.z < s_.nearClip || b.min.z > s_.farClip) return true;
+  Vec3 corners[8];
+  for (int c = 0; c < 8; ++c)
+    corners[c] = Vec3(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z);
+  for (const ClippingPlane& plane : s_.clippingPlanes) {
+    bool allOut = true;
+    for (const Vec3& p : corners)
+      if (glm::dot(p - plane.point, plane.normal) <= 0.0) allOut = false;
+    if (allOut) return true;
+  }
+  // The frustum as four half-spaces in homogeneous raster coordinates.
+  int outside[4] = {0, 0, 0, 0};
+  for (const Vec3& p : corners) {
+    Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
+    if (h.x - s_.regionX0 * h.w < 0.0) ++outside[0];
+    if (s_.regionX1 * h.w - h.x < 0.0) ++outside[1];
+    if (h.y - s_.regionY0 * h.w < 0.0) ++outside[2];
+    if (s_.regionY1 * h.w - h.y < 0.0) ++outside[3];
+  }
+  for (int side = 0; side < 4; ++side)
+    if (outside[side] == 8) return true;
+  return false;
+}
+
+bool Dicer::RasterBound(const Bound3& b, double* x0, double* y0, double* x1, double* y1) const {
+  *x0 = *y0 = INFINITY;
+  *x1 = *y1 = -INFINITY;
+  for (int c = 0; c < 8; ++c) {
+    Vec3 p(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z);
+    Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
+    if (!(h.w > 0.0)) return false;
+    double x = h.x / h.w, y = h.y / h.w;
+    *x0 = std::min(*x0, x);
+    *y0 = std::min(*y0, y);
+    *x1 = std::max(*x1, x);
+    *y1 = std::max(*y1, y);
+  }
+  return std::isfinite(*x0 + *y0 + *x1 + *y1);
+}
+
+Bound3 Dicer::WidenedBound(const Piece& piece) const {
+  Bound3 b = piece.prim->Bound();
+  const double r = piece.info->displacementRadius;
+  if (r > 0.0 && !b.IsEmpty()) {
+    b.min -= Vec3(r);
+    b.max += Vec3(r);
+  }
+  return b;
+}
+
+std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate) {
+  auto density = std::make_shared<RootDensity>();
+  double extentU = 1.0, extentV = 1.0;
+  if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get())) {
+    extentU = surface->Range().u1 - surface->Range().u0;
+    extentV = surface->Range().v1 - surface->Range().v0;
+  }
+  piece.prim->Dice(testRate, testRate, GridFields(GridField::P), testGrid_);
+  const int row = testRate + 1;
+  const size_t n = static_cast<size_t>(testGrid_.VertexCount());
+  std::vector<double> rx(n), ry(n);
+  std::vector<uint8_t> ok(n);
+  for (size_t k = 0; k < n; ++k) {
+    Vec3 p(testGrid_.P[k], testGrid_.P[n + k], testGrid_.P[2 * n + k]);
+    Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
+    ok[k] = !s_.perspective || p.z > s_.eyeEpsilon;
+    if (ok[k] && h.w != 0.0) {
+      rx[k] = h.x / h.w;
+      ry[k] = h.y / h.w;
+    } else {
+      ok[k] = 0;
+    }
+  }
+  // Edges with an end on (or near) the screen set the rate: the parts far
+  // off screen are culled piece by piece and need no micropolygons.
+  const double slackX = 0.25 * (s_.regionX1 - s_.regionX0), slackY = 0.25 * (s_.regionY1 - s_.regionY0);
+  auto onScreen = [&](size_t a) {
+    return rx[a] >= s_.regionX0 - slackX && rx[a] <= s_.regionX1 + slackX && ry[a] >= s_.regionY0 - slackY &&
+           ry[a] <= s_.regionY1 + slackY;
+  };
+  double longestU = 0.0, longestV = 0.0;
+  for (int pass = 0; pass < (onScreenOnly ? 1 : 2) && longestU == 0.0 && longestV == 0.0; ++pass) {
+    auto edge = [&](size_t a, size_t b) {
+      if (!ok[a] || !ok[b]) return 0.0;
+      if (pass == 0 && !onScreen(a) && !onScreen(b)) return 0.0;
+      if (onScreenOnly && !(onScreen(a) && onScreen(b))) return 0.0;
+      double len = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
+      return std::isfinite(len) ? std::min(len, s_.maxEdge) : s_.maxEdge;
+    };
+    for (int j = 0; j < row; ++j)
+      for (int i = 0; i + 1 < row; ++i) {
+        longestU = std::max(longestU, edge(j * row + i, j * row + i + 1));
+        longestV = std::max(longestV, edge(i * row + j, (i + 1) * row + j));
+      }
+  }
+  const double side = std::sqrt(piece.info->shadingRate);
+  const bool binary = piece.info->binaryDice;
+  // However small on screen, a curved root gets enough micropolygons to
+  // follow its shape (a sub-pixel sphere diced 1 x 1 has no area at all).
+  const double turnsU = TestGridTurning(testGrid_, true) / kMaxTurnPerMicropolygon;
+  const double turnsV = TestGridTurning(testGrid_, false) / kMaxTurnPerMicropolygon;
+  auto rate = [&](double longest, double extent, double turns, double* raw) {
+    double perUnit = std::max(longest * testRate / side, std::ceil(turns - 0.01)) / std::max(extent, 1e-300);
+    // At most kMaxRootRate micropolygons along the piece (a part of an eye
+    // split may be a tiny share of the original parameter range).
+    double cap = std::max(1.0, PowerOfTwoAtMost(std::max(1.0, kMaxRootRate / std::max(extent, 1e-300))));
+    *raw = std::min(perUnit, cap);
+    double d = binary ? PowerOfTwoAtLeast(std::max(1.0, perUnit)) : DyadicRateAtLeast(std::max(1.0, perUnit));
+    return std::min(d, cap);
+  };
+  if (onScreenOnly && longestU == 0.0 && longestV == 0.0) return nullptr;
+  density->u = rate(longestU, extentU, turnsU, &density->rawU);
+  density->v = rate(longestV, extentV, turnsV, &density->rawV);
+  if (const int fixedU = piece.prim->FixedRateU(); fixedU > 0) density->u = fixedU / std::max(extentU, 1e-300);
+  // However a root bends in raster space, it dices at most its budget.
+  const double budget = MicropolygonBudget(piece);
+  const double total = density->u * extentU * density->v * extentV;
+  if (total > budget) {
+    const double f = std::sqrt(budget / total);
+    density->u = PowerOfTwoAtMost(std::max(1.0, density->u * f));
+    density->v = PowerOfTwoAtMost(std::max(1.0, density->v * f));
+    density->rawU *= f;
+    density->rawV *= f;
+    ++count_.overBudget;
+  }
+  return density;
+}
+
+void Dicer::SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
+                         std::vector<Piece>& out) {
+  std::vector<std::unique_ptr<primitives::Primitive>> parts;
+  piece.prim->Split(direction, parts);
+  ++count_.splits;
+  for (size_t i = parts.size(); i-- > 0;) {
+    if (!parts[i]) continue;
+    Piece child;
+    child.prim = std::move(parts[i]);
+    child.info = piece.info;
+    child.root = keepRoot ? piece.root : nullptr;
+    child.eyeSplits = eyeSplits;
+    child.remeasures = piece.remeasures;
+    child.budgetShare = piece.budgetShare;
+    out.push_back(std::move(child));
+  }
+}
+
+bool Dicer::LongStrip(const primitives::Primitive& prim, const BucketRange& range, double nv, bool evenV) const {
+  // A hair spanning a few rows of buckets would be held from its first
+  // bucket to its last; pieces of about two buckets are held while those
+  // are in flight. Not below 8 micropolygons along (per-grid costs).
+  return prim.FixedRateU() > 0 && evenV && nv >= 8.0 && !range.Empty() &&
+         (range.by1 - range.by0 >= 2 || range.bx1 - range.bx0 >= 2);
+}
+
+bool Dicer::UnderDiced(const Piece& piece, double nu, double nv) {
+  // A coarse test grid of the piece itself: each of its edges spans
+  // nu / kCheckRate micropolygons; edges whose raster bound meets the
+  // screen (with the filter margin) count.
+  constexpr int t = kCheckRate;
+  piece.prim->Dice(t, t, GridFields(GridField::P), testGrid_);
+  const size_t n = static_cast<size_t>(testGrid_.VertexCount());
+  double rx[(t + 1) * (t + 1)], ry[(t + 1) * (t + 1)];
+  bool ok[(t + 1) * (t + 1)];
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3 p(testGrid_.P[k], testGrid_.P[n + k], testGrid_.P[2 * n + k]);
+    const Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
+    ok[k] = (!s_.perspective || p.z > s_.eyeEpsilon) && h.w != 0.0;
+    rx[k] = ok[k] ? h.x / h.w : 0.0;
+    ry[k] = ok[k] ? h.y / h.w : 0.0;
+    ok[k] = ok[k] && std::isfinite(rx[k] + ry[k]);
+  }
+  double most = 0.0;
+  const bool fixedU = piece.prim->FixedRateU() > 0;  // a strip: its width is not diced
+  auto edge = [&](size_t a, size_t b, double micropolygons) {
+    if (!ok[a] || !ok[b] || std::max(rx[a], rx[b]) < s_.regionX0 || std::min(rx[a], rx[b]) > s_.regionX1 ||
+        std::max(ry[a], ry[b]) < s_.regionY0 || std::min(ry[a], ry[b]) > s_.regionY1)
+      return;
+    most = std::max(most, std::hypot(rx[b] - rx[a], ry[b] - ry[a]) / micropolygons);
+  };
+  for (int j = 0; j <= t; ++j)
+    for (int i = 0; i < t; ++i) {
+      if (!fixedU) edge(size_t(j * (t + 1) + i), size_t(j * (t + 1) + i + 1), nu / t);
+      edge(size_t(i * (t + 1) + j), size_t((i + 1) * (t + 1) + j), nv / t);
+    }
+  return most > kUnderDiceFactor * std::sqrt(piece.info->shadingRate) + kUnderDiceSlack;
+}
+
+Dicer::RootSides Dicer::SideLattices(const Closure& closure, double shadingRate) const {
+  RootSides sides;
+  sides.range = closure.range;
+  const Grid& g = testGrid_;
+  const size_t n = static_cast<size_t>(g.VertexCount());
+  if (g.P.size() < 3 * n || n == 0) return sides;
+  auto raster = [&](int i, int j, double* x, double* y) {
+    const size_t k = static_cast<size_t>(g.Index(i, j));
+    const Vec3 p(g.P[k], g.P[n + k], g.P[2 * n + k]);
+    const Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
+    if ((s_.perspective && !(p.z > s_.eyeEpsilon)) || h.w == 0.0) return false;
+    *x = h.x / h.w;
+    *y = h.y / h.w;
+    return std::isfinite(*x + *y);
+  };
+  const primitives::ParamRange& r = closure.range;
+  const double micropolygon = std::sqrt(shadingRate);
+  double scale = 0.0;
+  for (size_t k = 0; k < 3 * n; ++k) scale = std::max(scale, std::fabs(double(g.P[k])));
+  for (int s = 0; s < 4; ++s) {
+    if (s < 2 ? closure.v : closure.u) continue;
+    const bool alongU = s < 2;
+    const int count = alongU ? g.nu : g.nv, line = s == 0 || s == 2 ? 0 : (alongU ? g.nv : g.nu);
+    const double lo = alongU ? r.u0 : r.v0, length = alongU ? r.u1 - r.u0 : r.v1 - r.v0;
+    const int units = std::max(1, static_cast<int>(std::lround(length)));
+    if (count % units != 0) continue;
+    const int per = count / units;  // test points per unit stretch
+    auto vertex = [&](int t, int* i, int* j) {
+      *i = alongU ? t : line;
+      *j = alongU ? line : t;
+    };
+    for (int unit = 0; unit < units; ++unit) {
+      const double a = units == 1 ? lo : lo + unit, b = units == 1 ? lo + length : lo + unit + 1;
+      // Its length on screen along the test points on it (the same points
+      // seen from the other side), summed in sorted order so that traversed
+      // either way it comes out the same. A stretch that is one point (a
+      // sphere's pole, a triangle's third corner) cannot crack.
+      std::vector<double> pieces;
+      bool ok = true, point = true;
+      double xa = 0.0, ya = 0.0;
+      int i0, j0;
+      vertex(unit * per, &i0, &j0);
+      const size_t first = static_cast<size_t>(g.Index(i0, j0));
+      for (int t = unit * per; t <= (unit + 1) * per && ok; ++t) {
+        int i, j;
+        vertex(t, &i, &j);
+        const size_t k = static_cast<size_t>(g.Index(i, j));
+        for (size_t c = 0; c < 3; ++c)
+          point = point && std::fabs(double(g.P[c * n + k]) - g.P[c * n + first]) <= 1e-7 * scale;
+        double xb, yb;
+        ok = raster(i, j, &xb, &yb);
+        if (ok && t > unit * per) pieces.push_back(std::hypot(xb - xa, yb - ya));
+        xa = xb;
+        ya = yb;
+      }
+      if (point) continue;
+      double wanted = b - a;  // behind the eye: its ends only
+      if (ok) {
+        std::sort(pieces.begin(), pieces.end());
+        double onScreen = 0.0;
+        for (double d : pieces) onScreen += d;
+        const double steps = onScreen / (micropolygon * kSideLatticeSpacing);
+        if (steps > 1.0) wanted = (b - a) / std::min(steps, kMaxRootRate);
+      }
+      const double step = LatticeStep(wanted, a, b - a);
+      if (step > 0.0) sides.stretches[s].push_back({a, b, step});
+    }
+  }
+  return sides;
+}
+
+void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
+  // Halve (at parameter midpoints, so every range stays dyadic) whatever
+  // still spans the eye plane; the frustum test culls the parts beside the
+  // eye, behind it, or outside the view. Bounded: kEyeSplitLimit halvings
+  // deep, kEyeSplitBudget in all.
+  // Level by level, so that when a displacement bound keeps every part
+  // spanning the plane (no halving resolves it) the split budget is spent
+  // evenly, not down one branch.
+  // A part in front is measured on its own and halved (across its larger
+  // count) while it would dice more than one grid: each leaf then dices at
+  // the rate its own size on screen needs, not the root's densest one.
+  std::vector<Piece> level, next, leaves;
+  std::vector<std::shared_ptr<const RootDensity>> measured;
+  std::vector<uint8_t> spanning;
+  Closure closure;
+  RootSides sides;
+  if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(root.prim.get())) {
+    root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);
+    closure = ClosureOf(*surface, testGrid_);
+    if (root.meshFace) {
+      // kTestRate points per unit of parameter along each side.
+      const primitives::ParamRange& r = surface->Range();
+      const int nu = kTestRate * std::max(1, static_cast<int>(std::lround(r.u1 - r.u0)));
+      const int nv = kTestRate * std::max(1, static_cast<int>(std::lround(r.v1 - r.v0)));
+      if (nu <= 4 * kTestRate && nv <= 4 * kTestRate) {
+        root.prim->Dice(nu, nv, GridFields(GridField::P), testGrid_);
+        sides = SideLattices(closure, root.info->shadingRate);
+      }
+    }
+  }
+  const bool binary = root.info->binaryDice;
+  auto count = [binary](double raw) {
+    const double c = std::max(1.0, std::ceil(raw - 1e-9));
+    return binary ? PowerOfTwoAtLeast(c) : c;
+  };
+  level.push_back(std::move(root));
+  int splitsLeft = kEyeSplitBudget;
+  while (!level.empty()) {
+    for (Piece& p : level) {
+      const Bound3 b = WidenedBound(p);
+      if (Culled(b)) {
+        ++count_.culled;
+        continue;
+      }
+      const bool spans = SpansEye(b);
+      if (spans && p.eyeSplits < kEyeSplitLimit && splitsLeft > 0) {
+        --splitsLeft;
+        ++count_.eyeSplits;
+        SplitInto(p, primitives::SplitDirection::Auto, false, p.eyeSplits + 1, next);
+        continue;
+      }
+      std::shared_ptr<const RootDensity> d = spans ? MeasureRoot(p, true, kTestRate) : nullptr;
+      if (!d) d = MeasureRoot(p, false, p.eyeSplits > 0 || leaves.size() + level.size() > 1 ? kPieceTestRate : kTestRate);
+      const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(p.prim.get());
+      if (!spans && surface && leaves.size() + level.size() + next.size() < kPlanPieces) {
+        const primitives::ParamRange& r = surface->Range();
+        const double nu = count(d->rawU * (r.u1 - r.u0)), nv = count(d->rawV * (r.v1 - r.v0));
+        if (nu * nv > s_.gridSize && std::max(nu, nv) >= 2.0) {
+          const size_t first = next.size();
+          SplitInto(p, nu >= nv ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
+                    p.eyeSplits, next);
+          if (sides.Allow(next, first)) continue;
+          // A cut off its sides' lattices would leave a neighbour's vertex
+          // out: the piece stays whole, larger than a grid.
+          next.resize(first);
+        }
+      }
+      if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
+      p.root = nullptr;
+      spanning.push_back(spans);
+      measured.push_back(std::move(d));
+      leaves.push_back(std::move(p));
+    }
+    level.swap(next);
+    next.clear();
+  }
+  // Each leaf dices at the counts its own measure asks: the parts near the
+  // eye are far larger on screen than those far away, and one density for
+  // all would be too coarse near or enormous far.
+  std::vector<LeafDice> dice(leaves.size());
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    LeafDice& l = dice[i];
+    l.surface = dynamic_cast<const primitives::ParametricSurface*>(leaves[i].prim.get());
+    l.du = measured[i]->rawU;
+    l.dv = measured[i]->rawV;
+  }
+  // All the parts together dice at most the budget of one root.
+  double total = 0.0;
+  for (const LeafDice& l : dice) total += l.Micropolygons();
+  const double budget = leaves.empty() ? 0.0 : MicropolygonBudget(leaves.front());
+  if (total > budget) {
+    const double f = std::sqrt(budget / total);
+    for (LeafDice& l : dice) {
+      l.du *= f;
+      l.dv *= f;
+    }
+    ++count_.overBudget;
+  }
+  // Where two leaves share an edge both dice, among their vertices along it,
+  // one lattice of that edge: a power-of-two step at least kLatticeSpacing
+  // micropolygons of the coarser of the two, dividing the shared stretch.
+  // Each fills the gaps between lattice points at its own rate and, once
+  // displaced, moves the vertices in between onto the straight line between
+  // the lattice vertices on either side (SnapToLattice): the lattice
+  // vertices are the same parameters, so the same points on both sides, and
+  // the two edges become one polyline whatever each leaf's count.
+  const std::vector<SharedEdge> edges = SharedEdges(dice, closure);
+  std::vector<std::vector<LatticeSnap>> snapsOf(leaves.size());
+  for (const SharedEdge& e : edges) {
+    const double da = e.alongU ? dice[e.a].du : dice[e.a].dv, db = e.alongU ? dice[e.b].du : dice[e.b].dv;
+    const double length = e.hi - e.lo;
+    double step = PowerOfTwoBelow(kLatticeSpacing / std::max(std::min(da, db), 1e-300));
+    // Exactly divides the stretch, whose ends are on the lattice.
+    step = LatticeStep(step, e.lo, length);
+    if (!(step > 0.0)) continue;
+    snapsOf[e.a].push_back({e.alongU, e.lineA, e.lo, e.hi, step});
+    snapsOf[e.b].push_back({e.alongU, e.lineB, e.lo, e.hi, step});
+  }
+  for (size_t i = 0; i < leaves.size(); ++i)
+    if (dice[i].surface) sides.AddSnaps(dice[i].surface->Range(), snapsOf[i]);
+  total = 0.0;
+  for (const LeafDice& l : dice) total += l.Micropolygons();
+  for (size_t i = leaves.size(); i-- > 0;) {
+    Piece& leaf = leaves[i];
+    const double share = dice[i].surface && total > 0.0 ? dice[i].Micropolygons() / total : 1.0;
+    if (!dice[i].surface) {
+      // Not parametric: diced as a root of its own.
+      auto density = std::make_shared<RootDensity>(*measured[i]);
+      leaf.root = std::move(density);
+      leaf.budgetShare *= share;
+      stack.push_back(std::move(leaf));
+      continue;
+    }
+    const primitives::ParamRange& r = dice[i].surface->Range();
+    auto plan = std::make_shared<LeafPlan>();
+    auto lattice = std::make_shared<primitives::ParametricSurface::Lattice>();
+    for (const bool alongU : {true, false}) {
+      std::vector<double> points{alongU ? r.u0 : r.v0, alongU ? r.u1 : r.v1};
+      for (const LatticeSnap& s : snapsOf[i]) {
+        if (s.alongU != alongU) continue;
+        const double m = std::round((s.hi - s.lo) / s.step);
+        for (double j = 0; j <= m; ++j) points.push_back(j < m ? s.lo + j * s.step : s.hi);
+      }
+      std::sort(points.begin(), points.end());
+      points.erase(std::unique(points.begin(), points.end()), points.end());
+      // Each gap at the leaf's own density (binary: power-of-two counts of
+      // power-of-two gaps, an even lattice).
+      const double density = alongU ? dice[i].du : dice[i].dv;
+      std::vector<double>& out = alongU ? lattice->u : lattice->v;
+      for (size_t g = 0; g + 1 < points.size(); ++g) {
+        const double p = points[g], q = points[g + 1];
+        const int parts = static_cast<int>(std::min(count(density * (q - p)), kMaxRootRate));
+        for (int k = 0; k < parts; ++k) {
+          const double f = double(k) / parts;
+          out.push_back((1.0 - f) * p + f * q);
+        }
+      }
+      out.push_back(points.back());
+    }
+    plan->snaps = std::move(snapsOf[i]);
+    auto* surface = dynamic_cast<primitives::ParametricSurface*>(leaf.prim.get());
+    surface->SetLattice(lattice);
+    plan->lattice = std::move(lattice);
+    leaf.plan = std::move(plan);
+    leaf.budgetShare *= share;
+    stack.push_back(std::move(leaf));
+  }
+}
+
+bool Dicer::Prepare(Piece& piece, bool spansEye, std::vector<Piece>& stack) {
+  // A parametric root (or a face spanning the eye plane) is planned: split
+  // into leaves each measured on its own. An aggregate (a mesh) waits for
+  // its first bucket (SplitAggregate); its faces are roots of their own.
+  const bool aggregate = !piece.prim->Diceable();
+  if (aggregate || piece.plan) return false;
+  const bool parametric = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get()) != nullptr;
+  if ((spansEye && piece.eyeSplits < kEyeSplitLimit) ||
+      (!piece.root && parametric && piece.prim->FixedRateU() == 0)) {
+    Plan(std::move(piece), stack);
+    return true;
+  }
+  if (!piece.root) {
+    // A part left spanning the eye plane is measured on its edges well on
+    // screen: those reaching towards the eye plane project without bound.
+    if (spansEye) piece.root = MeasureRoot(piece, true, kTestRate);
+    if (!piece.root) piece.root = MeasureRoot(piece, false, kTestRate);
+  }
+  return false;
+}
+
+bool Dicer::SplitAggregate(const Piece& piece, std::vector<Piece>& stack) {
+  if (piece.prim->Diceable()) return false;
+  const size_t first = stack.size();
+  SplitInto(piece, primitives::SplitDirection::Auto, false, piece.eyeSplits, stack);
+  for (size_t i = first; i < stack.size(); ++i) {
+    stack[i].budgetShare = piece.budgetShare / double(stack.size() - first);
+    stack[i].meshFace = true;
+  }
+  return true;
+}
+
+bool Dicer::Rates(const Piece& piece, const BucketRange& range, bool spansEye, std::vector<Piece>& stack, int* nu,
+                  int* nv) {
+  if (piece.plan) {
+    // A leaf of Plan: diced at its lattice, whole.
+    *nu = static_cast<int>(piece.plan->lattice->u.size()) - 1;
+    *nv = static_cast<int>(piece.plan->lattice->v.size()) - 1;
+    return true;
+  }
+  auto split = [&](primitives::SplitDirection direction, bool keepRoot) {
+    SplitInto(piece, direction, keepRoot, piece.eyeSplits, stack);
+  };
+  double extentU = 1.0, extentV = 1.0;
+  if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get())) {
+    extentU = surface->Range().u1 - surface->Range().u0;
+    extentV = surface->Range().v1 - surface->Range().v0;
+  }
+  const double nuExact = std::max(1.0, std::round(piece.root->u * extentU));
+  const double nvExact = std::max(1.0, std::round(piece.root->v * extentV));
+  // Halve an even rate only (rates are m * 2^s): the halves stay exact.
+  // (A patch mesh piece of two or more whole patches is cut at a patch
+  // boundary, which is exact for any rate.)
+  const bool evenU = std::fmod(nuExact, 2.0) == 0.0 || extentU >= 2.0;
+  const bool evenV = std::fmod(nvExact, 2.0) == 0.0 || extentV >= 2.0;
+  if (nuExact * nvExact > s_.gridSize && (evenU || evenV)) {
+    // Of two exact directions, cut the larger rate.
+    const bool alongU = evenU && (!evenV || nuExact >= nvExact);
+    split(alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, true);
+    return false;
+  }
+  if (LongStrip(*piece.prim, range, nvExact, evenV)) {
+    split(primitives::SplitDirection::V, true);
+    return false;
+  }
+  if (!spansEye && piece.remeasures < kRemeasureLimit && UnderDiced(piece, nuExact, nvExact)) {
+    // Its parts become roots of their own, measured again (they may crack
+    // against each other: only such pathological surfaces are cut this way).
+    const size_t first = stack.size();
+    split(primitives::SplitDirection::Auto, false);
+    for (size_t i = first; i < stack.size(); ++i) {
+      ++stack[i].remeasures;
+      stack[i].budgetShare = piece.budgetShare / double(stack.size() - first);
+    }
+    ++count_.remeasured;
+    return false;
+  }
+  *nu = static_cast<int>(nuExact);
+  *nv = static_cast<int>(nvExact);
+  return true;
+}
+
+double Dicer::MicropolygonBudget(const Piece& piece) const {
+  return std::max(kMinBudget, kBudgetScreens * s_.imagePixels / piece.info->shadingRate) * piece.budgetShare;
+}
+
+/// Moves the vertices of a planned leaf's shared edges (LeafPlan) that lie
+/// between two lattice points onto the straight line between the vertices
+/// at those points: the neighbour does the same, and both evaluated and
+/// displaced the lattice vertices alike, so the two edges are one polyline.
+void SnapToLattice(Grid& grid, const LeafPlan& plan) {
+  const size_t n = static_cast<size_t>(grid.VertexCount());
+  const primitives::ParametricSurface::Lattice& lattice = *plan.lattice;
+  if (grid.P.size() < 3 * n || lattice.u.size() != size_t(grid.nu) + 1 || lattice.v.size() != size_t(grid.nv) + 1)
+    return;
+  for (const LatticeSnap& snap : plan.snaps) {
+    const std::vector<double>& along = snap.alongU ? lattice.u : lattice.v;
+    const std::vector<double>& across = snap.alongU ? lattice.v : lattice.u;
+    int line;
+    if (snap.line == across.front()) line = 0;
+    else if (snap.line == across.back()) line = snap.alongU ? grid.nv : grid.nu;
+    else continue;
+    auto index = [&](size_t k) {
+      return static_cast<size_t>(snap.alongU ? grid.Index(int(k), line) : grid.Index(line, int(k)));
+    };
+    auto find = [&](double t) {
+      auto it = std::lower_bound(along.begin(), along.end(), t);
+      return it != along.end() && *it == t ? size_t(it - along.begin()) : along.size();
+    };
+    for (size_t k = 1; k + 1 < along.size(); ++k) {
+      const double t = along[k];
+      if (t <= snap.lo || t >= snap.hi) continue;
+      const double t0 = snap.lo + std::floor((t - snap.lo) / snap.step) * snap.step, t1 = t0 + snap.step;
+      if (t0 == t) continue;
+      const size_t k0 = find(t0), k1 = find(t1);
+      if (k0 >= along.size() || k1 >= along.size()) continue;
+      const float w = static_cast<float>((t - t0) / snap.step);
+      const size_t at = index(k), a = index(k0), b = index(k1);
+      for (size_t c = 0; c < 3; ++c) grid.P[c * n + at] = (1.0f - w) * grid.P[c * n + a] + w * grid.P[c * n + b];
+    }
+  }
+}
+
+/// The raster area of a projected grid's micropolygons (each quad's, by the
+/// shoelace formula over its diagonals); non-finite quads count nothing.
+double RasterArea(const hider::ShadedGridStorage& g) {
+  double area = 0.0;
+  const int row = g.nu + 1;
+  for (int j = 0; j < g.nv; ++j)
+    for (int i = 0; i < g.nu; ++i) {
+      const size_t a = size_t(j * row + i), b = a + 1, c = a + size_t(row) + 1, d = a + size_t(row);
+      const double q = 0.5 * std::fabs((double(g.x[c]) - g.x[a]) * (double(g.y[d]) - g.y[b]) -
+                                       (double(g.x[d]) - g.x[b]) * (double(g.y[c]) - g.y[a]));
+      if (std::isfinite(q)) area += q;
+    }
+  return area;
+}
+
+}  // namespace reyes

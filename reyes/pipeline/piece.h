@@ -1,0 +1,77 @@
+#pragma once
+// What the pipeline's stages hand each other: the per-primitive record, a
+// piece of a primitive on its way to be split or diced, and the dicing plan
+// of a leaf (reyes/pipeline/dicing.h).
+
+#include <memory>
+#include <vector>
+
+#include "hider/shaded_grid.h"
+#include "primitives/parametric.h"
+#include "primitives/primitive.h"
+#include "reyes/core/grid.h"
+#include "reyes/pipeline/shade.h"
+#include "reyes/pipeline/shading.h"
+#include "reyes/scene.h"
+
+namespace reyes {
+
+/// What the pipeline keeps per scene primitive.
+struct RecordInfo {
+  const Primitive* record = nullptr;
+  double displacementRadius = 0.0;  ///< camera-space widening of every bound
+  double shadingRate = 1.0;
+  bool matte = false;
+  bool oneSided = false;
+  bool binaryDice = false;  ///< Attribute "dice" "binary": power-of-two rates only
+  hider::ShadingInterpolation interpolation = hider::ShadingInterpolation::Constant;
+  FallbackSurface surface = FallbackSurface::Facing;
+  GridFields fields;
+  PrimitiveShading shading;  ///< the SL shaders; a null surface means fallback shading
+  bool runShaders = false;   ///< some shader of the primitive runs
+};
+
+/// The dice density of a root, per unit of its own parameters.
+struct RootDensity {
+  double u = 1.0, v = 1.0;
+  /// As measured, before rounding to the rates u, v are (per unit parameter).
+  double rawU = 1.0, rawV = 1.0;
+};
+
+/// Where a planned leaf shares an edge with another leaf: along u at
+/// v = line (or along v at u = line) over [lo, hi], both dice the lattice
+/// lo + k * step among their vertices there and move the vertices in
+/// between onto the straight line between the lattice vertices either side.
+struct LatticeSnap {
+  bool alongU = true;
+  double line = 0.0, lo = 0.0, hi = 0.0, step = 1.0;
+};
+
+/// A leaf of Dicer::Plan: the parameters it dices at (also set on its
+/// surface) and its shared edges.
+struct LeafPlan {
+  std::shared_ptr<const primitives::ParametricSurface::Lattice> lattice;
+  std::vector<LatticeSnap> snaps;
+};
+
+/// A primitive or a piece of one, waiting to be split or diced.
+struct Piece {
+  std::unique_ptr<primitives::Primitive> prim;
+  const RecordInfo* info = nullptr;
+  std::shared_ptr<const RootDensity> root;  ///< null until measured
+  std::shared_ptr<const LeafPlan> plan;  ///< a leaf of Plan: diced as it says, never split
+  bool meshFace = false;  ///< a part of an aggregate (a mesh's face or a half of the mesh): its sides meet others
+  int eyeSplits = 0;
+  int remeasures = 0;     ///< times an ancestor was found under-diced and its parts measured again
+  double budgetShare = 1.0;  ///< the share of its scene primitive's micropolygon budget a new root of it gets
+  bool spansEye = false;  ///< diced across the eye plane: keep only what lies in front
+};
+
+/// Buckets a raster rectangle touches (inclusive), empty when none.
+struct BucketRange {
+  int bx0 = 0, by0 = 0, bx1 = -1, by1 = -1;
+  bool Empty() const { return bx1 < bx0 || by1 < by0; }
+  bool Contains(int bx, int by) const { return bx >= bx0 && bx <= bx1 && by >= by0 && by <= by1; }
+};
+
+}  // namespace reyes
