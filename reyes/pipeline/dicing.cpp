@@ -20,6 +20,11 @@ constexpr int kEyeSplitBudget = 1024;
 /// Most pieces one Plan holds at once; beyond that its leaves dice larger
 /// grids, split further without measuring.
 constexpr size_t kPlanPieces = 1 << 16;
+/// A planned piece of at least this many micropolygons is halved when that
+/// saves more than kUnevenGain of them (its rate varies across it: a
+/// surface in perspective, a sphere's band near its pole).
+constexpr double kMinUnevenSplit = 64.0;
+constexpr double kUnevenGain = 0.2;
 /// Test grid of a part of a planned root (the root itself uses kTestRate).
 constexpr int kPieceTestRate = 4;
 /// The lattice two planned leaves share along an edge steps at most this
@@ -356,6 +361,35 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
         longestV = std::max(longestV, edge(i * row + j, (i + 1) * row + j));
       }
   }
+  // What halving the piece would save: its count goes with the product of
+  // its longest edges along u and v; each half has its own.
+  {
+    const int half = testRate / 2;
+    auto len = [&](size_t a, size_t b) {
+      if (!ok[a] || !ok[b]) return 0.0;
+      const double l = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
+      return std::isfinite(l) ? std::min(l, s_.maxEdge) : s_.maxEdge;
+    };
+    // Longest u and v edges over rows [j0, j1] x columns [i0, i1] of vertices.
+    auto longest = [&](int i0, int i1, int j0, int j1, double* u, double* v) {
+      *u = *v = 0.0;
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          if (i < i1) *u = std::max(*u, len(size_t(j * row + i), size_t(j * row + i + 1)));
+          if (j < j1) *v = std::max(*v, len(size_t(j * row + i), size_t((j + 1) * row + i)));
+        }
+    };
+    double u, v, ua, va, ub, vb;
+    longest(0, testRate, 0, testRate, &u, &v);
+    if (u > 0.0 && v > 0.0 && half > 0) {
+      longest(0, half, 0, testRate, &ua, &va);
+      longest(half, testRate, 0, testRate, &ub, &vb);
+      density->gainU = 1.0 - (ua * va + ub * vb) / (2.0 * u * v);
+      longest(0, testRate, 0, half, &ua, &va);
+      longest(0, testRate, half, testRate, &ub, &vb);
+      density->gainV = 1.0 - (ua * va + ub * vb) / (2.0 * u * v);
+    }
+  }
   const double side = std::sqrt(piece.info->shadingRate);
   const bool binary = piece.info->binaryDice;
   // However small on screen, a curved root gets enough micropolygons to
@@ -576,9 +610,13 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       if (!spans && surface && leaves.size() + level.size() + next.size() < kPlanPieces) {
         const primitives::ParamRange& r = surface->Range();
         const double nu = count(d->rawU * (r.u1 - r.u0)), nv = count(d->rawV * (r.v1 - r.v0));
-        if (nu * nv > s_.gridSize && std::max(nu, nv) >= 2.0) {
+        // Halved while it asks for more than a grid, or while its rate
+        // varies so much across it that halving saves a good share.
+        const bool uneven = nu * nv >= kMinUnevenSplit && std::max(d->gainU, d->gainV) > kUnevenGain;
+        if ((nu * nv > s_.gridSize && std::max(nu, nv) >= 2.0) || uneven) {
           const size_t first = next.size();
-          SplitInto(p, nu >= nv ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
+          const bool alongU = nu * nv > s_.gridSize ? nu >= nv : d->gainU >= d->gainV;
+          SplitInto(p, alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
                     p.eyeSplits, next);
           if (sides.Allow(next, first)) continue;
           // A cut off its sides' lattices would leave a neighbour's vertex

@@ -36,6 +36,8 @@ struct RootDensity {
   double u = 1.0, v = 1.0;
   /// As measured, before rounding to the rates u, v are (per unit parameter).
   double rawU = 1.0, rawV = 1.0;
+  /// The share of its micropolygons halving it along u (v) would save.
+  double gainU = 0.0, gainV = 0.0;
 };
 
 /// Where a planned leaf shares an edge with another leaf: along u at

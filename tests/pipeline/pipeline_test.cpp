@@ -157,6 +157,27 @@ const std::string kCrackOptions =
     "Format 128 128 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
     "Option \"limits\" \"gridsize\" [16]\nShadingRate 0.5\nWorldBegin\nSurface \"constant\"\n";
 
+TEST(Dicing, EachGridDicesAtTheRateItsOwnSizeOnScreenNeeds) {
+  // A strip x in [-1, 1] of the plane y = -1 from z = 1 to z = 100, fov 90
+  // over 256 x 256 pixels (128 pixels per unit of the screen window): it
+  // projects to x' = x / z, y' = -1 / z, whose Jacobian is 1 / z^3, so its
+  // area on screen is the integral of 2 / z^3 over [1, 100] = 1 - 1e-4
+  // units, 16382 pixels, all inside the image. Near its near edge it is 256
+  // pixels wide, at its far edge 2.6: one rate for all of it would dice
+  // millions of micropolygons. No micropolygon of ShadingRate 1 covers more
+  // than a pixel, so at least 16382 are needed; grids diced at their own
+  // rates stay within twice that.
+  const double area = (1.0 - 1e-4) * 128.0 * 128.0;
+  Image image = Render("Format 256 256 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" [90]\n"
+                       "ShadingRate 1\nWorldBegin\nSurface \"constant\"\n"
+                       "Patch \"bilinear\" \"P\" [-1 -1 1  1 -1 1  -1 -1 100  1 -1 100]\nWorldEnd\n");
+  EXPECT_GE(double(image.stats.micropolygons), area);
+  EXPECT_LE(double(image.stats.micropolygons), 2.0 * area);
+  EXPECT_NEAR(image.AlphaSum(), area, 0.01 * area);
+  // Every grid holds at most the grid size (256).
+  EXPECT_LE(double(image.stats.micropolygons), 256.0 * double(image.stats.grids));
+}
+
 TEST(Pipeline, NoCracksInASphere) {
   // Orthographic [-1,1]^2 over 128 pixels: radius 0.8 = 51.2 px; pole and seam toward the eye.
   Image image = Render(kCrackOptions + "Translate 0 0 3\nRotate 30 1 1 0\nSphere 0.8 -0.8 0.8 360\nWorldEnd\n");
