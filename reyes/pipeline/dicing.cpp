@@ -25,11 +25,19 @@ constexpr size_t kPlanPieces = 1 << 16;
 /// surface in perspective, a sphere's band near its pole).
 constexpr double kMinUnevenSplit = 64.0;
 constexpr double kUnevenGain = 0.2;
+/// How far (pixels) a micropolygon's chord may stray from the surface seen
+/// side on, whatever the shading rate (a sphere's rim).
+constexpr double kFlatness = 0.05;
 /// Test grid of a part of a planned root (the root itself uses kTestRate).
 constexpr int kPieceTestRate = 4;
 /// The lattice two planned leaves share along an edge steps at most this
 /// many micropolygons of the coarser one, and more than half as many.
 constexpr double kLatticeSpacing = 4.0;
+/// ... and at most this many of the micropolygons its flatness needs
+/// (kFlatness), so that a seam across a silhouette does not notch it.
+constexpr double kFlatLatticeSpacing = 2.0;
+/// A shared edge's lattice is chosen per this many equal parts of it.
+constexpr int kLatticeParts = 1;
 /// The same for the lattice of a mesh face's side (RootSides), which the
 /// mesh's outline and silhouettes follow: at most two micropolygons.
 constexpr double kSideLatticeSpacing = 2.0;
@@ -110,6 +118,7 @@ double PowerOfTwoBelow(double x) {
 struct LeafDice {
   const primitives::ParametricSurface* surface = nullptr;
   double du = 1.0, dv = 1.0;
+  double peakU = 0.0, peakV = 0.0;  ///< the largest need per unit parameter (RootDensity::lengthU)
   /// The micropolygons it dices at du x dv (0 when not parametric).
   double Micropolygons() const {
     if (!surface) return 0.0;
@@ -219,6 +228,56 @@ struct Dicer::RootSides {
 };
 
 namespace {
+
+/// A piece's raster length along u (or v) as a function of the parameter:
+/// piecewise linear over its test intervals (RootDensity::lengthU), in
+/// micropolygon sides; each interval at least a thousandth of the longest,
+/// so that the inverse is defined everywhere.
+class Spacing {
+ public:
+  Spacing(const std::vector<double>& lengths, double lo, double hi) : lo_(lo), hi_(hi) {
+    double most = 0.0;
+    for (double l : lengths) most = std::max(most, l);
+    if (!(most > 0.0) || !std::isfinite(most) || !(hi > lo)) return;
+    cum_.push_back(0.0);
+    for (double l : lengths) {
+      step_.push_back(std::max(l, 1e-3 * most));
+      cum_.push_back(cum_.back() + step_.back());
+    }
+  }
+  bool Usable() const { return !step_.empty(); }
+  double At(double t) const {
+    const double x = (t - lo_) / (hi_ - lo_) * double(step_.size());
+    const size_t m = std::min(step_.size() - 1, static_cast<size_t>(std::max(0.0, std::floor(x))));
+    return cum_[m] + step_[m] * (x - double(m));
+  }
+  double Inverse(double y) const {
+    const size_t m = std::min(step_.size() - 1,
+                              static_cast<size_t>(std::upper_bound(cum_.begin(), cum_.end(), y) - cum_.begin()) - 1);
+    const double x = double(m) + (y - cum_[m]) / step_[m];
+    return lo_ + (hi_ - lo_) * x / double(step_.size());
+  }
+
+ private:
+  double lo_, hi_;
+  std::vector<double> step_, cum_;
+};
+
+/// The most micropolygons per unit parameter a measured piece over `range`
+/// needs along u (or v) anywhere in [lo, hi] (RootDensity::lengthU).
+double PeakNeed(const RootDensity& d, const primitives::ParamRange& range, bool alongU, bool flat, double lo,
+                double hi) {
+  const std::vector<double>& need = flat ? (alongU ? d.flatU : d.flatV) : (alongU ? d.lengthU : d.lengthV);
+  const double a = alongU ? range.u0 : range.v0, b = alongU ? range.u1 : range.v1;
+  if (need.empty() || !(b > a)) return 0.0;
+  const double m = double(need.size()), width = (b - a) / m;
+  double most = 0.0;
+  for (size_t k = 0; k < need.size(); ++k) {
+    const double k0 = a + width * double(k), k1 = a + width * double(k + 1);
+    if (k1 >= lo && k0 <= hi) most = std::max(most, need[k] / width);
+  }
+  return most;
+}
 
 /// Every pair of parts that share a stretch of edge: per line, the sides
 /// ending there and the sides starting there, each sorted, swept together
@@ -408,6 +467,68 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   if (onScreenOnly && longestU == 0.0 && longestV == 0.0) return nullptr;
   density->u = rate(longestU, extentU, turnsU, &density->rawU);
   density->v = rate(longestV, extentV, turnsV, &density->rawV);
+  // What each test interval along u (v) needs, in micropolygons, for a
+  // planned leaf's spacing (Plan): its longest raster length over the
+  // micropolygon side, and at least enough that a micropolygon's chord
+  // strays at most kFlatness pixels from the surface, seen side on (a
+  // silhouette): an interval of chord c pixels (not foreshortened) turning
+  // by an angle a strays about c a / 8, so it needs sqrt(c a / (8 kFlatness)).
+  density->lengthU.assign(size_t(testRate), 0.0);
+  density->lengthV.assign(size_t(testRate), 0.0);
+  density->flatU.assign(size_t(testRate), 0.0);
+  density->flatV.assign(size_t(testRate), 0.0);
+  {
+    std::vector<Vec3> P(n);
+    std::vector<double> scale(n, 0.0);  // raster pixels per camera-space unit across the view at each vertex
+    for (size_t k = 0; k < n; ++k) {
+      P[k] = Vec3(testGrid_.P[k], testGrid_.P[n + k], testGrid_.P[2 * n + k]);
+      if (!ok[k]) continue;
+      const double d = 1e-3 * std::max(glm::length(P[k]), 1e-30);
+      const Vec4 hx = s_.rasterFromCamera.TransformHPoint(Vec4(P[k] + Vec3(d, 0.0, 0.0), 1.0));
+      const Vec4 hy = s_.rasterFromCamera.TransformHPoint(Vec4(P[k] + Vec3(0.0, d, 0.0), 1.0));
+      if (hx.w == 0.0 || hy.w == 0.0) continue;
+      const double sx = std::hypot(hx.x / hx.w - rx[k], hx.y / hx.w - ry[k]) / d;
+      const double sy = std::hypot(hy.x / hy.w - rx[k], hy.y / hy.w - ry[k]) / d;
+      if (std::isfinite(sx + sy)) scale[k] = std::max(sx, sy);
+    }
+    auto len = [&](size_t a, size_t b) {
+      if (!ok[a] || !ok[b]) return 0.0;
+      const double l = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
+      return std::isfinite(l) ? std::min(l, s_.maxEdge) : s_.maxEdge;
+    };
+    auto angle = [&](size_t a, size_t b, size_t c) {  // the turn at b between edges ab and bc
+      const Vec3 e0 = P[b] - P[a], e1 = P[c] - P[b];
+      const double l0 = glm::length(e0), l1 = glm::length(e1);
+      if (!(l0 > 0.0) || !(l1 > 0.0) || !std::isfinite(l0 + l1)) return 0.0;
+      return std::acos(std::clamp(glm::dot(e0, e1) / (l0 * l1), -1.0, 1.0));
+    };
+    // Along a line of the test grid, vertex t of `count` + 1 at index at(t).
+    auto line = [&](auto at, int count, std::vector<double>& need, std::vector<double>& flatNeed) {
+      for (int t = 0; t < count; ++t) {
+        const size_t a = at(t), b = at(t + 1);
+        double turn = 0.0;
+        if (t > 0) turn += 0.5 * angle(at(t - 1), a, b);
+        if (t + 1 < count) turn += 0.5 * angle(a, b, at(t + 2));
+        if (t == 0 || t + 1 == count) turn *= 2.0;
+        const double chord = glm::length(P[b] - P[a]) * 0.5 * (scale[a] + scale[b]);
+        double flat = std::sqrt(std::max(0.0, chord * turn) / (8.0 * kFlatness));
+        if (!std::isfinite(flat)) flat = 0.0;
+        need[size_t(t)] = std::max({need[size_t(t)], len(a, b) / side, std::min(flat, s_.maxEdge)});
+        flatNeed[size_t(t)] = std::max(flatNeed[size_t(t)], std::min(flat, s_.maxEdge));
+      }
+    };
+    for (int j = 0; j < row; ++j) {
+      line([&](int t) { return size_t(j * row + t); }, testRate, density->lengthU, density->flatU);
+      line([&](int t) { return size_t(t * row + j); }, testRate, density->lengthV, density->flatV);
+    }
+    double sumU = 0.0, sumV = 0.0;
+    for (double l : density->lengthU) sumU += l;
+    for (double l : density->lengthV) sumV += l;
+    density->rawU = std::max(density->rawU, std::min(sumU, kMaxRootRate) / std::max(extentU, 1e-300));
+    density->rawV = std::max(density->rawV, std::min(sumV, kMaxRootRate) / std::max(extentV, 1e-300));
+  }
+  density->turnsU = std::ceil(turnsU - 0.01) / std::max(extentU, 1e-300);
+  density->turnsV = std::ceil(turnsV - 0.01) / std::max(extentV, 1e-300);
   if (const int fixedU = piece.prim->FixedRateU(); fixedU > 0) density->u = fixedU / std::max(extentU, 1e-300);
   // However a root bends in raster space, it dices at most its budget.
   const double budget = MicropolygonBudget(piece);
@@ -418,6 +539,10 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
     density->v = PowerOfTwoAtMost(std::max(1.0, density->v * f));
     density->rawU *= f;
     density->rawV *= f;
+    for (double& l : density->lengthU) l *= f;
+    for (double& l : density->lengthV) l *= f;
+    density->turnsU *= f;
+    density->turnsV *= f;
     ++count_.overBudget;
   }
   return density;
@@ -642,16 +767,25 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     l.surface = dynamic_cast<const primitives::ParametricSurface*>(leaves[i].prim.get());
     l.du = measured[i]->rawU;
     l.dv = measured[i]->rawV;
+    // The densest its need gets along u (v), per unit parameter.
+    if (l.surface) {
+      const primitives::ParamRange& r = l.surface->Range();
+      for (double need : measured[i]->lengthU)
+        l.peakU = std::max(l.peakU, need * double(measured[i]->lengthU.size()) / (r.u1 - r.u0));
+      for (double need : measured[i]->lengthV)
+        l.peakV = std::max(l.peakV, need * double(measured[i]->lengthV.size()) / (r.v1 - r.v0));
+    }
   }
   // All the parts together dice at most the budget of one root.
   double total = 0.0;
   for (const LeafDice& l : dice) total += l.Micropolygons();
   const double budget = leaves.empty() ? 0.0 : MicropolygonBudget(leaves.front());
+  double planScale = 1.0;
   if (total > budget) {
-    const double f = std::sqrt(budget / total);
+    planScale = std::sqrt(budget / total);
     for (LeafDice& l : dice) {
-      l.du *= f;
-      l.dv *= f;
+      l.du *= planScale;
+      l.dv *= planScale;
     }
     ++count_.overBudget;
   }
@@ -666,14 +800,25 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   const std::vector<SharedEdge> edges = SharedEdges(dice, closure);
   std::vector<std::vector<LatticeSnap>> snapsOf(leaves.size());
   for (const SharedEdge& e : edges) {
-    const double da = e.alongU ? dice[e.a].du : dice[e.a].dv, db = e.alongU ? dice[e.b].du : dice[e.b].dv;
+    // Per eighth of the shared stretch, as fine as either side needs there
+    // (a seam across a silhouette keeps the silhouette's flatness, and is
+    // coarser where the surface faces the eye).
     const double length = e.hi - e.lo;
-    double step = PowerOfTwoBelow(kLatticeSpacing / std::max(std::min(da, db), 1e-300));
-    // Exactly divides the stretch, whose ends are on the lattice.
-    step = LatticeStep(step, e.lo, length);
-    if (!(step > 0.0)) continue;
-    snapsOf[e.a].push_back({e.alongU, e.lineA, e.lo, e.hi, step});
-    snapsOf[e.b].push_back({e.alongU, e.lineB, e.lo, e.hi, step});
+    const int parts = length >= 8.0 * 1e-300 ? kLatticeParts : 1;
+    for (int part = 0; part < parts; ++part) {
+      const double lo = e.lo + length * part / parts, hi = part + 1 == parts ? e.hi : e.lo + length * (part + 1) / parts;
+      auto peak = [&](bool flat) {
+        return std::max(PeakNeed(*measured[e.a], dice[e.a].surface->Range(), e.alongU, flat, lo, hi),
+                        PeakNeed(*measured[e.b], dice[e.b].surface->Range(), e.alongU, flat, lo, hi));
+      };
+      const double wanted =
+          std::min(kLatticeSpacing / std::max(peak(false), 1e-300), kFlatLatticeSpacing / std::max(peak(true), 1e-300));
+      // Exactly divides the stretch, whose ends are on the lattice.
+      const double step = LatticeStep(PowerOfTwoBelow(wanted), lo, hi - lo);
+      if (!(step > 0.0)) continue;
+      snapsOf[e.a].push_back({e.alongU, e.lineA, lo, hi, step});
+      snapsOf[e.b].push_back({e.alongU, e.lineB, lo, hi, step});
+    }
   }
   for (size_t i = 0; i < leaves.size(); ++i)
     if (dice[i].surface) sides.AddSnaps(dice[i].surface->Range(), snapsOf[i]);
@@ -702,16 +847,35 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       }
       std::sort(points.begin(), points.end());
       points.erase(std::unique(points.begin(), points.end()), points.end());
-      // Each gap at the leaf's own density (binary: power-of-two counts of
-      // power-of-two gaps, an even lattice).
+      // Each gap at the leaf's own rate, its vertices spaced evenly on screen
+      // (by the test intervals' lengths: a plane in perspective gets rows
+      // closer together far away). Binary: power-of-two counts of
+      // power-of-two gaps, an even lattice.
+      const RootDensity& d = *measured[i];
+      const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
       const double density = alongU ? dice[i].du : dice[i].dv;
+      const double turns = (alongU ? d.turnsU : d.turnsV) * planScale;
       std::vector<double>& out = alongU ? lattice->u : lattice->v;
+      const Spacing spacing(alongU ? d.lengthU : d.lengthV, lo, hi);
       for (size_t g = 0; g + 1 < points.size(); ++g) {
         const double p = points[g], q = points[g + 1];
-        const int parts = static_cast<int>(std::min(count(density * (q - p)), kMaxRootRate));
-        for (int k = 0; k < parts; ++k) {
-          const double f = double(k) / parts;
-          out.push_back((1.0 - f) * p + f * q);
+        if (binary || !spacing.Usable()) {
+          const int parts = static_cast<int>(std::min(count(density * (q - p)), kMaxRootRate));
+          for (int k = 0; k < parts; ++k) {
+            const double f = double(k) / parts;
+            out.push_back((1.0 - f) * p + f * q);
+          }
+          continue;
+        }
+        const double lp = spacing.At(p), lq = spacing.At(q);
+        const int parts = static_cast<int>(
+            std::min(std::max(count((lq - lp) * planScale), count(turns * (q - p))), kMaxRootRate));
+        out.push_back(p);
+        for (int k = 1; k < parts; ++k) {
+          double t = spacing.Inverse(lp + (lq - lp) * k / parts);
+          // Strictly inside the gap and increasing, whatever the rounding.
+          if (!(t > out.back()) || !(t < q)) t = out.back() + (q - out.back()) / (parts - k + 1);
+          out.push_back(t);
         }
       }
       out.push_back(points.back());

@@ -7,12 +7,17 @@
 // small test grid projected to raster space) asks for more than one grid.
 // Each leaf then dices at the counts its own size on screen needs, not at
 // one density for the whole root, so micropolygons stay close to what the
-// shading rate asks (--stats prints the ratio).
+// shading rate asks (--stats prints the ratio). Within a leaf the rows and
+// columns are spaced by what each stretch of it needs: its length on screen
+// over the micropolygon side, and enough micropolygons that a chord strays
+// at most kFlatness (1/20) pixel from the surface seen side on, so that a
+// silhouette stays round where the rows are foreshortened. A piece whose
+// need varies so much across it that halving saves a fifth is halved too.
 //
 // Seams. Two leaves that share an edge dice different counts along it. Both
 // put, among their vertices there, one power-of-two lattice of the edge
-// (LatticeSnap: between kLatticeSpacing / 2 and kLatticeSpacing
-// micropolygons of the coarser one), filling the gaps at their own rate
+// (LatticeSnap: a step of at most 4 micropolygons of what either needs
+// there, and at most 2 of what its flatness needs), filling the gaps at their own rate
 // (ParametricSurface::Lattice); after displacement SnapToLattice moves the
 // vertices between two lattice points onto the straight line between the
 // lattice vertices. The lattice vertices are the same parameters, so the

@@ -38,6 +38,12 @@ struct RootDensity {
   double rawU = 1.0, rawV = 1.0;
   /// The share of its micropolygons halving it along u (v) would save.
   double gainU = 0.0, gainV = 0.0;
+  /// Along u (v): the longest raster length of each test interval, in
+  /// micropolygon sides, and the count per unit parameter the curvature asks.
+  std::vector<double> lengthU, lengthV;
+  /// Of those, what the flatness alone asks (kFlatness in dicing.cpp).
+  std::vector<double> flatU, flatV;
+  double turnsU = 0.0, turnsV = 0.0;
 };
 
 /// Where a planned leaf shares an edge with another leaf: along u at

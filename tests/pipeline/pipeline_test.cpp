@@ -178,6 +178,21 @@ TEST(Dicing, EachGridDicesAtTheRateItsOwnSizeOnScreenNeeds) {
   EXPECT_LE(double(image.stats.micropolygons), 256.0 * double(image.stats.grids));
 }
 
+TEST(Dicing, SilhouettesStayRoundAtACoarseShadingRate) {
+  // Orthographic [-1,1]^2 over 128 pixels, a sphere of radius 0.6 (38.4 px)
+  // seen from the side, at ShadingRate 16 (micropolygons 4 px across). On
+  // screen the rows near its rim are thin, but they turn fast: a polygon of
+  // n sides inscribed in the outline covers n sin(2 pi / n) / (2 pi) of the
+  // disk (97.4% for the 16 sides a full turn at least gets). Dicing keeps
+  // each chord within kFlatness (1/20 pixel) of the surface seen side on,
+  // so the disk's area, pi r^2, is covered within 0.5%.
+  const double r = 0.6 * 64.0, area = kPi * r * r;
+  Image image = Render("Format 128 128 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                       "ShadingRate 16\nWorldBegin\nSurface \"constant\"\nTranslate 0 0 3\nRotate 90 1 0 0\n"
+                       "Sphere 0.6 -0.6 0.6 360\nWorldEnd\n");
+  EXPECT_NEAR(image.AlphaSum(), area, 0.005 * area);
+}
+
 TEST(Pipeline, NoCracksInASphere) {
   // Orthographic [-1,1]^2 over 128 pixels: radius 0.8 = 51.2 px; pole and seam toward the eye.
   Image image = Render(kCrackOptions + "Translate 0 0 3\nRotate 30 1 1 0\nSphere 0.8 -0.8 0.8 360\nWorldEnd\n");
