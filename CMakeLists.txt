@@ -30,6 +30,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
+find_package(TIFF REQUIRED)  # the TIFF displays (hider/)
+find_package(PNG REQUIRED)   # the PNG displays (hider/)
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian's OpenImageIO package names /usr/include/opencv4 among its include
 # directories without depending on OpenCV; drop include directories that do

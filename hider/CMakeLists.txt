@@ -5,13 +5,15 @@ add_library(hider
   filter.cpp
   frame.cpp
   hider.cpp
+  png_file.cpp
   quantize.cpp
   sampler.cpp
   shaded_grid.cpp
+  tiff_file.cpp
 )
 target_link_libraries(hider
   PUBLIC reyes_core
-  PRIVATE OpenEXR::OpenEXR Imath::Imath reyes_oiio_loader TBB::tbb)
+  PRIVATE OpenEXR::OpenEXR Imath::Imath TIFF::TIFF PNG::PNG TBB::tbb)
 
 
 if(REYES_FUZZ)

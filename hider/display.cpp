@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "oiio/loader.h"
+#include "hider/image_file.h"
 
 namespace hider {
 namespace {
@@ -169,21 +169,16 @@ class ExrDisplay final : public Display {
   std::vector<half> halfBuffer_;
 };
 
-// ---------------------------------------------------------- OpenImageIO
+// ------------------------------------------------------- TIFF and PNG
 
-// Buffers the image and writes it at Close through the OpenImageIO module,
-// which it loads when it is created (so that a display that cannot be
-// written is rejected before the render).
-class OiioDisplay final : public Display {
+// Buffers the image and writes it at Close as a TIFF (libtiff) or a PNG
+// (libpng), image_file.h.
+class BufferedDisplay final : public Display {
  public:
-  OiioDisplay(const DisplaySpec& spec, std::string format, std::string path, bool announce,
-              bool depthMap = false)
-      : spec_(spec), format_(std::move(format)), path_(std::move(path)), announce_(announce),
-        depthMap_(depthMap) {
-    std::string error;
-    module_ = reyes_oiio::Load(&error);
-    if (!module_) throw std::runtime_error(error);
-  }
+  enum class Format { Tiff, Png };
+
+  BufferedDisplay(const DisplaySpec& spec, Format format, std::string path, bool announce, bool depthMap = false)
+      : spec_(spec), format_(format), path_(std::move(path)), announce_(announce), depthMap_(depthMap) {}
 
   void Open(const Frame& frame) override {
     channels_ = SelectChannels(frame, spec_.mode);
@@ -212,28 +207,24 @@ class OiioDisplay final : public Display {
     if (!open_) return;
     open_ = false;
     const int nc = int(channels_.size());
-    reyes_oiio::ImageFile image;
-    image.format = format_;
+    ImageFile image;
     image.width = crop_.Width();
     image.height = crop_.Height();
     image.x = crop_.x0;
     image.y = crop_.y0;
     image.fullWidth = xRes_;
     image.fullHeight = yRes_;
-    for (int c = 0; c < nc; ++c) {
-      image.channels.push_back(channels_[std::size_t(c)].name);
+    image.channels = nc;
+    for (int c = 0; c < nc; ++c)
       if (channels_[std::size_t(c)].name == "A") image.alphaChannel = c;
-      if (channels_[std::size_t(c)].depth) image.zChannel = c;
-    }
     if (depthMap_) {
-      image.hasMatrices = true;
       image.worldToCamera = spec_.worldToCamera.data();
       image.worldToScreen = spec_.worldToScreen.data();
     }
     std::vector<unsigned char> bytes;
     std::vector<unsigned short> shorts;
     if (quantize_.IsFloat()) {
-      image.pixel = reyes_oiio::ImageFile::Pixel::Float;
+      image.pixel = ImageFile::Pixel::Float;
       image.pixels = image_.data();
     } else {
       const std::size_t count = image_.size();
@@ -247,19 +238,19 @@ class OiioDisplay final : public Display {
       if (quantize_.IntegerBytes() == 1) {
         bytes.resize(count);
         for (std::size_t i = 0; i < count; ++i) bytes[i] = (unsigned char)std::clamp(code(i), 0, 255);
-        image.pixel = reyes_oiio::ImageFile::Pixel::UInt8;
+        image.pixel = ImageFile::Pixel::UInt8;
         image.pixels = bytes.data();
       } else {
         shorts.resize(count);
         for (std::size_t i = 0; i < count; ++i) shorts[i] = (unsigned short)std::clamp(code(i), 0, 65535);
-        image.pixel = reyes_oiio::ImageFile::Pixel::UInt16;
+        image.pixel = ImageFile::Pixel::UInt16;
         image.pixels = shorts.data();
       }
     }
     const std::string temp = TemporaryPathFor(path_);
-    image.path = temp;
     std::string error;
-    if (!module_->writeImage(image, &error)) {
+    const bool written = format_ == Format::Tiff ? WriteTiff(temp, image, &error) : WritePng(temp, image, &error);
+    if (!written) {
       RemoveQuietly(temp);
       throw std::runtime_error("display " + path_ + ": " + error);
     }
@@ -276,10 +267,10 @@ class OiioDisplay final : public Display {
 
  private:
   DisplaySpec spec_;
-  std::string format_, path_;
+  Format format_;
+  std::string path_;
   bool announce_;
   bool depthMap_;
-  const reyes_oiio::Module* module_ = nullptr;
   bool open_ = false;
   std::vector<OutputChannel> channels_;
   PixelRect crop_;
@@ -349,17 +340,17 @@ std::vector<OutputChannel> SelectChannels(const Frame& frame, std::string_view m
 std::unique_ptr<Display> CreateDisplay(const DisplaySpec& spec) {
   const std::string type = Lower(spec.type);
   if (type == "openexr" || type == "exr") return std::make_unique<ExrDisplay>(spec);
-  if (type == "tiff" || type == "file") return std::make_unique<OiioDisplay>(spec, "tiff", spec.name, false);
-  if (type == "png") return std::make_unique<OiioDisplay>(spec, "png", spec.name, false);
+  if (type == "tiff" || type == "file") return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Tiff, spec.name, false);
+  if (type == "png") return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Png, spec.name, false);
   if (type == "framebuffer") {
     const std::string path = EndsWith(Lower(spec.name), ".png") ? spec.name : spec.name + ".png";
-    return std::make_unique<OiioDisplay>(spec, "png", path, true);
+    return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Png, path, true);
   }
   if (type == "zfile" || type == "shadow") {
     DisplaySpec depth = spec;
     depth.mode = "z";
     depth.depthQuantize = QuantizeSpec{0, 0, 0, 0.0f};
-    return std::make_unique<OiioDisplay>(depth, "tiff", spec.name, false, true);
+    return std::make_unique<BufferedDisplay>(depth, BufferedDisplay::Format::Tiff, spec.name, false, true);
   }
   throw std::invalid_argument("display: unknown type \"" + spec.type + "\"");
 }

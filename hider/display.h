@@ -12,10 +12,9 @@
 //                     Data window = crop window, display window = the image.
 //                     Close writes any tile never delivered (an interrupted
 //                     render) as zeros, so the file is complete and valid.
-//   "tiff", "file"    TIFF through OpenImageIO (the module of oiio/module.h,
-//                     loaded when the display is created), buffered, written
-//                     at Close.
-//   "png"             PNG through OpenImageIO, buffered, written at Close.
+//   "tiff", "file"    TIFF through libtiff, buffered, written at Close
+//                     (image_file.h says what the file holds).
+//   "png"             PNG through libpng, buffered, written at Close.
 //   "framebuffer"     a PNG at NAME.png (NAME if it ends in .png), and prints
 //                     where it went.
 //   "zfile", "shadow" a float TIFF of camera-space depth (Z only, whatever
@@ -85,9 +84,7 @@ class Display {
 };
 
 /// Creates the driver for spec.type; throws std::invalid_argument for an
-/// unknown type, std::runtime_error (naming the module and why) when the
-/// OpenImageIO module a TIFF, PNG, framebuffer or depth-map display needs
-/// cannot be loaded.
+/// unknown type. No driver needs OpenImageIO.
 std::unique_ptr<Display> CreateDisplay(const DisplaySpec& spec);
 
 /// A unique temporary name in the directory of `path` (hidden, same filesystem).

@@ -4,7 +4,6 @@
 # it, so that neither the renderer nor the libraries the tests link depend
 # on OpenImageIO's ~250 shared libraries.
 add_library(reyes_oiio MODULE
-  image_file.cpp
   make_texture.cpp
   module.cpp
   texture_cache.cpp

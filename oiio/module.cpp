@@ -10,7 +10,6 @@ extern "C" __attribute__((visibility("default"))) const reyes_oiio::Module* reye
     m.makeCubeFace = reyes_oiio::MakeCubeFace;
     m.makeShadow = reyes_oiio::MakeShadow;
     m.filterName = reyes_oiio::FilterName;
-    m.writeImage = reyes_oiio::WriteImage;
     return m;
   }();
   return &table;

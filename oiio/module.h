@@ -1,10 +1,11 @@
 #pragma once
 // The OpenImageIO module. Everything the renderer does through OpenImageIO
-// (reading texture, environment and shadow maps, making texture files,
-// writing TIFF and PNG images) is built into the shared module `reyes_oiio`,
-// which oiio/loader.h opens the first time a render needs it. A render that
-// writes only OpenEXR and reads no map never maps OpenImageIO and the ~250
-// libraries it pulls in.
+// (reading texture, environment and shadow maps, making texture files) is
+// built into the shared module `reyes_oiio`, which oiio/loader.h opens the
+// first time a render needs it. A render that reads no map and makes none
+// never maps OpenImageIO and the ~250 libraries it pulls in, whatever its
+// displays (the TIFF and PNG ones write through libtiff and libpng,
+// hider/image_file.h).
 //
 // The module exports one C symbol, kEntryPoint, returning the table below.
 // The renderer and the module are built together from this header, so the
@@ -13,7 +14,6 @@
 
 #include <memory>
 #include <string>
-#include <vector>
 
 namespace reyes_oiio {
 
@@ -74,24 +74,8 @@ struct MakeSettings {
 /// What MakeFromImage makes.
 enum class MakeMode { Texture, LatLong };
 
-/// An image to write in one go.
-struct ImageFile {
-  std::string path;
-  std::string format;  ///< OpenImageIO format name: "tiff", "png"
-  enum class Pixel { Float, UInt8, UInt16 } pixel = Pixel::Float;
-  int width = 0, height = 0;          ///< the pixels given
-  int x = 0, y = 0;                   ///< where they sit in the image (data window origin)
-  int fullWidth = 0, fullHeight = 0;  ///< the image (display window, at 0,0)
-  std::vector<std::string> channels;  ///< names, in the order of the interleaved values
-  int alphaChannel = -1, zChannel = -1;
-  const void* pixels = nullptr;  ///< width * height * channels values of type `pixel`, row by row
-  bool hasMatrices = false;      ///< store worldToCamera and worldToScreen ("worldtocamera", "worldtoscreen")
-  const float* worldToCamera = nullptr;
-  const float* worldToScreen = nullptr;
-};
-
 /// The version of the table below; bump it with any change to this header.
-inline constexpr int kModuleVersion = 1;
+inline constexpr int kModuleVersion = 2;
 
 /// The module's functions. Failures return false (or null) with *error set.
 struct Module {
@@ -108,8 +92,6 @@ struct Module {
   bool (*makeShadow)(const std::string& in, const std::string& out, std::string* error);
   /// The OpenImageIO filter of an RI filter name ("" when there is none).
   std::string (*filterName)(const std::string& riName);
-  /// Writes an image file (to image.path as given: the caller renames).
-  bool (*writeImage)(const ImageFile& image, std::string* error);
 };
 
 /// The name of the module's one exported function, `const Module* F()`.

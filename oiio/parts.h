@@ -16,6 +16,5 @@ bool MakeCubeFace(const std::string faces[6], const std::string& out, float fovD
                   const MakeSettings& settings, std::string* error);
 bool MakeShadow(const std::string& in, const std::string& out, std::string* error);
 std::string FilterName(const std::string& riName);
-bool WriteImage(const ImageFile& image, std::string* error);
 
 }  // namespace reyes_oiio

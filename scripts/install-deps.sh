@@ -9,6 +9,7 @@ packages=(
   clang libclang-rt-14-dev            # sanitizer and libFuzzer builds
   zlib1g-dev libtbb-dev libglm-dev libfmt-dev libcli11-dev
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
+  libtiff-dev libpng-dev              # the TIFF and PNG displays
   libosd-dev libmcpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core                   # labels in the gallery contact sheet

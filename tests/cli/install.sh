@@ -98,15 +98,21 @@ out=$("$p/bin/slshade" --print Ci installmark 2>&1)
 out=$("$p/bin/slshade" --param Kd=0.3 --param Ks=0.1 --light "distantlight intensity=2" --print Ci plastic 2>&1)
 [ "$out" = "0.8 0.8 0.8" ] && ok || bad "slshade plastic under distantlight: $out"
 
-# The installed module serves the displays that need OpenImageIO; it is the
-# moved prefix's: a broken one there is named in the error.
+# The installed module serves what needs OpenImageIO (here MakeTexture of
+# a binary PPM); it is the moved prefix's: a broken one there is named in
+# the error. A TIFF display needs no module: it is written all the same.
+printf 'P6\n2 2\n255\n' >in.ppm
+printf '\x33\x66\xcc\x33\x66\xcc\x33\x66\xcc\x33\x66\xcc' >>in.ppm
+printf 'MakeTexture "in.ppm" "in.tx" "clamp" "clamp" "box" 1 1\n' >make.rib
+out=$("$p/bin/reyes" make.rib 2>&1); rc=$?
+[ $rc -eq 0 ] && [ -s in.tx ] && ok || bad "MakeTexture from the install: rc=$rc $out"
 sed 's/Display "mark.exr" "openexr"/Display "mark.tif" "tiff"/' mark.rib >tiff.rib
-out=$("$p/bin/reyes" tiff.rib 2>&1); rc=$?
-[ $rc -eq 0 ] && [ -s mark.tif ] && ok || bad "tiff display from the install: rc=$rc $out"
 printf 'not a shared library\n' >"$p/lib/reyes/libreyes_oiio.so"
-out=$("$p/bin/reyes" tiff.rib 2>&1); rc=$?
+out=$("$p/bin/reyes" make.rib 2>&1); rc=$?
 [ $rc -eq 1 ] && grep -q "cannot load the OpenImageIO module \"$p/lib/reyes/libreyes_oiio.so\"" <<<"$out" && ok ||
   bad "a broken installed module: rc=$rc $out"
+out=$("$p/bin/reyes" tiff.rib 2>&1); rc=$?
+[ $rc -eq 0 ] && [ -s mark.tif ] && ok || bad "tiff display from the install, broken module: rc=$rc $out"
 
 # The shaders searched are the moved prefix's, not the source tree's: once
 # plastic is gone from there, it is not found, and the error names that path.

@@ -41,21 +41,20 @@ out=$("$reyes" --quiet --shaderpath "$tmp" "$tmp/scene.rib" 2>&1); rc=$?
 rm -f "$tmp/out.exr" "$tmp/out.tif" "$tmp/in.tx"
 
 # With REYES_OIIO_MODULE naming a file that is not there, and one that is
-# not a module: MakeTexture, the TIFF display and the lookup fail with the
-# module's path and the loader's reason; the EXR is still written; exit 1,
-# no crash.
+# not a module: MakeTexture and the lookup fail with the module's path and
+# the loader's reason; the EXR and the TIFF (libtiff, no module) are still
+# written; exit 1, no crash.
 printf 'not a shared library\n' >"$tmp/junk.so"
 for module in "$tmp/none/libreyes_oiio.so" "$tmp/junk.so"; do
   out=$(REYES_OIIO_MODULE=$module "$reyes" --shaderpath "$tmp" "$tmp/scene.rib" 2>&1); rc=$?
   [ $rc -eq 1 ] && ok || bad "$module: rc=$rc (want 1) out=$out"
   n=$(grep -c "error: .*cannot load the OpenImageIO module \"$module\": " <<<"$out")
-  [ "$n" -eq 3 ] && ok || bad "$module: want 3 errors naming the module (MakeTexture, tiff display, texture maps), got $n: $out"
+  [ "$n" -eq 2 ] && ok || bad "$module: want 2 errors naming the module (MakeTexture, texture maps), got $n: $out"
   grep -q "MakeTexture: cannot load" <<<"$out" && ok || bad "$module: MakeTexture error: $out"
-  grep -q "Display \"$tmp/out.tif\": cannot load" <<<"$out" && ok || bad "$module: display error: $out"
   grep -q "texture maps: cannot load" <<<"$out" && ok || bad "$module: lookup error: $out"
-  [ -s "$tmp/out.exr" ] && [ ! -e "$tmp/out.tif" ] && [ ! -e "$tmp/in.tx" ] && ok ||
-    bad "$module: want out.exr only: $(ls "$tmp")"
-  rm -f "$tmp/out.exr"
+  [ -s "$tmp/out.exr" ] && [ -s "$tmp/out.tif" ] && [ ! -e "$tmp/in.tx" ] && ok ||
+    bad "$module: want out.exr and out.tif only: $(ls "$tmp")"
+  rm -f "$tmp/out.exr" "$tmp/out.tif"
 done
 out=$(REYES_OIIO_MODULE=$tmp/none.so "$reyes" "$tmp/scene.rib" 2>&1)
 grep -q "No such file" <<<"$out" && ok || bad "missing module: no dlerror reason: $out"
@@ -64,6 +63,21 @@ grep -q "No such file" <<<"$out" && ok || bad "missing module: no dlerror reason
 printf 'Display "%s/plain.exr" "openexr" "rgba"\nFormat 8 8 1\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\n' "$tmp" >"$tmp/plain.rib"
 out=$(REYES_OIIO_MODULE=$tmp/none.so "$reyes" "$tmp/plain.rib" 2>&1); rc=$?
 [ $rc -eq 0 ] && [ -s "$tmp/plain.exr" ] && [ -z "$out" ] && ok || bad "EXR-only render: rc=$rc out=$out"
+
+# Nor does one that writes TIFF, PNG, a framebuffer PNG and a depth map.
+cat >"$tmp/ldr.rib" <<RIB
+Display "$tmp/ldr.tif" "tiff" "rgba"
+Display "+$tmp/ldr.png" "png" "rgba"
+Display "+$tmp/view" "framebuffer" "rgb"
+Display "+$tmp/ldr.z" "zfile" "z"
+Format 8 8 1
+WorldBegin
+Sphere 1 -1 1 360
+WorldEnd
+RIB
+out=$(REYES_OIIO_MODULE=$tmp/none.so "$reyes" --quiet "$tmp/ldr.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && [ -s "$tmp/ldr.tif" ] && [ -s "$tmp/ldr.png" ] && [ -s "$tmp/view.png" ] && [ -s "$tmp/ldr.z" ] &&
+  ! grep -q 'cannot load' <<<"$out" && ok || bad "TIFF/PNG/zfile render without the module: rc=$rc out=$out"
 
 echo "oiio_module: $pass passed, $fail failed"
 [ $fail -eq 0 ]

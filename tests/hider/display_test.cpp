@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <filesystem>
 #include <limits>
@@ -339,6 +340,121 @@ TEST(Display, TiffAndPngAreQuantizedWithExposure) {
   EXPECT_NEAR(d.At(5, 5, "R"), 0.5f, 1e-6f);
   // TIFF keeps no channel names: depth is the fifth channel.
   EXPECT_EQ(d.pixels[(5 * std::size_t(d.spec.width) + 5) * 5 + 4], 1.0f);
+}
+
+}  // namespace
+
+namespace {
+
+// The TIFF and PNG displays (libtiff, libpng) keep the crop window's origin
+// and the full size as OpenImageIO reads them back: TIFF both, PNG the
+// origin only (PNG has no full size).
+TEST(Display, TiffAndPngKeepTheCropOriginForOpenImageIO) {
+  const ScopedDir scoped("ldr_crop");
+  const fs::path& dir = scoped.path;
+  AovScene scene;
+  hider::FrameOptions opt = AovOptions();
+  opt.aovs.clear();
+  opt.cropXMin = 0.3f;
+  opt.cropXMax = 0.8f;
+  opt.cropYMin = 0.2f;
+  opt.cropYMax = 0.9f;
+  const hider::PixelRect crop = hider::CropWindowPixels(40, 32, 0.3f, 0.8f, 0.2f, 0.9f);
+  ASSERT_GT(crop.x0, 0);
+  ASSERT_GT(crop.y0, 0);
+  hider::DisplaySpec tiff{(dir / "crop.tif").string(), "tiff", "rgba"};
+  tiff.colorQuantize = {0, 0, 0, 0.0f};
+  hider::DisplaySpec tiff16{(dir / "crop16.tif").string(), "tiff", "rgb"};
+  tiff16.colorQuantize = {65535, 0, 65535, 0.0f};
+  hider::DisplaySpec png{(dir / "crop.png").string(), "png", "rgba"};
+  png.colorQuantize = {255, 0, 255, 0.0f};
+  {
+    hider::Hider h(opt, {tiff, tiff16, png});
+    const hider::ShadedGrid grid = scene.plane.View();
+    h.Render([&](hider::Bucket& b) { b.Insert(grid); });
+  }
+  hider::FrameOptions fullOpt = opt;
+  fullOpt.cropXMin = fullOpt.cropYMin = 0.0f;
+  fullOpt.cropXMax = fullOpt.cropYMax = 1.0f;
+  const hider::Frame full(fullOpt);
+  const auto expected = hidertest::RenderImage(full, {scene.plane.View()});
+  for (const std::string& path : {tiff.name, tiff16.name}) {
+    const ReadImage img = Read(path);
+    EXPECT_EQ(img.spec.x, crop.x0) << path;
+    EXPECT_EQ(img.spec.y, crop.y0) << path;
+    EXPECT_EQ(img.spec.width, crop.Width()) << path;
+    EXPECT_EQ(img.spec.height, crop.Height()) << path;
+    EXPECT_EQ(img.spec.full_x, 0) << path;
+    EXPECT_EQ(img.spec.full_y, 0) << path;
+    EXPECT_EQ(img.spec.full_width, 40) << path;
+    EXPECT_EQ(img.spec.full_height, 32) << path;
+  }
+  const ReadImage f = Read(tiff.name);
+  EXPECT_EQ(f.spec.format, OIIO::TypeDesc::FLOAT);
+  EXPECT_EQ(f.spec.alpha_channel, 3);
+  EXPECT_EQ(f.spec.get_int_attribute("oiio:UnassociatedAlpha", 0), 0);
+  const ReadImage s = Read(tiff16.name);
+  EXPECT_EQ(s.spec.format, OIIO::TypeDesc::UINT16);
+  for (int y = crop.y0; y < crop.y1; ++y)
+    for (int x = crop.x0; x < crop.x1; ++x) {
+      const float r = hidertest::PixelOf(full, expected, x, y, hider::kChanR);
+      ASSERT_EQ(f.At(x, y, "R"), r) << x << "," << y;
+      const float code = std::floor(std::clamp(r, 0.0f, 1.0f) * 65535.0f + 0.5f);
+      ASSERT_EQ(std::lround(s.At(x, y, "R") * 65535.0f), long(code)) << x << "," << y;
+    }
+  const ReadImage p = Read(png.name);
+  EXPECT_EQ(p.spec.x, crop.x0);
+  EXPECT_EQ(p.spec.y, crop.y0);
+  EXPECT_EQ(p.spec.width, crop.Width());
+  EXPECT_EQ(p.spec.height, crop.Height());
+  EXPECT_EQ(p.spec.format, OIIO::TypeDesc::UINT8);
+}
+
+// A depth map ("zfile") is one float channel of camera-space depth that
+// OpenImageIO reads with its two matrices; a float PNG is written 8-bit.
+TEST(Display, DepthMapHoldsItsMatricesAndFloatPngIsEightBit) {
+  const ScopedDir scoped("zfile");
+  const fs::path& dir = scoped.path;
+  hider::FrameOptions opt = AovOptions();
+  opt.aovs.clear();
+  opt.filter = {"box", 1.0f, 1.0f};
+  const float colour[3] = {0.25f, 0.5f, 2.0f}, one[3] = {1, 1, 1};
+  auto plane = hidertest::Rectangle(-4, -4, 44, 36, 3.0f, 4, 4, colour, one);
+  const hider::ShadedGrid grid = plane.View();
+  hider::DisplaySpec z{(dir / "depth.z").string(), "zfile", "rgba"};
+  for (int i = 0; i < 16; ++i) {
+    z.worldToCamera[std::size_t(i)] = float(i) + 0.5f;
+    z.worldToScreen[std::size_t(i)] = -float(i) * 0.25f;
+  }
+  hider::DisplaySpec png{(dir / "float.png").string(), "png", "rgb"};
+  png.colorQuantize = {0, 0, 0, 0.0f};
+  {
+    hider::Hider h(opt, {z, png});
+    h.Render([&](hider::Bucket& b) { b.Insert(grid); });
+  }
+  auto in = OIIO::ImageInput::open(z.name);
+  ASSERT_TRUE(in) << OIIO::geterror();
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.nchannels, 1);
+  EXPECT_EQ(spec.format, OIIO::TypeDesc::FLOAT);
+  for (const char* name : {"worldtocamera", "worldtoscreen"}) {
+    const OIIO::ParamValue* m = spec.find_attribute(name, OIIO::TypeMatrix);
+    ASSERT_TRUE(m) << name;
+    const float* v = static_cast<const float*>(m->data());
+    for (int i = 0; i < 16; ++i)
+      EXPECT_EQ(v[i], std::string(name) == "worldtocamera" ? z.worldToCamera[std::size_t(i)]
+                                                             : z.worldToScreen[std::size_t(i)])
+          << name << " " << i;
+  }
+  in->close();
+  const ReadImage d = Read(z.name);
+  EXPECT_EQ(d.pixels[(5 * std::size_t(d.spec.width) + 5)], 3.0f);
+  const ReadImage p = Read(png.name);
+  EXPECT_EQ(p.spec.format, OIIO::TypeDesc::UINT8);
+  // 0.25 -> 64 (63.75 rounded), 0.5 -> 128, 2 clamped -> 255.
+  EXPECT_EQ(std::lround(p.At(5, 5, "R") * 255.0f), 64);
+  EXPECT_EQ(std::lround(p.At(5, 5, "G") * 255.0f), 128);
+  EXPECT_EQ(std::lround(p.At(5, 5, "B") * 255.0f), 255);
 }
 
 }  // namespace

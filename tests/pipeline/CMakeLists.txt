@@ -38,9 +38,11 @@ add_test(NAME pipeline.stats_profile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stats_profile.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
 
 # OpenImageIO is loaded only by renders that need it. Links no OpenImageIO
-# itself, so that /proc/self/maps shows what the renderer loaded.
+# itself (libtiff and libpng read the TIFF and PNG back), so that
+# /proc/self/maps shows what the renderer loaded.
 add_executable(oiio_module_test oiio_module_test.cpp)
-target_link_libraries(oiio_module_test PRIVATE pipeline_test_render reyes_oiio_loader GTest::gtest_main)
+target_link_libraries(oiio_module_test PRIVATE pipeline_test_render reyes_oiio_loader TIFF::TIFF PNG::PNG
+                      GTest::gtest_main)
 gtest_discover_tests(oiio_module_test DISCOVERY_TIMEOUT 60)
 
 # The renderer's fuzz target: RIB parsed and rendered (small images, nothing

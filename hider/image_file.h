@@ -1,0 +1,48 @@
+#pragma once
+// Whole-image files written in one go: TIFF through libtiff and PNG through
+// libpng, for the buffered displays (display.h). They write what the
+// OpenImageIO writers they replace wrote (OpenImageIO 2.4's TIFF and PNG
+// output), so that OpenImageIO, MakeShadow and other readers see the same
+// files:
+//
+// TIFF  data window as the image (width x height), its origin in XPOSITION/
+//       YPOSITION (whole pixels, no resolution tag; written only when not 0,0),
+//       the full size in PIXAR_IMAGEFULLWIDTH/LENGTH when it differs; RGB
+//       photometric with 3 channels or more, else min-is-black; the samples
+//       past the first 3 (or 1) are EXTRASAMPLES, the alpha one associated,
+//       the others unspecified; deflate with the horizontal (integer) or
+//       floating-point predictor, 32 rows per strip, top-left orientation;
+//       the matrices, when given, in PIXAR_MATRIX_WORLDTOCAMERA/WORLDTOSCREEN
+//       (OpenImageIO's "worldtocamera" and "worldtoscreen").
+// PNG   1 to 4 channels (grey, grey+alpha, RGB, RGBA), 8 or 16 bits; float
+//       pixels are written as 8 bits (clamped to [0,1], rounded); the colour
+//       of a pixel with alpha (the 2nd or 4th channel) is un-premultiplied as
+//       PNG requires; the origin in an oFFs chunk; no full size.
+
+#include <string>
+
+namespace hider {
+
+/// An image to write: interleaved pixels of the data window, rows top down.
+struct ImageFile {
+  enum class Pixel { Float, UInt8, UInt16 } pixel = Pixel::Float;
+  int width = 0, height = 0;          ///< the pixels given
+  int x = 0, y = 0;                   ///< where they sit in the image (data window origin)
+  int fullWidth = 0, fullHeight = 0;  ///< the image (display window, at 0,0)
+  int channels = 0;
+  int alphaChannel = -1;         ///< the channel that is alpha (TIFF), or -1
+  const void* pixels = nullptr;  ///< width * height * channels values of type `pixel`
+  /// Both or neither: world to camera and world to screen, 16 floats each (TIFF).
+  const float* worldToCamera = nullptr;
+  const float* worldToScreen = nullptr;
+};
+
+/// Writes image as a TIFF file at path; false with *error set (the library's
+/// reason) when it cannot. A failed write may leave a partial file.
+bool WriteTiff(const std::string& path, const ImageFile& image, std::string* error);
+
+/// Writes image as a PNG file at path; false with *error set when it cannot
+/// (more than 4 channels, or the library's reason).
+bool WritePng(const std::string& path, const ImageFile& image, std::string* error);
+
+}  // namespace hider

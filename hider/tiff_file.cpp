@@ -1,0 +1,124 @@
+// TIFF files through libtiff (image_file.h says what is written).
+
+#include <tiffio.h>
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <vector>
+
+#include "hider/image_file.h"
+
+namespace hider {
+namespace {
+
+// libtiff reports through handlers; these keep the first error of one file
+// (and drop warnings) instead of printing to stderr.
+int KeepError(TIFF*, void* userData, const char* module, const char* format, va_list args) {
+  auto* error = static_cast<std::string*>(userData);
+  if (error->empty()) {
+    char text[512];
+    std::vsnprintf(text, sizeof text, format, args);
+    *error = module && *module ? std::string(module) + ": " + text : std::string(text);
+  }
+  return 1;
+}
+
+int DropWarning(TIFF*, void*, const char*, const char*, va_list) { return 1; }
+
+// The Pixar matrix tags, for a libtiff that does not know them (libtiff
+// has known them for long; this keeps the file right if one does not).
+void EnsureMatrixTags(TIFF* tif) {
+  static const TIFFFieldInfo kMatrixTags[] = {
+      {TIFFTAG_PIXAR_MATRIX_WORLDTOSCREEN, 16, 16, TIFF_FLOAT, FIELD_CUSTOM, 1, 0,
+       const_cast<char*>("MatrixWorldToScreen")},
+      {TIFFTAG_PIXAR_MATRIX_WORLDTOCAMERA, 16, 16, TIFF_FLOAT, FIELD_CUSTOM, 1, 0,
+       const_cast<char*>("MatrixWorldToCamera")},
+  };
+  if (!TIFFFindField(tif, TIFFTAG_PIXAR_MATRIX_WORLDTOCAMERA, TIFF_ANY) ||
+      !TIFFFindField(tif, TIFFTAG_PIXAR_MATRIX_WORLDTOSCREEN, TIFF_ANY))
+    TIFFMergeFieldInfo(tif, kMatrixTags, 2);
+}
+
+std::string Now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  ::localtime_r(&now, &local);
+  char text[64];
+  std::snprintf(text, sizeof text, "%04d:%02d:%02d %02d:%02d:%02d", local.tm_year + 1900, local.tm_mon + 1,
+                local.tm_mday, local.tm_hour, local.tm_min, local.tm_sec);
+  return text;
+}
+
+// The tags of image (everything but the pixels); false when libtiff refuses one.
+bool SetTags(TIFF* tif, const ImageFile& image) {
+  const int bits = image.pixel == ImageFile::Pixel::UInt8 ? 8 : image.pixel == ImageFile::Pixel::UInt16 ? 16 : 32;
+  const bool isFloat = image.pixel == ImageFile::Pixel::Float;
+  bool ok = TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, uint32_t(image.width)) &&
+            TIFFSetField(tif, TIFFTAG_IMAGELENGTH, uint32_t(image.height));
+  if (image.fullWidth != image.width || image.fullHeight != image.height)
+    ok = ok && TIFFSetField(tif, TIFFTAG_PIXAR_IMAGEFULLWIDTH, uint32_t(image.fullWidth)) &&
+         TIFFSetField(tif, TIFFTAG_PIXAR_IMAGEFULLLENGTH, uint32_t(image.fullHeight));
+  ok = ok && TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, uint32_t(32)) &&
+       TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16_t(image.channels)) &&
+       TIFFSetField(tif, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT)) &&
+       TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16_t(bits)) &&
+       TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, uint16_t(isFloat ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT)) &&
+       TIFFSetField(tif, TIFFTAG_COMPRESSION, uint16_t(COMPRESSION_ADOBE_DEFLATE)) &&
+       TIFFSetField(tif, TIFFTAG_PREDICTOR, uint16_t(isFloat ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL));
+  const bool rgb = image.channels >= 3;
+  ok = ok && TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, uint16_t(rgb ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
+  const int colourChannels = rgb ? 3 : 1;
+  if ((image.alphaChannel >= 0 || image.channels > 3) && image.channels > colourChannels) {
+    std::vector<uint16_t> extra(std::size_t(image.channels - colourChannels), uint16_t(EXTRASAMPLE_UNSPECIFIED));
+    for (std::size_t c = 0; c < extra.size(); ++c)
+      if (image.alphaChannel == int(c) + colourChannels) extra[c] = EXTRASAMPLE_ASSOCALPHA;
+    ok = ok && TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, uint16_t(extra.size()), extra.data());
+  }
+  ok = ok && TIFFSetField(tif, TIFFTAG_PLANARCONFIG, uint16_t(PLANARCONFIG_CONTIG)) &&
+       TIFFSetField(tif, TIFFTAG_DATETIME, Now().c_str());
+  if (image.x || image.y)  // TIFF holds no negative origin
+    ok = ok && TIFFSetField(tif, TIFFTAG_XPOSITION, double(std::max(0, image.x))) &&
+         TIFFSetField(tif, TIFFTAG_YPOSITION, double(std::max(0, image.y)));
+  if (image.worldToCamera && image.worldToScreen) {
+    EnsureMatrixTags(tif);
+    ok = ok && TIFFSetField(tif, TIFFTAG_PIXAR_MATRIX_WORLDTOCAMERA, image.worldToCamera) &&
+         TIFFSetField(tif, TIFFTAG_PIXAR_MATRIX_WORLDTOSCREEN, image.worldToScreen);
+  }
+  return ok;
+}
+
+}  // namespace
+
+bool WriteTiff(const std::string& path, const ImageFile& image, std::string* error) {
+  std::string reason;
+  TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
+  TIFFOpenOptionsSetErrorHandlerExtR(options, KeepError, &reason);
+  TIFFOpenOptionsSetWarningHandlerExtR(options, DropWarning, nullptr);
+  TIFF* tif = TIFFOpenExt(path.c_str(), "w", options);
+  TIFFOpenOptionsFree(options);
+  auto fail = [&](const char* what) {
+    if (error) *error = reason.empty() ? std::string(what) : reason;
+    return false;
+  };
+  if (!tif) return fail("cannot open the file");
+  bool ok = SetTags(tif, image);
+  const std::size_t bytesPerValue = image.pixel == ImageFile::Pixel::UInt8 ? 1 : image.pixel == ImageFile::Pixel::UInt16 ? 2 : 4;
+  const std::size_t rowBytes = std::size_t(image.width) * std::size_t(image.channels) * bytesPerValue;
+  // libtiff's predictors encode in place: each strip goes through a copy.
+  std::vector<unsigned char> strip;
+  const auto* pixels = static_cast<const unsigned char*>(image.pixels);
+  for (int y0 = 0, s = 0; ok && y0 < image.height; y0 += 32, ++s) {
+    const int rows = std::min(32, image.height - y0);
+    strip.assign(pixels + std::size_t(y0) * rowBytes, pixels + std::size_t(y0 + rows) * rowBytes);
+    ok = TIFFWriteEncodedStrip(tif, uint32_t(s), strip.data(), tmsize_t(strip.size())) >= 0;
+  }
+  ok = ok && TIFFFlush(tif);
+  TIFFClose(tif);
+  if (!ok) return fail("cannot write the file");
+  return true;
+}
+
+}  // namespace hider
