@@ -45,8 +45,8 @@ bool Encode(std::FILE* file, const ImageFile& image, int bits, png_bytep* rows, 
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  static const int kColourTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
-                                     PNG_COLOR_TYPE_RGB_ALPHA};
+  static const int kColourTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
+                                     PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
   png_init_io(png, file);
   png_set_compression_level(png, 6);
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), bits,
@@ -68,7 +68,9 @@ void Unpremultiply(std::vector<T>& values, int channels, int alpha) {
     const unsigned a = values[p + std::size_t(alpha)];
     if (!a) continue;
     for (int c = 0; c < channels; ++c)
-      if (c != alpha) values[p + std::size_t(c)] = T(std::min(max, unsigned(values[p + std::size_t(c)]) * max / a));
+      if (c != alpha)
+        values[p + std::size_t(c)] =
+            T(std::min(max, unsigned(values[p + std::size_t(c)]) * max / a));
   }
 }
 
@@ -81,7 +83,8 @@ bool WritePng(const std::string& path, const ImageFile& image, std::string* erro
   };
   if (image.channels < 1 || image.channels > 4)
     return fail("PNG holds 1 to 4 channels, not " + std::to_string(image.channels));
-  const std::size_t count = std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels);
+  const std::size_t count =
+      std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels);
   // The samples as PNG stores them: 8-bit (float clamped and rounded) or
   // 16-bit big-endian.
   std::vector<unsigned char> bytes;
@@ -107,8 +110,10 @@ bool WritePng(const std::string& path, const ImageFile& image, std::string* erro
   }
   for (unsigned short& v : shorts) v = (unsigned short)((v >> 8) | (v << 8));
   const int bits = shorts.empty() ? 8 : 16;
-  unsigned char* data = shorts.empty() ? bytes.data() : reinterpret_cast<unsigned char*>(shorts.data());
-  const std::size_t rowBytes = std::size_t(image.width) * std::size_t(image.channels) * std::size_t(bits / 8);
+  unsigned char* data =
+      shorts.empty() ? bytes.data() : reinterpret_cast<unsigned char*>(shorts.data());
+  const std::size_t rowBytes =
+      std::size_t(image.width) * std::size_t(image.channels) * std::size_t(bits / 8);
   std::vector<png_bytep> rows(std::size_t(image.height));
   for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = data + y * rowBytes;
 

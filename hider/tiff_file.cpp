@@ -26,7 +26,9 @@ int KeepError(TIFF*, void* userData, const char* module, const char* format, va_
   return 1;
 }
 
-int DropWarning(TIFF*, void*, const char*, const char*, va_list) { return 1; }
+int DropWarning(TIFF*, void*, const char*, const char*, va_list) {
+  return 1;
+}
 
 // The Pixar matrix tags, for a libtiff that does not know them (libtiff
 // has known them for long; this keeps the file right if one does not).
@@ -47,14 +49,16 @@ std::string Now() {
   std::tm local{};
   ::localtime_r(&now, &local);
   char text[64];
-  std::snprintf(text, sizeof text, "%04d:%02d:%02d %02d:%02d:%02d", local.tm_year + 1900, local.tm_mon + 1,
-                local.tm_mday, local.tm_hour, local.tm_min, local.tm_sec);
+  std::snprintf(text, sizeof text, "%04d:%02d:%02d %02d:%02d:%02d", local.tm_year + 1900,
+                local.tm_mon + 1, local.tm_mday, local.tm_hour, local.tm_min, local.tm_sec);
   return text;
 }
 
 // The tags of image (everything but the pixels); false when libtiff refuses one.
 bool SetTags(TIFF* tif, const ImageFile& image) {
-  const int bits = image.pixel == ImageFile::Pixel::UInt8 ? 8 : image.pixel == ImageFile::Pixel::UInt16 ? 16 : 32;
+  const int bits = image.pixel == ImageFile::Pixel::UInt8    ? 8
+                   : image.pixel == ImageFile::Pixel::UInt16 ? 16
+                                                             : 32;
   const bool isFloat = image.pixel == ImageFile::Pixel::Float;
   bool ok = TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, uint32_t(image.width)) &&
             TIFFSetField(tif, TIFFTAG_IMAGELENGTH, uint32_t(image.height));
@@ -65,14 +69,18 @@ bool SetTags(TIFF* tif, const ImageFile& image) {
        TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16_t(image.channels)) &&
        TIFFSetField(tif, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT)) &&
        TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16_t(bits)) &&
-       TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT, uint16_t(isFloat ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT)) &&
+       TIFFSetField(tif, TIFFTAG_SAMPLEFORMAT,
+                    uint16_t(isFloat ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT)) &&
        TIFFSetField(tif, TIFFTAG_COMPRESSION, uint16_t(COMPRESSION_ADOBE_DEFLATE)) &&
-       TIFFSetField(tif, TIFFTAG_PREDICTOR, uint16_t(isFloat ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL));
+       TIFFSetField(tif, TIFFTAG_PREDICTOR,
+                    uint16_t(isFloat ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL));
   const bool rgb = image.channels >= 3;
-  ok = ok && TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, uint16_t(rgb ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
+  ok = ok && TIFFSetField(tif, TIFFTAG_PHOTOMETRIC,
+                          uint16_t(rgb ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
   const int colourChannels = rgb ? 3 : 1;
   if ((image.alphaChannel >= 0 || image.channels > 3) && image.channels > colourChannels) {
-    std::vector<uint16_t> extra(std::size_t(image.channels - colourChannels), uint16_t(EXTRASAMPLE_UNSPECIFIED));
+    std::vector<uint16_t> extra(std::size_t(image.channels - colourChannels),
+                                uint16_t(EXTRASAMPLE_UNSPECIFIED));
     for (std::size_t c = 0; c < extra.size(); ++c)
       if (image.alphaChannel == int(c) + colourChannels) extra[c] = EXTRASAMPLE_ASSOCALPHA;
     ok = ok && TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, uint16_t(extra.size()), extra.data());
@@ -105,8 +113,11 @@ bool WriteTiff(const std::string& path, const ImageFile& image, std::string* err
   };
   if (!tif) return fail("cannot open the file");
   bool ok = SetTags(tif, image);
-  const std::size_t bytesPerValue = image.pixel == ImageFile::Pixel::UInt8 ? 1 : image.pixel == ImageFile::Pixel::UInt16 ? 2 : 4;
-  const std::size_t rowBytes = std::size_t(image.width) * std::size_t(image.channels) * bytesPerValue;
+  const std::size_t bytesPerValue = image.pixel == ImageFile::Pixel::UInt8    ? 1
+                                    : image.pixel == ImageFile::Pixel::UInt16 ? 2
+                                                                              : 4;
+  const std::size_t rowBytes =
+      std::size_t(image.width) * std::size_t(image.channels) * bytesPerValue;
   // libtiff's predictors encode in place: each strip goes through a copy.
   std::vector<unsigned char> strip;
   const auto* pixels = static_cast<const unsigned char*>(image.pixels);
