@@ -150,11 +150,16 @@ def Main():
             d = os.path.join(work, name)
             os.makedirs(d, exist_ok=True)
             if displaced not in references:
-                ref = os.path.join(work, "reference-%s.tif" % ("displaced" if displaced else "plain"))
-                rib = ref[:-4] + ".rib"
-                WriteScene(rib, ref, width, height, REFERENCE[0], REFERENCE[1], displaced, "")
-                Run(reyes_cmd + [rib], rib + ".log")
-                references[displaced] = ref
+                # Each renderer's own converged image too: the two standard
+                # plastic shaders differ, so Aqsis against the reyes reference
+                # measures the shaders, not the sampling.
+                for who, cmd in (("reyes", reyes_cmd), ("aqsis", aqsis_cmd)):
+                    ref = os.path.join(work, "reference-%s-%s.tif" % (who, "displaced" if displaced else "plain"))
+                    rib = ref[:-4] + ".rib"
+                    WriteScene(rib, ref, width, height, REFERENCE[0], REFERENCE[1], displaced, "")
+                    Run(cmd + [rib], rib + ".log")
+                    references[(who, displaced)] = ref
+                references[displaced] = references[("reyes", displaced)]
             r_img, a_img = os.path.join(d, "reyes.tif"), os.path.join(d, "aqsis.tif")
             r_rib, a_rib = os.path.join(d, "reyes.rib"), os.path.join(d, "aqsis.rib")
             WriteScene(r_rib, r_img, width, height, rate, samples, displaced, "")
@@ -186,22 +191,24 @@ def Main():
                 "aqsis_mib": statistics.median(peaks["aqsis"]) / 1024.0,
                 "reyes_rms": Rms(imgdiff, references[displaced], r_img),
                 "aqsis_rms": Rms(imgdiff, references[displaced], a_img),
+                "aqsis_own_rms": Rms(imgdiff, references[("aqsis", displaced)], a_img),
             }
             rows.append(row)
             print("  %-22s done" % name, flush=True)
 
         header = ("scene", "reyes s", "aqsis s", "aqsis/reyes", "reyes MP", "aqsis MP", "reyes MiB", "aqsis MiB",
-                  "reyes RMS", "aqsis RMS")
+                  "reyes RMS", "aqsis RMS", "aqsis RMS own")
         print("\n" + " | ".join(header))
         print(" | ".join("-" * len(h) for h in header))
         for r in rows:
             print(" | ".join([
                 r["scene"], "%.3f" % r["reyes_s"], "%.3f" % r["aqsis_s"], "%.2f" % r["ratio"],
                 str(r["reyes_mp"]), str(r["aqsis_mp"]), "%.1f" % r["reyes_mib"], "%.1f" % r["aqsis_mib"],
-                "%.5f" % r["reyes_rms"], "%.5f" % r["aqsis_rms"]]))
+                "%.5f" % r["reyes_rms"], "%.5f" % r["aqsis_rms"], "%.5f" % r["aqsis_own_rms"]]))
         print("\ntimes: medians of the wall time; aqsis/reyes: median of the run-by-run ratios; MP: micropolygons"
               " (reyes --stats, Aqsis endofframe statistics); MiB: median peak resident memory; RMS: against the"
-              " reyes reference at ShadingRate %g, PixelSamples %dx%d (imgdiff, all channels)" %
+              " reyes reference at ShadingRate %g, PixelSamples %dx%d (imgdiff, all channels); aqsis RMS own: against"
+              " Aqsis's own image at those settings" %
               (REFERENCE[0], REFERENCE[1], REFERENCE[1]))
     finally:
         if not args.keep:
