@@ -7,6 +7,8 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "primitives/parametric.h"
 
@@ -28,6 +30,8 @@ constexpr double kUnevenGain = 0.2;
 /// How far (pixels) a micropolygon's chord may stray from the surface seen
 /// side on, whatever the shading rate (a sphere's rim).
 constexpr double kFlatness = 0.05;
+/// A level of a plan with at least this many pieces is measured in parallel.
+constexpr size_t kParallelMeasure = 32;
 /// Test grid of a part of a planned root (the root itself uses kTestRate).
 constexpr int kPieceTestRate = 4;
 /// The lattice two planned leaves share along an edge steps at most this
@@ -375,20 +379,21 @@ Bound3 Dicer::WidenedBound(const Piece& piece) const {
   return b;
 }
 
-std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate) {
+std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate,
+                                                     Grid& test) const {
   auto density = std::make_shared<RootDensity>();
   double extentU = 1.0, extentV = 1.0;
   if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get())) {
     extentU = surface->Range().u1 - surface->Range().u0;
     extentV = surface->Range().v1 - surface->Range().v0;
   }
-  piece.prim->Dice(testRate, testRate, GridFields(GridField::P), testGrid_);
+  piece.prim->Dice(testRate, testRate, GridFields(GridField::P), test);
   const int row = testRate + 1;
-  const size_t n = static_cast<size_t>(testGrid_.VertexCount());
+  const size_t n = static_cast<size_t>(test.VertexCount());
   std::vector<double> rx(n), ry(n);
   std::vector<uint8_t> ok(n);
   for (size_t k = 0; k < n; ++k) {
-    Vec3 p(testGrid_.P[k], testGrid_.P[n + k], testGrid_.P[2 * n + k]);
+    Vec3 p(test.P[k], test.P[n + k], test.P[2 * n + k]);
     Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
     ok[k] = !s_.perspective || p.z > s_.eyeEpsilon;
     if (ok[k] && h.w != 0.0) {
@@ -453,8 +458,8 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   const bool binary = piece.info->binaryDice;
   // However small on screen, a curved root gets enough micropolygons to
   // follow its shape (a sub-pixel sphere diced 1 x 1 has no area at all).
-  const double turnsU = TestGridTurning(testGrid_, true) / kMaxTurnPerMicropolygon;
-  const double turnsV = TestGridTurning(testGrid_, false) / kMaxTurnPerMicropolygon;
+  const double turnsU = TestGridTurning(test, true) / kMaxTurnPerMicropolygon;
+  const double turnsV = TestGridTurning(test, false) / kMaxTurnPerMicropolygon;
   auto rate = [&](double longest, double extent, double turns, double* raw) {
     double perUnit = std::max(longest * testRate / side, std::ceil(turns - 0.01)) / std::max(extent, 1e-300);
     // At most kMaxRootRate micropolygons along the piece (a part of an eye
@@ -481,7 +486,7 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
     std::vector<Vec3> P(n);
     std::vector<double> scale(n, 0.0);  // raster pixels per camera-space unit across the view at each vertex
     for (size_t k = 0; k < n; ++k) {
-      P[k] = Vec3(testGrid_.P[k], testGrid_.P[n + k], testGrid_.P[2 * n + k]);
+      P[k] = Vec3(test.P[k], test.P[n + k], test.P[2 * n + k]);
       if (!ok[k]) continue;
       const double d = 1e-3 * std::max(glm::length(P[k]), 1e-30);
       const Vec4 hx = s_.rasterFromCamera.TransformHPoint(Vec4(P[k] + Vec3(d, 0.0, 0.0), 1.0));
@@ -715,22 +720,45 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   };
   level.push_back(std::move(root));
   int splitsLeft = kEyeSplitBudget;
-  while (!level.empty()) {
-    for (Piece& p : level) {
-      const Bound3 b = WidenedBound(p);
-      if (Culled(b)) {
+  std::vector<std::shared_ptr<const RootDensity>> measures;
+  std::vector<uint8_t> culledAt, spansAt;
+  for (int depth = 0; !level.empty(); ++depth) {
+    // The pieces of a level are bounded and measured in parallel (each
+    // measure is of its piece alone), then decided on in order, so the
+    // plan is the same for any thread count.
+    const int rate = depth == 0 ? kTestRate : kPieceTestRate;
+    measures.assign(level.size(), nullptr);
+    culledAt.assign(level.size(), 0);
+    spansAt.assign(level.size(), 0);
+    auto measure = [&](size_t i) {
+      const Bound3 b = WidenedBound(level[i]);
+      culledAt[i] = Culled(b);
+      spansAt[i] = !culledAt[i] && SpansEye(b);
+      if (!culledAt[i] && !spansAt[i]) measures[i] = MeasureRoot(level[i], false, rate, testGrids_.local());
+    };
+    if (level.size() >= kParallelMeasure) {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, level.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) measure(i);
+      });
+    } else {
+      for (size_t i = 0; i < level.size(); ++i) measure(i);
+    }
+    for (size_t at = 0; at < level.size(); ++at) {
+      Piece& p = level[at];
+      if (culledAt[at]) {
         ++count_.culled;
         continue;
       }
-      const bool spans = SpansEye(b);
+      const bool spans = spansAt[at];
       if (spans && p.eyeSplits < kEyeSplitLimit && splitsLeft > 0) {
         --splitsLeft;
         ++count_.eyeSplits;
         SplitInto(p, primitives::SplitDirection::Auto, false, p.eyeSplits + 1, next);
         continue;
       }
-      std::shared_ptr<const RootDensity> d = spans ? MeasureRoot(p, true, kTestRate) : nullptr;
-      if (!d) d = MeasureRoot(p, false, p.eyeSplits > 0 || leaves.size() + level.size() > 1 ? kPieceTestRate : kTestRate);
+      std::shared_ptr<const RootDensity> d = std::move(measures[at]);
+      if (spans) d = MeasureRoot(p, true, kTestRate, testGrid_);
+      if (!d) d = MeasureRoot(p, false, rate, testGrid_);
       const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(p.prim.get());
       if (!spans && surface && leaves.size() + level.size() + next.size() < kPlanPieces) {
         const primitives::ParamRange& r = surface->Range();
@@ -905,8 +933,8 @@ bool Dicer::Prepare(Piece& piece, bool spansEye, std::vector<Piece>& stack) {
   if (!piece.root) {
     // A part left spanning the eye plane is measured on its edges well on
     // screen: those reaching towards the eye plane project without bound.
-    if (spansEye) piece.root = MeasureRoot(piece, true, kTestRate);
-    if (!piece.root) piece.root = MeasureRoot(piece, false, kTestRate);
+    if (spansEye) piece.root = MeasureRoot(piece, true, kTestRate, testGrid_);
+    if (!piece.root) piece.root = MeasureRoot(piece, false, kTestRate, testGrid_);
   }
   return false;
 }

@@ -35,6 +35,8 @@
 #include <memory>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include "hider/shaded_grid.h"
 #include "reyes/core/bound3.h"
 #include "reyes/core/grid.h"
@@ -71,8 +73,8 @@ struct DiceScreen {
   std::vector<ClippingPlane> clippingPlanes;
 };
 
-/// The dicing policy of one render's geometry step (not thread-safe: one
-/// test grid).
+/// The dicing policy of one render's geometry step (one at a time: it keeps
+/// a test grid; Plan measures a level's pieces in parallel itself).
 class Dicer {
  public:
   Dicer(DiceScreen screen, DiceCounters& counts) : s_(std::move(screen)), count_(counts) {}
@@ -115,7 +117,8 @@ class Dicer {
   /// The dice density of a piece from a testRate x testRate test grid of it
   /// in raster space; `onScreenOnly`: from edges with both ends on (or near)
   /// the screen only, null when there is none.
-  std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate);
+  std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate,
+                                                 Grid& test) const;
   /// The side lattices of a mesh face from its test grid (testGrid_, diced at
   /// kTestRate points per unit of parameter) and its closed directions.
   RootSides SideLattices(const Closure& closure, double shadingRate) const;
@@ -137,6 +140,7 @@ class Dicer {
   DiceScreen s_;
   DiceCounters& count_;
   Grid testGrid_;
+  tbb::enumerable_thread_specific<Grid> testGrids_;  // Plan's parallel measures
 };
 
 /// Moves the vertices of a planned leaf's shared edges that lie between two
