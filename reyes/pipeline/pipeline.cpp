@@ -399,10 +399,8 @@ class Renderer {
         perspective_(scene.options.projection == ProjectionKind::Perspective),
         library_(std::move(library)) {
     const Options& o = scene.options;
-    nearClip_ = std::max(static_cast<double>(o.nearClip), 1e-10);
-    farClip_ = o.farClip;
-    eyeEpsilon_ = std::min(nearClip_, 1e-4);
-    gridSize_ = std::max(1, o.GridSize());
+    const double nearClip = std::max(static_cast<double>(o.nearClip), 1e-10);
+    eyeEpsilon_ = std::min(nearClip, 1e-4);
     bucketSize_ = frame_.Options().bucketSize;
     bucketsX_ = frame_.BucketsX();
     bucketsY_ = frame_.BucketsY();
@@ -411,25 +409,19 @@ class Renderer {
     const hider::PixelRect& crop = frame_.CropPixels();
     cropX0_ = crop.x0;
     cropY0_ = crop.y0;
-    regionX0_ = crop.x0 - marginX_ - 1.0;
-    regionY0_ = crop.y0 - marginY_ - 1.0;
-    regionX1_ = crop.x1 + marginX_ + 1.0;
-    regionY1_ = crop.y1 + marginY_ + 1.0;
-    maxEdge_ = 2.0 * (o.xResolution + o.yResolution);
-    imagePixels_ = double(o.xResolution) * double(o.yResolution);
     DiceScreen screen;
     screen.rasterFromCamera = rasterFromCamera_;
     screen.perspective = perspective_;
-    screen.nearClip = nearClip_;
-    screen.farClip = farClip_;
+    screen.nearClip = nearClip;
+    screen.farClip = o.farClip;
     screen.eyeEpsilon = eyeEpsilon_;
-    screen.regionX0 = regionX0_;
-    screen.regionY0 = regionY0_;
-    screen.regionX1 = regionX1_;
-    screen.regionY1 = regionY1_;
-    screen.maxEdge = maxEdge_;
-    screen.imagePixels = imagePixels_;
-    screen.gridSize = gridSize_;
+    screen.regionX0 = crop.x0 - marginX_ - 1.0;
+    screen.regionY0 = crop.y0 - marginY_ - 1.0;
+    screen.regionX1 = crop.x1 + marginX_ + 1.0;
+    screen.regionY1 = crop.y1 + marginY_ + 1.0;
+    screen.maxEdge = 2.0 * (o.xResolution + o.yResolution);
+    screen.imagePixels = double(o.xResolution) * double(o.yResolution);
+    screen.gridSize = std::max(1, o.GridSize());
     screen.clippingPlanes = o.clippingPlanes;
     dicer_ = std::make_unique<Dicer>(std::move(screen), counts_);
     int threads = tbb::this_task_arena::max_concurrency();
@@ -487,13 +479,9 @@ class Renderer {
   const hider::Frame& frame_;
   Matrix4 rasterFromCamera_;
   bool perspective_;
-  double nearClip_ = 1e-10, farClip_ = 1e38, eyeEpsilon_ = 1e-10;
-  int gridSize_ = 256;
+  double eyeEpsilon_ = 1e-10;
   int bucketSize_ = 16, bucketsX_ = 0, bucketsY_ = 0, marginX_ = 0, marginY_ = 0;
   double cropX0_ = 0, cropY0_ = 0;
-  double regionX0_ = 0, regionY0_ = 0, regionX1_ = 0, regionY1_ = 0;
-  double maxEdge_ = 1e4;
-  double imagePixels_ = 1.0;
   int window_ = 8;
 
   std::vector<RecordInfo> records_;
