@@ -56,6 +56,7 @@ struct Triangle {
   // Edge k is opposite vertex k: e0 = v1->v2, e1 = v2->v0, e2 = v0->v1.
   double sigma[3] = {1, 1, 1};     // +1 / -1: sign that makes the inside positive
   double travSign[3] = {1, 1, 1};  // canonical -> traversal direction
+  double area = 0;                 // twice the signed area
   double invArea = 0;
   int vert[3] = {0, 0, 0};         // grid vertex indices
   bool valid = false;
@@ -78,25 +79,87 @@ inline void SetupTriangle(const float* x, const float* y, int v0, int v1, int v2
   if (!t.valid) return;
   const double orient = area > 0 ? 1.0 : -1.0;
   for (int k = 0; k < 3; ++k) t.sigma[k] = orient * t.travSign[k];
+  t.area = area;
   t.invArea = 1.0 / area;
-}
-
-// Edge k of a triangle passes when the sample is on its inside, or exactly
-// on it and the edge's inside is its canonical positive side.
-inline bool EdgePasses(double sigma, double e) {
-  const double s = sigma * e;
-  return !(s < 0.0) & !((s == 0.0) & (sigma < 0.0));
-}
-
-// The triangle's test of edge values e[3]; evaluated without branches.
-inline bool Inside(const Triangle& t, const double* e) {
-  const bool p0 = EdgePasses(t.sigma[0], e[0]), p1 = EdgePasses(t.sigma[1], e[1]), p2 = EdgePasses(t.sigma[2], e[2]);
-  return t.valid & p0 & p1 & p2;
 }
 
 // Barycentric coordinates from the triangle's edge values.
 inline void Barycentrics(const Triangle& t, const double* e, double* bary) {
   for (int k = 0; k < 3; ++k) bary[k] = t.travSign[k] * e[k] * t.invArea;
+}
+
+// Samples per chunk of a micropolygon's strata range (a bit each in a mask).
+constexpr int kChunk = 32;
+
+typedef double Double2 __attribute__((vector_size(16)));
+typedef std::int64_t Long2 __attribute__((vector_size(16)));
+
+// Edge k of a triangle passes when the sample is on its inside, or exactly
+// on it and the edge's inside is its canonical positive side; evaluated on
+// two samples at once without branches (all ones in a lane that passes).
+inline Long2 EdgePasses2(double sigma, Double2 e) {
+  const Double2 s = sigma * e, zero = {0.0, 0.0};
+  const Long2 onEdgeFails = sigma < 0.0 ? Long2{-1, -1} : Long2{0, 0};
+  return ~((s < zero) | ((s == zero) & onEdgeFails));
+}
+
+// The triangle's test of its edge values e0 e1 e2 (edge k opposite vertex k),
+// on two samples at once.
+inline Long2 Inside2(const Triangle& t, Double2 e0, Double2 e1, Double2 e2) {
+  const Long2 valid = t.valid ? Long2{-1, -1} : Long2{0, 0};
+  return valid & EdgePasses2(t.sigma[0], e0) & EdgePasses2(t.sigma[1], e1) & EdgePasses2(t.sigma[2], e2);
+}
+
+// The coverage test of samples (sx[k], sy[k]), k < m <= kChunk, against a
+// micropolygon's triangles: bit k of the result is set when tri[0] or
+// tri[1] holds sample k, bit k of *first when tri[0] does. ev[i][k] receives
+// edge i's value at sample k (EdgeValue, lane by lane the same arithmetic).
+// sx, sy have room for one sample past m (an odd m is padded).
+inline std::uint64_t CoverMask(const Edge* edge, const Triangle* tri, double* sx, double* sy, int m,
+                               double (*ev)[kChunk], std::uint64_t* first) {
+  if (m & 1) {
+    sx[m] = sx[m - 1];
+    sy[m] = sy[m - 1];
+  }
+  std::uint64_t any = 0, in0 = 0;
+  for (int k = 0; k < m; k += 2) {
+    Double2 px, py;
+    std::memcpy(&px, sx + k, sizeof px);
+    std::memcpy(&py, sy + k, sizeof py);
+    Double2 e[5];
+    for (int i = 0; i < 5; ++i) {
+      e[i] = edge[i].dx * (py - edge[i].ay) - edge[i].dy * (px - edge[i].ax);
+      std::memcpy(&ev[i][k], &e[i], sizeof e[i]);
+    }
+    const Long2 t0 = Inside2(tri[0], e[1], e[4], e[0]);
+    const Long2 t1 = Inside2(tri[1], e[2], e[3], e[4]);
+    const Long2 either = t0 | t1;
+    any |= (std::uint64_t(either[0] & 1) << k) | (std::uint64_t(either[1] & 1) << (k + 1));
+    in0 |= (std::uint64_t(t0[0] & 1) << k) | (std::uint64_t(t0[1] & 1) << (k + 1));
+  }
+  const std::uint64_t valid = m >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << m) - 1;
+  *first = in0 & valid;
+  return any & valid;
+}
+
+// True when no sample a micropolygon covers can get a depth nearer than
+// *zReject (set here): its four depths are finite and each valid triangle
+// is well shaped (twice its area at least 1e-4 of the squared bound
+// extent), so the barycentrics of a covered sample are >= 0 and sum to 1
+// within about 1e-11, and the interpolated depth lies within 1e-7 of the
+// largest |z| above the nearest vertex depth.
+inline bool DepthRejectable(const Triangle* tri, float w, float h, const float* zq, double* zReject) {
+  double zmin = kInfinity, zabs = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    if (!std::isfinite(zq[k])) return false;
+    zmin = std::min(zmin, double(zq[k]));
+    zabs = std::max(zabs, std::abs(double(zq[k])));
+  }
+  const double extent = double(w) + double(h);
+  for (int t = 0; t < 2; ++t)
+    if (tri[t].valid && !(std::abs(tri[t].area) >= 1e-4 * extent * extent)) return false;
+  *zReject = zmin - 1e-7 * zabs;
+  return true;
 }
 
 }  // namespace
@@ -279,6 +342,12 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
   }
 
   Triangle tri[2];
+  // A chunk of the strata range: sample indices and positions of the
+  // samples inside the bound, and the edge values there.
+  std::uint32_t chunkSample[kChunk];
+  double chunkX[kChunk], chunkY[kChunk];
+  double chunkEdge[5][kChunk];
+  std::uint64_t rejected = 0;
   // The five edges of a micropolygon: 0 = v00->v10, 1 = v10->v11,
   // 2 = v11->v01, 3 = v01->v00, 4 = the diagonal v00->v11.
   Edge edge[5] = {};  // set up per micropolygon before use (zeroed: no maybe-uninitialized)
@@ -318,57 +387,89 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
       const int r0 = ClampedIndex((double(ymin) - ry0) * fys - padY, strataH_ - 1);
       const int r1 = ClampedIndex((double(ymax) - ry0) * fys + padY, strataH_ - 1);
       if (c0 > c1 || r0 > r1) continue;
-      // Edge and triangle setup and the opacity class wait for the first
-      // sample inside the bound (small micropolygons often hold none).
-      bool setUp = false, opaque = true;
-      for (int r = r0; r <= r1; ++r) {
-        std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
-        for (int c = c0; c <= c1; ++c, ++s) {
-          const float sxf = sampleX[s], syf = sampleY[s];
-          if ((sxf < xmin) | (sxf > xmax) | (syf < ymin) | (syf > ymax)) continue;
-          if (!setUp) {
-            setUp = true;
-            SetupEdge(x, y, k00, k10, edge[0]);
-            SetupEdge(x, y, k10, k11, edge[1]);
-            SetupEdge(x, y, k11, k01, edge[2]);
-            SetupEdge(x, y, k01, k00, edge[3]);
-            SetupEdge(x, y, k00, k11, edge[4]);
-            // (v00, v10, v11): v10->v11, v11->v00 (the diagonal reversed), v00->v10.
-            SetupTriangle(x, y, k00, k10, k11, edge[1].swapped, !edge[4].swapped, edge[0], edge[0].swapped,
-                          tri[0]);
-            // (v00, v11, v01): v11->v01, v01->v00, v00->v11.
-            SetupTriangle(x, y, k00, k11, k01, edge[2].swapped, edge[3].swapped, edge[4], edge[4].swapped,
-                          tri[1]);
-            if (!tri[0].valid && !tri[1].valid) {
-              r = r1;  // covers nothing: leave both loops
-              break;
-            }
-            const int corners[4] = {k00, k10, k11, k01};
-            if (constant) {
-              // One value for the whole micropolygon: computed here, once.
-              shadeCentre(corners);
-              for (int ch = 0; ch < 3; ++ch)
-                if (!(val[3 + ch] >= thr[ch])) opaque = false;
-            } else {
-              for (int k = 0; k < 4 && opaque; ++k)
-                for (int ch = 0; ch < 3; ++ch)
-                  if (!(grid.oi[ch][corners[k]] >= thr[ch])) opaque = false;
-            }
-            if (!opaque) anyTransparent_ = true;
+      // The strata range is taken in chunks of up to kChunk samples, row by
+      // row. Per chunk: the samples inside the bound are gathered without
+      // branches (with the farthest opaque depth among them), then the five
+      // edges are evaluated over them two at a time and the two triangles'
+      // tests give a mask of covered samples, which the scalar tail below
+      // visits in row-major order.
+      bool setUp = false, opaque = true, rejectable = false;
+      double zReject = 0.0;
+      int r = r0, c = c0;
+      while (r <= r1) {
+        int m = 0;
+        float farZ = -kInfinity;
+        for (int k = 0; k < kChunk && r <= r1; ++k) {
+          const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
+          if (++c > c1) {
+            c = c0;
+            ++r;
           }
-          ++tested;
-          const double sx = double(sxf), sy = double(syf);
-          // The first triangle, then the second; the diagonal's value
-          // serves both.
-          const double ediag = EdgeValue(edge[4], sx, sy);
-          double e[3] = {EdgeValue(edge[1], sx, sy), ediag, EdgeValue(edge[0], sx, sy)};
-          const Triangle* hit = &tri[0];
-          if (!Inside(tri[0], e)) {
-            e[0] = EdgeValue(edge[2], sx, sy);
-            e[1] = EdgeValue(edge[3], sx, sy);
-            e[2] = ediag;
-            if (!Inside(tri[1], e)) continue;
-            hit = &tri[1];
+          const float sxf = sampleX[s], syf = sampleY[s];
+          const bool in = !((sxf < xmin) | (sxf > xmax) | (syf < ymin) | (syf > ymax));
+          chunkSample[m] = std::uint32_t(s);
+          chunkX[m] = double(sxf);
+          chunkY[m] = double(syf);
+          farZ = std::max(farZ, in ? opaqueZ[s] : -kInfinity);
+          m += in ? 1 : 0;
+        }
+        if (m == 0) continue;
+        if (!setUp) {
+          // Edge and triangle setup and the opacity class wait for the first
+          // sample inside the bound (small micropolygons often hold none).
+          setUp = true;
+          SetupEdge(x, y, k00, k10, edge[0]);
+          SetupEdge(x, y, k10, k11, edge[1]);
+          SetupEdge(x, y, k11, k01, edge[2]);
+          SetupEdge(x, y, k01, k00, edge[3]);
+          SetupEdge(x, y, k00, k11, edge[4]);
+          // (v00, v10, v11): v10->v11, v11->v00 (the diagonal reversed), v00->v10.
+          SetupTriangle(x, y, k00, k10, k11, edge[1].swapped, !edge[4].swapped, edge[0], edge[0].swapped, tri[0]);
+          // (v00, v11, v01): v11->v01, v01->v00, v00->v11.
+          SetupTriangle(x, y, k00, k11, k01, edge[2].swapped, edge[3].swapped, edge[4], edge[4].swapped, tri[1]);
+          if (!tri[0].valid && !tri[1].valid) break;  // covers nothing
+          const float zq[4] = {z[k00], z[k10], z[k11], z[k01]};
+          rejectable = depthReject_ && DepthRejectable(tri, xmax - xmin, ymax - ymin, zq, &zReject);
+          const int corners[4] = {k00, k10, k11, k01};
+          if (constant) {
+            // One value for the whole micropolygon: computed here, once.
+            shadeCentre(corners);
+            for (int ch = 0; ch < 3; ++ch)
+              if (!(val[3 + ch] >= thr[ch])) opaque = false;
+          } else {
+            for (int k = 0; k < 4 && opaque; ++k)
+              for (int ch = 0; ch < 3; ++ch)
+                if (!(grid.oi[ch][corners[k]] >= thr[ch])) opaque = false;
+          }
+          if (!opaque) anyTransparent_ = true;
+        }
+        // Early depth reject: every depth this micropolygon gives a sample
+        // is at or behind zReject, and no sample here holds a farther opaque
+        // point, so none of them can change (equal depth: the first wins).
+        if (rejectable && zReject >= double(farZ)) {
+          ++rejected;
+          continue;
+        }
+        tested += std::uint64_t(m);
+        std::uint64_t firstMask = 0;
+        std::uint64_t hitsLeft = CoverMask(edge, tri, chunkX, chunkY, m, chunkEdge, &firstMask);
+        while (hitsLeft != 0) {
+          const int k = __builtin_ctzll(hitsLeft);
+          hitsLeft &= hitsLeft - 1;
+          const std::size_t s = chunkSample[k];
+          // The first triangle when it holds the sample, else the second;
+          // their edge values as Inside reads them.
+          const bool first = (firstMask >> k) & 1;
+          const Triangle* hit = first ? &tri[0] : &tri[1];
+          double e[3];
+          if (first) {
+            e[0] = chunkEdge[1][k];
+            e[1] = chunkEdge[4][k];
+            e[2] = chunkEdge[0][k];
+          } else {
+            e[0] = chunkEdge[2][k];
+            e[1] = chunkEdge[3][k];
+            e[2] = chunkEdge[4][k];
           }
           double bary[3];
           Barycentrics(*hit, e, bary);
@@ -392,10 +493,10 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
             opaqueMatte_[s] = grid.matte ? 1 : 0;
             float* dst = &opaqueData_[s * std::size_t(stride_)];
             if (grid.matte) {
-              std::fill(dst, dst + stride_, 0.0f);
+              for (int q = 0; q < stride_; ++q) dst[q] = 0.0f;
             } else {
               if (!constant) shade(hit->vert, bary);
-              std::copy(val, val + stride_, dst);
+              for (int q = 0; q < stride_; ++q) dst[q] = val[q];
             }
           } else {
             if (!constant) shade(hit->vert, bary);
@@ -416,6 +517,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
   stats_.micropolygons += micropolygons;
   stats_.samplesTested += tested;
   stats_.samplesHit += hits;
+  stats_.depthRejects += rejected;
 }
 
 void Bucket::InsertPoints(const ShadedGrid& grid) {
@@ -590,7 +692,6 @@ void Bucket::ResolveSamples() {
 }
 
 void Bucket::Resolve(PixelBlock& block) {
-  ResolveSamples();
   const int channels = frame_.ChannelCount();
   block.rect = pixels_;
   block.channels = channels;
@@ -599,6 +700,15 @@ void Bucket::Resolve(PixelBlock& block) {
                     0.0f);
   if (pixels_.Empty()) return;
   const PixelFilter& filter = frame_.Filter();
+  // A bucket no point reached, with a filter that has no negative weight:
+  // every sum below is +0 and every pixel comes out +0 with depth +infinity.
+  if (nodes_.empty() && filter.NonNegative() &&
+      std::all_of(opaqueZ_.begin(), opaqueZ_.end(), [](float z) { return z == kInfinity; })) {
+    for (int py = pixels_.y0; py < pixels_.y1; ++py)
+      for (int px = pixels_.x0; px < pixels_.x1; ++px) block.At(px, py, kChanZ) = kInfinity;
+    return;
+  }
+  ResolveSamples();
   const float hx = filter.HalfX(), hy = filter.HalfY();
   const int mx = filter.MarginX(), my = filter.MarginY();
   const int aovComps = frame_.AovComponents();
@@ -613,19 +723,51 @@ void Bucket::Resolve(PixelBlock& block) {
   const bool separable = filter.Separable();
   const int spanX = 2 * mx + 1, spanY = 2 * my + 1;
   const std::size_t n = sampleX_.size();
+  // Footprint: for each pixel offset (kx, ky), the strata columns i (rows
+  // j) of the neighbour pixel that can hold a sample inside the filter's
+  // support along x (y): stratum i spans [i / xs, (i + 1) / xs) of its
+  // pixel, widened by 1e-3 for rounding. Outside that range every sample
+  // fails the support test (its weight is 0 and adds nothing), so a pixel
+  // visits only its footprint's samples.
+  auto reach = [](int span, int margin, int strata, float half, std::vector<int>& range) {
+    range.assign(std::size_t(span) * 2, 0);
+    for (int k = 0; k < span; ++k) {
+      // Neighbour pixel q = p + k - margin: its stratum i lies at offsets
+      // [k - margin - 0.5 + i / strata, k - margin - 0.5 + (i + 1) / strata) from p's centre.
+      int lo = strata, hi = -1;
+      for (int i = 0; i < strata; ++i) {
+        const double a = double(k - margin) - 0.5 + double(i) / strata, b = a + 1.0 / strata;
+        if (b >= -double(half) - 1e-3 && a < double(half) + 1e-3) {
+          lo = std::min(lo, i);
+          hi = std::max(hi, i);
+        }
+      }
+      range[std::size_t(2 * k)] = lo;
+      range[std::size_t(2 * k + 1)] = hi;
+    }
+  };
+  reach(spanX, mx, xs_, hx, reachX_);
+  reach(spanY, my, ys_, hy, reachY_);
   if (separable) {
     weightX_.resize(n * std::size_t(spanX));
     weightY_.resize(n * std::size_t(spanY));
+    // Only the footprint's weights are read below.
     for (int r = 0; r < strataH_; ++r) {
-      const int qy = samplePixels_.y0 + r / ys_;
+      const int qy = samplePixels_.y0 + r / ys_, j = r % ys_;
       for (int c = 0; c < strataW_; ++c) {
-        const int qx = samplePixels_.x0 + c / xs_;
+        const int qx = samplePixels_.x0 + c / xs_, i = c % xs_;
         const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
         // Pixel qx - k (k = -mx..mx) has its centre at qx - k + 0.5.
-        for (int k = -mx; k <= mx; ++k)
-          weightX_[std::size_t(k + mx) * n + s] = filter.WeightX(sampleX[s] - (float(qx - k) + 0.5f));
-        for (int k = -my; k <= my; ++k)
-          weightY_[std::size_t(k + my) * n + s] = filter.WeightY(sampleY[s] - (float(qy - k) + 0.5f));
+        for (int k = -mx; k <= mx; ++k) {
+          const std::size_t kx = std::size_t(k + mx);
+          if (i >= reachX_[2 * kx] && i <= reachX_[2 * kx + 1])
+            weightX_[kx * n + s] = filter.WeightX(sampleX[s] - (float(qx - k) + 0.5f));
+        }
+        for (int k = -my; k <= my; ++k) {
+          const std::size_t ky = std::size_t(k + my);
+          if (j >= reachY_[2 * ky] && j <= reachY_[2 * ky + 1])
+            weightY_[ky * n + s] = filter.WeightY(sampleY[s] - (float(qy - k) + 0.5f));
+        }
       }
     }
   }
@@ -662,14 +804,16 @@ void Bucket::Resolve(PixelBlock& block) {
         for (int qx = px - mx; qx <= px + mx; ++qx) {
           const int col0 = (qx - samplePixels_.x0) * xs_;
           const std::size_t kx = std::size_t(qx - px + mx);
-          for (int j = 0; j < ys_; ++j) {
+          const int i0 = reachX_[2 * kx], i1 = reachX_[2 * kx + 1];
+          const int j0 = reachY_[2 * ky], j1 = reachY_[2 * ky + 1];
+          for (int j = j0; j <= j1; ++j) {
             const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
             if (separable) {
               const float* wx = &weightX_[kx * n + s0];
               const float* wy = &weightY_[ky * n + s0];
-              for (int i = 0; i < xs_; ++i) add(wx[i] * wy[i], s0 + std::size_t(i));
+              for (int i = i0; i <= i1; ++i) add(wx[i] * wy[i], s0 + std::size_t(i));
             } else {
-              for (int i = 0; i < xs_; ++i) {
+              for (int i = i0; i <= i1; ++i) {
                 const std::size_t s = s0 + std::size_t(i);
                 const float dx = sampleX[s] - cx, dy = sampleY[s] - cy;
                 if (dx < -hx || dx >= hx || dy < -hy || dy >= hy) continue;

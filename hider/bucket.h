@@ -34,6 +34,24 @@
 // the triangle's barycentric coordinates like depth, so a trimmed edge is as
 // sharp as a silhouette; removed samples do not count as hits.
 //
+// Sampling cost. A micropolygon tests only the samples of the strata its
+// raster bound touches, in chunks of up to 32: those inside the bound are
+// gathered without branches, and the five edges are evaluated over them two
+// at a time (the same double arithmetic per lane as one at a time).
+// Early depth reject: a chunk is skipped when the micropolygon's nearest
+// vertex depth, less a margin covering the rounding of the interpolation
+// (1e-7 of its largest |z|; only for well-shaped triangles, twice the area
+// >= 1e-4 of the squared bound extent, and finite depths), is at or behind
+// the farthest opaque depth its samples already hold: it could win none of
+// them, and ties keep the first inserted. Stats().samplesTested and
+// samplesHit count only the samples of chunks not skipped.
+//
+// Filtering. Resolve visits, for each pixel, only the strata of its
+// neighbour pixels that hold a sample inside the filter's support somewhere
+// in the bucket (the other samples' weights are exactly 0, so the sums come
+// out the same bits); separable filters' weights are computed once per
+// bucket, per sample and pixel offset.
+//
 // Visibility. Micropolygons with every opacity channel >= othreshold (and
 // matte ones that are opaque) go to the opaque fast path: per sample, the
 // nearest one wins (first inserted on equal depth). Others append a visible
@@ -59,6 +77,7 @@ struct BucketStats {
   std::uint64_t micropolygons = 0;   ///< micropolygons whose bound met the sample region
   std::uint64_t samplesTested = 0;   ///< point-in-micropolygon tests
   std::uint64_t samplesHit = 0;      ///< tests that found the sample inside
+  std::uint64_t depthRejects = 0;    ///< chunks of a micropolygon's samples skipped by the depth reject
 };
 
 /// Sampling, visibility and filtering for one bucket at a time.
@@ -86,6 +105,10 @@ class Bucket {
   bool Occluded(float x0, float y0, float x1, float y1, float zmin) const;
   /// Filters the samples into the bucket's output pixels (block is resized).
   void Resolve(PixelBlock& block);
+  /// Turns the early depth reject on (the default) or off. Either way the
+  /// bucket's samples and pixels come out the same; off, every sample in a
+  /// micropolygon's bound is tested (a reference for tests and benchmarks).
+  void SetDepthReject(bool on) { depthReject_ = on; }
   /// Counters since the last Reset.
   const BucketStats& Stats() const { return stats_; }
   /// Sample count held (sample pixels x PixelSamples).
@@ -132,6 +155,8 @@ class Bucket {
   // Resolve scratch: per-sample r g b a aovs, and nearest depth.
   std::vector<float> sampleOut_, sampleDepth_;
   std::vector<float> weightX_, weightY_;  // separable filter weights per sample and reach
+  std::vector<int> reachX_, reachY_;      // per pixel offset: first and last strata column (row) in the support
+  bool depthReject_ = true;
   std::vector<PixelSample> pixelScratch_;
   std::vector<int> aovMap_;
   std::vector<float> rowBound_;  // Insert scratch: per vertex row x0 x1 y0 y1  // per frame AOV: index into grid.aovs or -1

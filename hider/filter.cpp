@@ -101,6 +101,9 @@ PixelFilter::PixelFilter(FilterKind kind, float xWidth, float yWidth)
     scaleX_ = 1.0f / halfX_;
     scaleY_ = 1.0f / halfY_;
   }
+  for (const std::vector<float>* table : {&tableX_, &tableY_, &tableR_})
+    for (float w : *table)
+      if (!(w >= 0.0f)) nonNegative_ = false;
 }
 
 float PixelFilter::Profile1D(float u, float half) const {

@@ -54,6 +54,8 @@ class PixelFilter {
   /// the caller guarantees the offset is inside the support.
   inline float Weight(float x, float y) const;
 
+  /// True when no weight (Weight, WeightX, WeightY) is negative.
+  bool NonNegative() const { return nonNegative_; }
   /// True when Weight(x, y) == WeightX(x) * WeightY(y).
   bool Separable() const { return separable_; }
   /// Tabulated profile along x of a separable filter; 0 outside [-halfX, halfX).
@@ -84,6 +86,7 @@ class PixelFilter {
   FilterKind kind_;
   float halfX_, halfY_;
   bool separable_ = true;
+  bool nonNegative_ = true;  // every table entry >= 0 (the tables interpolate linearly)
   static constexpr int kTable = 1024;
   std::vector<float> tableX_, tableY_;  // separable: over [0, half]
   std::vector<float> tableR_;           // radial: over r2 in [0, 1] (normalised)

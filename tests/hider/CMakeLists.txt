@@ -2,6 +2,7 @@ add_executable(hider_test
   composite_test.cpp
   coverage_test.cpp
   display_test.cpp
+  fast_paths_test.cpp
   filter_test.cpp
   frame_test.cpp
   image_files.cpp
