@@ -92,6 +92,11 @@ inline void Barycentrics(const Triangle& t, const double* e, double* bary) {
 constexpr int kChunk = 32;
 
 typedef double Double2 __attribute__((vector_size(16)));
+typedef float Float4 __attribute__((vector_size(16)));
+typedef std::int32_t Int4 __attribute__((vector_size(16)));
+
+// Floats the sample arrays hold past their last sample (four-wide loads).
+constexpr std::size_t kSamplePad = 4;
 typedef std::int64_t Long2 __attribute__((vector_size(16)));
 
 // Edge k of a triangle passes when the sample is on its inside, or exactly
@@ -178,8 +183,9 @@ void Bucket::Reset(int bx, int by) {
   strataW_ = std::max(0, samplePixels_.Width()) * xs_;
   strataH_ = std::max(0, samplePixels_.Height()) * ys_;
   const std::size_t n = std::size_t(strataW_) * std::size_t(strataH_);
-  sampleX_.resize(n);
-  sampleY_.resize(n);
+  sampleCount_ = n;
+  sampleX_.assign(n + kSamplePad, 0.0f);
+  sampleY_.assign(n + kSamplePad, 0.0f);
   pixelScratch_.resize(std::size_t(xs_ * ys_));
   for (int py = samplePixels_.y0; py < samplePixels_.y1; ++py) {
     for (int px = samplePixels_.x0; px < samplePixels_.x1; ++px) {
@@ -196,7 +202,7 @@ void Bucket::Reset(int bx, int by) {
       }
     }
   }
-  opaqueZ_.assign(n, kInfinity);
+  opaqueZ_.assign(n + kSamplePad, kInfinity);
   // Read only where opaqueZ_ is finite, i.e. after a write.
   opaqueData_.resize(n * std::size_t(stride_));
   opaqueMatte_.assign(n, 0);
@@ -344,7 +350,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
   Triangle tri[2];
   // A chunk of the strata range: sample indices and positions of the
   // samples inside the bound, and the edge values there.
-  std::uint32_t chunkSample[kChunk];
+  std::uint32_t chunkSample[kChunk];  // (a chunk ends when fewer than four places are left)
   double chunkX[kChunk], chunkY[kChunk];
   double chunkEdge[5][kChunk];
   std::uint64_t rejected = 0;
@@ -397,22 +403,32 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
       double zReject = 0.0;
       int r = r0, c = c0;
       while (r <= r1) {
+        // Four samples of a row at a time (the arrays hold kSamplePad
+        // floats past the last sample); lanes past the range's end are off.
         int m = 0;
-        float farZ = -kInfinity;
-        for (int k = 0; k < kChunk && r <= r1; ++k) {
+        Float4 far4 = {-kInfinity, -kInfinity, -kInfinity, -kInfinity};
+        while (r <= r1 && m <= kChunk - 4) {
           const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
-          if (++c > c1) {
+          Float4 px, py, pz;
+          std::memcpy(&px, sampleX + s, sizeof px);
+          std::memcpy(&py, sampleY + s, sizeof py);
+          std::memcpy(&pz, opaqueZ + s, sizeof pz);
+          const Int4 lane = {0, 1, 2, 3};
+          const Int4 in = (lane <= (c1 - c)) & ~((px < xmin) | (px > xmax) | (py < ymin) | (py > ymax));
+          far4 = in ? (pz > far4 ? pz : far4) : far4;
+          for (int l = 0; l < 4; ++l) {
+            chunkSample[m] = std::uint32_t(s) + std::uint32_t(l);
+            chunkX[m] = double(px[l]);
+            chunkY[m] = double(py[l]);
+            m += int(in[l] & 1);
+          }
+          c += 4;
+          if (c > c1) {
             c = c0;
             ++r;
           }
-          const float sxf = sampleX[s], syf = sampleY[s];
-          const bool in = !((sxf < xmin) | (sxf > xmax) | (syf < ymin) | (syf > ymax));
-          chunkSample[m] = std::uint32_t(s);
-          chunkX[m] = double(sxf);
-          chunkY[m] = double(syf);
-          farZ = std::max(farZ, in ? opaqueZ[s] : -kInfinity);
-          m += in ? 1 : 0;
         }
+        const float farZ = std::max(std::max(far4[0], far4[1]), std::max(far4[2], far4[3]));
         if (m == 0) continue;
         if (!setUp) {
           // Edge and triangle setup and the opacity class wait for the first
@@ -622,7 +638,7 @@ bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) const 
 }
 
 void Bucket::ResolveSamples() {
-  const std::size_t n = sampleX_.size();
+  const std::size_t n = sampleCount_;
   const int aovComps = frame_.AovComponents();
   const int os = 4 + aovComps;
   sampleOut_.assign(n * std::size_t(os), 0.0f);
@@ -722,7 +738,7 @@ void Bucket::Resolve(PixelBlock& block) {
   // by reach so that a pixel reads its samples' weights contiguously.
   const bool separable = filter.Separable();
   const int spanX = 2 * mx + 1, spanY = 2 * my + 1;
-  const std::size_t n = sampleX_.size();
+  const std::size_t n = sampleCount_;
   // Footprint: for each pixel offset (kx, ky), the strata columns i (rows
   // j) of the neighbour pixel that can hold a sample inside the filter's
   // support along x (y): stratum i spans [i / xs, (i + 1) / xs) of its
@@ -773,8 +789,6 @@ void Bucket::Resolve(PixelBlock& block) {
   }
   // r g b a of a sample as one vector: the four sums below are the scalar
   // ones, lane by lane, in the same order.
-  typedef float Float4 __attribute__((vector_size(16)));
-  typedef std::int32_t Int4 __attribute__((vector_size(16)));
   for (int py = pixels_.y0; py < pixels_.y1; ++py) {
     for (int px = pixels_.x0; px < pixels_.x1; ++px) {
       const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;

@@ -112,7 +112,7 @@ class Bucket {
   /// Counters since the last Reset.
   const BucketStats& Stats() const { return stats_; }
   /// Sample count held (sample pixels x PixelSamples).
-  std::size_t SampleCount() const { return sampleX_.size(); }
+  std::size_t SampleCount() const { return sampleCount_; }
 
  private:
   struct ListNode {
@@ -143,7 +143,8 @@ class Bucket {
   int xs_ = 1, ys_ = 1;
   int strataW_ = 0, strataH_ = 0;  // samples across / down the sample region
   int stride_ = 6;                 // floats per stored point: Ci Oi aovs
-  std::vector<float> sampleX_, sampleY_;
+  std::size_t sampleCount_ = 0;
+  std::vector<float> sampleX_, sampleY_;  // sampleCount_ samples, then padding
   std::vector<float> opaqueZ_;
   std::vector<float> opaqueData_;
   std::vector<std::uint8_t> opaqueMatte_;
