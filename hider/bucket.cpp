@@ -787,10 +787,33 @@ void Bucket::Resolve(PixelBlock& block) {
       }
     }
   }
+  // With no negative weight, a pixel whose neighbour pixels' samples all
+  // hold nothing sums +0 everywhere: it stays +0 with depth +infinity.
+  // occupied_: per sample pixel, whether any of its samples holds a point.
+  const bool skipEmpty = filter.NonNegative();
+  const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
+  if (skipEmpty) {
+    occupied_.assign(std::size_t(sampleW) * std::size_t(sampleH), 0);
+    for (int r = 0; r < strataH_; ++r)
+      for (int c = 0; c < strataW_; ++c)
+        if (sampleDepth_[std::size_t(r) * std::size_t(strataW_) + std::size_t(c)] != kInfinity)
+          occupied_[std::size_t(r / ys_) * std::size_t(sampleW) + std::size_t(c / xs_)] = 1;
+  }
+  auto footprintEmpty = [&](int px, int py) {
+    for (int qy = py - my; qy <= py + my; ++qy)
+      for (int qx = px - mx; qx <= px + mx; ++qx)
+        if (occupied_[std::size_t(qy - samplePixels_.y0) * std::size_t(sampleW) + std::size_t(qx - samplePixels_.x0)])
+          return false;
+    return true;
+  };
   // r g b a of a sample as one vector: the four sums below are the scalar
   // ones, lane by lane, in the same order.
   for (int py = pixels_.y0; py < pixels_.y1; ++py) {
     for (int px = pixels_.x0; px < pixels_.x1; ++px) {
+      if (skipEmpty && footprintEmpty(px, py)) {
+        block.At(px, py, kChanZ) = kInfinity;
+        continue;
+      }
       const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
       std::fill(acc.begin(), acc.end(), 0.0f);
       float wsum = 0;

@@ -157,6 +157,7 @@ class Bucket {
   std::vector<float> sampleOut_, sampleDepth_;
   std::vector<float> weightX_, weightY_;  // separable filter weights per sample and reach
   std::vector<int> reachX_, reachY_;      // per pixel offset: first and last strata column (row) in the support
+  std::vector<std::uint8_t> occupied_;   // per sample pixel: a sample holds a point (Resolve)
   bool depthReject_ = true;
   std::vector<PixelSample> pixelScratch_;
   std::vector<int> aovMap_;

@@ -126,22 +126,25 @@ TEST(DepthReject, NeverChangesASampleAtLargeOrMixedDepths) {
   ExpectRejectChangesNothing(Options(4, "box", 1.0f), grids, true);
 }
 
-// A plane over the whole frame whose red is its raster x (smooth shading:
-// a sample's red is its own x, to float rounding), filtered with every
-// filter kind, width and PixelSamples, against the filter applied here to
-// every sample of the (2 margin + 1)^2 neighbour pixels: the footprint may
-// skip only samples outside the support.
+// A plane over the left part of the frame (x < kEdge; the frame is 48
+// wide) whose red is its raster x (smooth shading: a sample's red is its own
+// x, to float rounding), filtered with every filter kind, width and
+// PixelSamples, against the filter applied here to every sample of the
+// (2 margin + 1)^2 neighbour pixels, a sample right of the edge adding its
+// weight and nothing else: the footprint may skip only samples outside the
+// support, and the pixels and buckets left empty come out +0.
 TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
   const char* kinds[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc", "mitchell",
                          "blackman-harris", "separable-catmull-rom", "disk", "bessel"};
   const float widths[] = {1.0f, 1.5f, 2.0f, 3.0f, 4.0f};
+  constexpr float kEdge = 30.37f;
   hider::ShadedGridStorage plane;
   const int n = 70;
   plane.Resize(n, n);
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
       const std::size_t k = std::size_t(j * (n + 1) + i);
-      plane.x[k] = -6.0f + float(i);
+      plane.x[k] = i == n ? kEdge : -6.0f + float(i) * ((kEdge + 6.0f) / float(n));
       plane.y[k] = -6.0f + float(j);
       plane.z[k] = 1.0f;
       plane.SetColor(k, plane.x[k], 0.5f, 0.25f);
@@ -165,7 +168,8 @@ TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
             bucket.Resolve(block);
             for (int py = block.rect.y0; py < block.rect.y1; ++py)
               for (int px = block.rect.x0; px < block.rect.x1; ++px) {
-                double sum = 0.0, weights = 0.0, absWeights = 0.0;
+                double sum = 0.0, weights = 0.0, absWeights = 0.0, alpha = 0.0;
+                bool nearEdge = false;
                 for (int qy = py - my; qy <= py + my; ++qy)
                   for (int qx = px - mx; qx <= px + mx; ++qx) {
                     frame.Sampler().GeneratePositions(qx, qy, ps.data());
@@ -176,13 +180,17 @@ TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
                         continue;
                       const double w = filter.Separable() ? double(filter.WeightX(dx)) * double(filter.WeightY(dy))
                                                           : double(filter.Weight(dx, dy));
-                      sum += w * double(s.x);
+                      const bool covered = s.x < kEdge;
+                      nearEdge = nearEdge || std::abs(s.x - kEdge) < 1e-4f;
+                      sum += covered ? w * double(s.x) : 0.0;
+                      alpha += covered ? w : 0.0;
                       weights += w;
                       absWeights += std::abs(w);
                     }
                   }
                 // No sample in the support (a radial filter 1 pixel wide, one
                 // sample per pixel): the pixel stays 0.
+                if (nearEdge) continue;  // which side a sample on the edge takes is the coverage tests' business
                 if (weights == 0.0) {
                   ASSERT_EQ(block.At(px, py, hider::kChanA), 0.0f) << px << "," << py;
                   continue;
@@ -191,7 +199,15 @@ TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
                 // negative lobes cancel.
                 const double tolerance = 2e-4 * absWeights / std::abs(weights);
                 ASSERT_NEAR(block.At(px, py, hider::kChanR), sum / weights, tolerance) << px << "," << py;
-                ASSERT_NEAR(block.At(px, py, hider::kChanA), 1.0f, 1e-6f) << px << "," << py;  // interpolated opacity
+                ASSERT_NEAR(block.At(px, py, hider::kChanA), alpha / weights, 1e-5 * absWeights / std::abs(weights))
+                    << px << "," << py;
+                if (alpha == 0.0 && filter.NonNegative()) {
+                  ASSERT_EQ(std::signbit(block.At(px, py, hider::kChanR)), false) << px << "," << py;
+                  ASSERT_EQ(block.At(px, py, hider::kChanR), 0.0f) << px << "," << py;
+                }
+                if (float(px) > kEdge) {
+                  ASSERT_EQ(block.At(px, py, hider::kChanZ), std::numeric_limits<float>::infinity()) << px << "," << py;
+                }
               }
           }
       }
