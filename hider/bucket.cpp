@@ -764,25 +764,33 @@ void Bucket::Resolve(PixelBlock& block) {
   };
   reach(spanX, mx, xs_, hx, reachX_);
   reach(spanY, my, ys_, hy, reachY_);
+  const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
   if (separable) {
     weightX_.resize(n * std::size_t(spanX));
     weightY_.resize(n * std::size_t(spanY));
-    // Only the footprint's weights are read below.
-    for (int r = 0; r < strataH_; ++r) {
-      const int qy = samplePixels_.y0 + r / ys_, j = r % ys_;
-      for (int c = 0; c < strataW_; ++c) {
-        const int qx = samplePixels_.x0 + c / xs_, i = c % xs_;
-        const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
-        // Pixel qx - k (k = -mx..mx) has its centre at qx - k + 0.5.
-        for (int k = -mx; k <= mx; ++k) {
-          const std::size_t kx = std::size_t(k + mx);
-          if (i >= reachX_[2 * kx] && i <= reachX_[2 * kx + 1])
-            weightX_[kx * n + s] = filter.WeightX(sampleX[s] - (float(qx - k) + 0.5f));
+    // Only the footprint's weights are read below: per pixel offset, the
+    // strata columns (rows) in its reach, in every sample pixel.
+    for (int kx = 0; kx < spanX; ++kx) {
+      const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
+      float* w = &weightX_[std::size_t(kx) * n];
+      for (int r = 0; r < strataH_; ++r)
+        for (int q = 0; q < sampleW; ++q) {
+          // Pixel qx - k has its centre at qx - k + 0.5.
+          const int qx = samplePixels_.x0 + q;
+          const float centre = float(qx - k) + 0.5f;
+          const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(q * xs_);
+          for (int i = i0; i <= i1; ++i) w[s0 + std::size_t(i)] = filter.WeightX(sampleX[s0 + std::size_t(i)] - centre);
         }
-        for (int k = -my; k <= my; ++k) {
-          const std::size_t ky = std::size_t(k + my);
-          if (j >= reachY_[2 * ky] && j <= reachY_[2 * ky + 1])
-            weightY_[ky * n + s] = filter.WeightY(sampleY[s] - (float(qy - k) + 0.5f));
+    }
+    for (int ky = 0; ky < spanY; ++ky) {
+      const int k = ky - my, j0 = reachY_[std::size_t(2 * ky)], j1 = reachY_[std::size_t(2 * ky + 1)];
+      float* w = &weightY_[std::size_t(ky) * n];
+      for (int q = 0; q < sampleH; ++q) {
+        const int qy = samplePixels_.y0 + q;
+        const float centre = float(qy - k) + 0.5f;
+        for (int j = j0; j <= j1; ++j) {
+          const std::size_t s0 = std::size_t(q * ys_ + j) * std::size_t(strataW_);
+          for (int c = 0; c < strataW_; ++c) w[s0 + std::size_t(c)] = filter.WeightY(sampleY[s0 + std::size_t(c)] - centre);
         }
       }
     }
@@ -791,7 +799,6 @@ void Bucket::Resolve(PixelBlock& block) {
   // hold nothing sums +0 everywhere: it stays +0 with depth +infinity.
   // occupied_: per sample pixel, whether any of its samples holds a point.
   const bool skipEmpty = filter.NonNegative();
-  const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
   if (skipEmpty) {
     occupied_.assign(std::size_t(sampleW) * std::size_t(sampleH), 0);
     for (int r = 0; r < strataH_; ++r)

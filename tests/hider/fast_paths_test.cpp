@@ -32,8 +32,8 @@ hider::FrameOptions Options(int samples, const char* filter, float width, int bu
 // A jittered grid of n x n micropolygons of `size` pixels from (x0, y0),
 // depth z0 + slope * (i - j) (tilted, so layers interpenetrate), colour from
 // the seed, opacity `opacity`.
-hider::ShadedGridStorage Layer(float x0, float y0, int n, float size, float z0, float slope, float opacity,
-                               unsigned seed) {
+hider::ShadedGridStorage Layer(float x0, float y0, int n, float size, float z0, float slope,
+                               float opacity, unsigned seed) {
   hider::ShadedGridStorage g;
   g.Resize(n, n);
   for (int j = 0; j <= n; ++j)
@@ -54,7 +54,8 @@ hider::ShadedGridStorage Layer(float x0, float y0, int n, float size, float z0, 
 // Every bucket of the frame resolved with the depth reject on and off: the
 // blocks (colour, alpha and depth of every pixel; with one sample per
 // pixel and a 1-pixel box filter, every sample) must be the same bits.
-void ExpectRejectChangesNothing(const hider::FrameOptions& opt, const std::vector<hider::ShadedGridStorage>& grids,
+void ExpectRejectChangesNothing(const hider::FrameOptions& opt,
+                                const std::vector<hider::ShadedGridStorage>& grids,
                                 bool expectRejects) {
   const hider::Frame frame(opt);
   hider::Bucket on(frame), off(frame);
@@ -103,9 +104,11 @@ TEST(DepthReject, NeverChangesASampleWithTransparencyAndTinyMicropolygons) {
   std::vector<hider::ShadedGridStorage> grids;
   grids.push_back(Layer(0.0f, 0.0f, 100, 0.45f, 5.0f, 0.0f, 1.0f, 7u));
   grids.push_back(Layer(1.0f, 0.5f, 100, 0.45f, 4.0f, 0.002f, 0.5f, 8u));  // transparent, in front
-  grids.push_back(Layer(0.5f, 1.0f, 100, 0.45f, 6.0f, 0.0f, 0.5f, 9u));   // transparent, behind
-  grids.push_back(Layer(0.2f, 0.1f, 100, 0.45f, 5.0f, 0.0f, 1.0f, 10u));  // opaque, tied with the first
-  grids.push_back(Layer(0.3f, 0.3f, 120, 0.35f, 7.0f, 0.0f, 1.0f, 11u));  // opaque, behind everything
+  grids.push_back(Layer(0.5f, 1.0f, 100, 0.45f, 6.0f, 0.0f, 0.5f, 9u));    // transparent, behind
+  grids.push_back(
+      Layer(0.2f, 0.1f, 100, 0.45f, 5.0f, 0.0f, 1.0f, 10u));  // opaque, tied with the first
+  grids.push_back(
+      Layer(0.3f, 0.3f, 120, 0.35f, 7.0f, 0.0f, 1.0f, 11u));  // opaque, behind everything
   for (int samples : {1, 2, 4}) {
     SCOPED_TRACE(samples);
     ExpectRejectChangesNothing(Options(samples, "box", 1.0f), grids, true);
@@ -134,8 +137,9 @@ TEST(DepthReject, NeverChangesASampleAtLargeOrMixedDepths) {
 // weight and nothing else: the footprint may skip only samples outside the
 // support, and the pixels and buckets left empty come out +0.
 TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
-  const char* kinds[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc", "mitchell",
-                         "blackman-harris", "separable-catmull-rom", "disk", "bessel"};
+  const char* kinds[] = {"box",  "triangle", "catmull-rom",     "gaussian",
+                         "sinc", "mitchell", "blackman-harris", "separable-catmull-rom",
+                         "disk", "bessel"};
   const float widths[] = {1.0f, 1.5f, 2.0f, 3.0f, 4.0f};
   constexpr float kEdge = 30.37f;
   hider::ShadedGridStorage plane;
@@ -153,7 +157,8 @@ TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
   for (const char* kind : kinds)
     for (float width : widths)
       for (int samples : {1, 3, 4}) {
-        SCOPED_TRACE(std::string(kind) + " " + std::to_string(width) + " " + std::to_string(samples));
+        SCOPED_TRACE(std::string(kind) + " " + std::to_string(width) + " " +
+                     std::to_string(samples));
         const hider::FrameOptions opt = Options(samples, kind, width, 8);
         const hider::Frame frame(opt);
         const hider::PixelFilter& filter = frame.Filter();
@@ -178,8 +183,9 @@ TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
                       if (dx < -filter.HalfX() || dx >= filter.HalfX() || dy < -filter.HalfY() ||
                           dy >= filter.HalfY())
                         continue;
-                      const double w = filter.Separable() ? double(filter.WeightX(dx)) * double(filter.WeightY(dy))
-                                                          : double(filter.Weight(dx, dy));
+                      const double w = filter.Separable()
+                                           ? double(filter.WeightX(dx)) * double(filter.WeightY(dy))
+                                           : double(filter.Weight(dx, dy));
                       const bool covered = s.x < kEdge;
                       nearEdge = nearEdge || std::abs(s.x - kEdge) < 1e-4f;
                       sum += covered ? w * double(s.x) : 0.0;
@@ -190,7 +196,9 @@ TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
                   }
                 // No sample in the support (a radial filter 1 pixel wide, one
                 // sample per pixel): the pixel stays 0.
-                if (nearEdge) continue;  // which side a sample on the edge takes is the coverage tests' business
+                if (nearEdge)
+                  continue;  // which side a sample on the edge takes is the coverage tests'
+                             // business
                 if (weights == 0.0) {
                   ASSERT_EQ(block.At(px, py, hider::kChanA), 0.0f) << px << "," << py;
                   continue;
@@ -198,15 +206,19 @@ TEST(FilterFootprint, SkipsOnlySamplesOutsideTheSupportForEveryFilter) {
                 // Float rounding of sums of values up to 64, amplified where
                 // negative lobes cancel.
                 const double tolerance = 2e-4 * absWeights / std::abs(weights);
-                ASSERT_NEAR(block.At(px, py, hider::kChanR), sum / weights, tolerance) << px << "," << py;
-                ASSERT_NEAR(block.At(px, py, hider::kChanA), alpha / weights, 1e-5 * absWeights / std::abs(weights))
+                ASSERT_NEAR(block.At(px, py, hider::kChanR), sum / weights, tolerance)
+                    << px << "," << py;
+                ASSERT_NEAR(block.At(px, py, hider::kChanA), alpha / weights,
+                            1e-5 * absWeights / std::abs(weights))
                     << px << "," << py;
                 if (alpha == 0.0 && filter.NonNegative()) {
-                  ASSERT_EQ(std::signbit(block.At(px, py, hider::kChanR)), false) << px << "," << py;
+                  ASSERT_EQ(std::signbit(block.At(px, py, hider::kChanR)), false)
+                      << px << "," << py;
                   ASSERT_EQ(block.At(px, py, hider::kChanR), 0.0f) << px << "," << py;
                 }
                 if (float(px) > kEdge) {
-                  ASSERT_EQ(block.At(px, py, hider::kChanZ), std::numeric_limits<float>::infinity()) << px << "," << py;
+                  ASSERT_EQ(block.At(px, py, hider::kChanZ), std::numeric_limits<float>::infinity())
+                      << px << "," << py;
                 }
               }
           }
@@ -222,8 +234,9 @@ namespace {
 // bucket resolves to +0 with depth +infinity for every filter, whichever
 // path it takes.
 TEST(FilterFootprint, NonNegativeAgreesWithTheFilterAndEmptyBucketsResolveToZero) {
-  const char* kinds[] = {"box", "triangle", "catmull-rom", "gaussian", "sinc", "mitchell",
-                         "blackman-harris", "separable-catmull-rom", "disk", "bessel"};
+  const char* kinds[] = {"box",  "triangle", "catmull-rom",     "gaussian",
+                         "sinc", "mitchell", "blackman-harris", "separable-catmull-rom",
+                         "disk", "bessel"};
   for (const char* kind : kinds)
     for (float width : {1.0f, 2.0f, 4.0f}) {
       SCOPED_TRACE(std::string(kind) + " " + std::to_string(width));
@@ -234,9 +247,11 @@ TEST(FilterFootprint, NonNegativeAgreesWithTheFilterAndEmptyBucketsResolveToZero
       bool lobes = false, tabulated = false;
       for (int j = -200; j < 200; ++j)
         for (int i = -200; i < 200; ++i) {
-          const float x = filter.HalfX() * float(i) / 200.0f, y = filter.HalfY() * float(j) / 200.0f;
+          const float x = filter.HalfX() * float(i) / 200.0f,
+                      y = filter.HalfY() * float(j) / 200.0f;
           if (filter.Evaluate(x, y) < -1e-4f) lobes = true;
-          const float w = filter.Separable() ? filter.WeightX(x) * filter.WeightY(y) : filter.Weight(x, y);
+          const float w =
+              filter.Separable() ? filter.WeightX(x) * filter.WeightY(y) : filter.Weight(x, y);
           if (w < 0.0f) tabulated = true;
         }
       if (filter.NonNegative()) {
