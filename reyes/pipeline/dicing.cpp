@@ -40,6 +40,8 @@ constexpr double kLatticeSpacing = 4.0;
 /// ... and at most this many of the micropolygons its flatness needs
 /// (kFlatness), so that a seam across a silhouette does not notch it.
 constexpr double kFlatLatticeSpacing = 2.0;
+/// ... and at most this many on a displaced surface.
+constexpr double kDisplacedLatticeSpacing = 1.0;
 /// A shared edge's lattice is chosen per this many equal parts of it.
 constexpr int kLatticeParts = 1;
 /// The same for the lattice of a mesh face's side (RootSides), which the
@@ -714,6 +716,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     }
   }
   const bool binary = root.info->binaryDice;
+  const bool displaced = root.info->displacementRadius > 0.0;
   auto count = [binary](double raw) {
     const double c = std::max(1.0, std::ceil(raw - 1e-9));
     return binary ? PowerOfTwoAtLeast(c) : c;
@@ -839,8 +842,11 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
         return std::max(PeakNeed(*measured[e.a], dice[e.a].surface->Range(), e.alongU, flat, lo, hi),
                         PeakNeed(*measured[e.b], dice[e.b].surface->Range(), e.alongU, flat, lo, hi));
       };
+      // A displaced surface is not flat between lattice points whatever its
+      // test grid says: its seams keep every micropolygon of the coarser side.
+      const double spacing = displaced ? kDisplacedLatticeSpacing : kLatticeSpacing;
       const double wanted =
-          std::min(kLatticeSpacing / std::max(peak(false), 1e-300), kFlatLatticeSpacing / std::max(peak(true), 1e-300));
+          std::min(spacing / std::max(peak(false), 1e-300), kFlatLatticeSpacing / std::max(peak(true), 1e-300));
       // Exactly divides the stretch, whose ends are on the lattice.
       const double step = LatticeStep(PowerOfTwoBelow(wanted), lo, hi - lo);
       if (!(step > 0.0)) continue;
