@@ -13,9 +13,11 @@
 // grid evaluates the surface at u = (1 - i/nu)*u0 + (i/nu)*u1 (likewise v),
 // which is exactly u0 at i = 0 and exactly u1 at i = nu; the surface is then
 // evaluated from that original parameter alone. Two neighbours therefore
-// compute bit-identical vertices along their shared edge PROVIDED the
-// pipeline dices them with the same number of micropolygons along that edge
-// (e.g. power-of-two "binary" dicing with rates that agree along edges).
+// compute bit-identical vertices at the same parameters of their shared
+// edge: with the same number of micropolygons along it, or at the points of
+// one lattice of the edge that both dice (ParametricSurface::Lattice; the
+// pipeline's dicing plan, reyes/pipeline/dicing.h, gives neighbours
+// different counts and snaps the vertices between lattice points).
 // Polygons become bilinear patches whose edges are evaluated as
 // (1-t)*a + t*b, which is symmetric in (a, b) when t and 1-t are exact, so
 // pieces sharing an edge (even traversed in opposite directions) agree there

@@ -19,8 +19,8 @@ namespace {
 /// halving resolves nothing (a displacement bound larger than the distance
 /// to the eye keeps every part spanning the plane).
 constexpr int kEyeSplitBudget = 1024;
-/// Most pieces one Plan holds at once; beyond that its leaves dice larger
-/// grids, split further without measuring.
+/// Most pieces one Plan holds at once; beyond that its pieces are not
+/// halved by size any more and dice larger grids.
 constexpr size_t kPlanPieces = 1 << 16;
 /// A planned piece of at least this many micropolygons is halved when that
 /// saves more than kUnevenGain of them (its rate varies across it: a
@@ -119,8 +119,8 @@ double PowerOfTwoBelow(double x) {
   return std::ldexp(1.0, std::ilogb(x));
 }
 
-/// An eye-split part as diced: its surface (null when not parametric) and
-/// its densities per unit parameter.
+/// A leaf of a plan as diced: its surface (null when not parametric), its
+/// densities per unit parameter and the largest need of each direction.
 struct LeafDice {
   const primitives::ParametricSurface* surface = nullptr;
   double du = 1.0, dv = 1.0;
