@@ -858,16 +858,16 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     if (dice[i].surface) sides.AddSnaps(dice[i].surface->Range(), snapsOf[i]);
   total = 0.0;
   for (const LeafDice& l : dice) total += l.Micropolygons();
-  for (size_t i = leaves.size(); i-- > 0;) {
+  // Each leaf's lattice from its own measure and snaps (in parallel: they
+  // are independent), then the leaves onto the stack in order.
+  auto finish = [&](size_t i) {
     Piece& leaf = leaves[i];
     const double share = dice[i].surface && total > 0.0 ? dice[i].Micropolygons() / total : 1.0;
+    leaf.budgetShare *= share;
     if (!dice[i].surface) {
       // Not parametric: diced as a root of its own.
-      auto density = std::make_shared<RootDensity>(*measured[i]);
-      leaf.root = std::move(density);
-      leaf.budgetShare *= share;
-      stack.push_back(std::move(leaf));
-      continue;
+      leaf.root = std::make_shared<RootDensity>(*measured[i]);
+      return;
     }
     const primitives::ParamRange& r = dice[i].surface->Range();
     auto plan = std::make_shared<LeafPlan>();
@@ -919,9 +919,15 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     surface->SetLattice(lattice);
     plan->lattice = std::move(lattice);
     leaf.plan = std::move(plan);
-    leaf.budgetShare *= share;
-    stack.push_back(std::move(leaf));
+  };
+  if (leaves.size() >= kParallelMeasure) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i != r.end(); ++i) finish(i);
+    });
+  } else {
+    for (size_t i = 0; i < leaves.size(); ++i) finish(i);
   }
+  for (size_t i = leaves.size(); i-- > 0;) stack.push_back(std::move(leaves[i]));
 }
 
 bool Dicer::Prepare(Piece& piece, bool spansEye, std::vector<Piece>& stack) {
