@@ -701,18 +701,24 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   std::vector<uint8_t> spanning;
   Closure closure;
   RootSides sides;
+  // A mesh face (one of many, mostly small) is measured on the coarser test
+  // grid and has no closed direction of its own; any other root is tested
+  // for closure on kTestRate x kTestRate.
+  const bool face = root.meshFace;
   if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(root.prim.get())) {
-    root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);
-    closure = ClosureOf(*surface, testGrid_);
-    if (root.meshFace) {
-      // kTestRate points per unit of parameter along each side.
-      const primitives::ParamRange& r = surface->Range();
-      const int nu = kTestRate * std::max(1, static_cast<int>(std::lround(r.u1 - r.u0)));
-      const int nv = kTestRate * std::max(1, static_cast<int>(std::lround(r.v1 - r.v0)));
-      if (nu <= 4 * kTestRate && nv <= 4 * kTestRate) {
+    if (face) {
+      // kPieceTestRate points per unit of parameter along each side.
+      closure.range = surface->Range();
+      const primitives::ParamRange& r = closure.range;
+      const int nu = kPieceTestRate * std::max(1, static_cast<int>(std::lround(r.u1 - r.u0)));
+      const int nv = kPieceTestRate * std::max(1, static_cast<int>(std::lround(r.v1 - r.v0)));
+      if (nu <= 4 * kPieceTestRate && nv <= 4 * kPieceTestRate) {
         root.prim->Dice(nu, nv, GridFields(GridField::P), testGrid_);
         sides = SideLattices(closure, root.info->shadingRate);
       }
+    } else {
+      root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);
+      closure = ClosureOf(*surface, testGrid_);
     }
   }
   const bool binary = root.info->binaryDice;
@@ -729,7 +735,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     // The pieces of a level are bounded and measured in parallel (each
     // measure is of its piece alone), then decided on in order, so the
     // plan is the same for any thread count.
-    const int rate = depth == 0 ? kTestRate : kPieceTestRate;
+    const int rate = depth == 0 && !face ? kTestRate : kPieceTestRate;
     measures.assign(level.size(), nullptr);
     culledAt.assign(level.size(), 0);
     spansAt.assign(level.size(), 0);

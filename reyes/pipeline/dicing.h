@@ -120,7 +120,7 @@ class Dicer {
   std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate,
                                                  Grid& test) const;
   /// The side lattices of a mesh face from its test grid (testGrid_, diced at
-  /// kTestRate points per unit of parameter) and its closed directions.
+  /// kPieceTestRate points per unit of parameter) and its closed directions.
   RootSides SideLattices(const Closure& closure, double shadingRate) const;
   /// True when the piece's micropolygons at nu x nv would be far larger on
   /// screen than its shading rate asks: the root's test grid missed how it
