@@ -42,6 +42,9 @@ constexpr double kLatticeSpacing = 4.0;
 constexpr double kFlatLatticeSpacing = 2.0;
 /// ... and at most this many on a displaced surface.
 constexpr double kDisplacedLatticeSpacing = 1.0;
+/// The most micropolygons a plan's leaves still spanning the eye plane (a
+/// surface through the eye point, diced whole and clipped) dice in all.
+constexpr double kMaxSpanningMicropolygons = 65536.0;
 /// A shared edge's lattice is chosen per this many equal parts of it.
 constexpr int kLatticeParts = 1;
 /// The same for the lattice of a mesh face's side (RootSides), which the
@@ -816,7 +819,11 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   // All the parts together dice at most the budget of one root.
   double total = 0.0;
   for (const LeafDice& l : dice) total += l.Micropolygons();
-  const double budget = leaves.empty() ? 0.0 : MicropolygonBudget(leaves.front());
+  // (and at most kBudgetScreens screens at 16 micropolygons per pixel,
+  // whatever tiny shading rate asks for more)
+  const double budget = leaves.empty() ? 0.0
+                                       : std::min(MicropolygonBudget(leaves.front()),
+                                                  std::max(kMinBudget, kBudgetScreens * 16.0 * s_.imagePixels));
   double planScale = 1.0;
   if (total > budget) {
     planScale = std::sqrt(budget / total);
@@ -834,6 +841,13 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   // the lattice vertices on either side (SnapToLattice): the lattice
   // vertices are the same parameters, so the same points on both sides, and
   // the two edges become one polyline whatever each leaf's count.
+  // The leaves still spanning the eye plane are diced whole (their
+  // projection has no bound): at most kMaxSpanningMicropolygons of them in all.
+  double spanningTotal = 0.0;
+  for (size_t i = 0; i < leaves.size(); ++i)
+    if (spanning[i]) spanningTotal += dice[i].Micropolygons() * planScale * planScale;
+  const double spanningScale =
+      spanningTotal > kMaxSpanningMicropolygons ? std::sqrt(kMaxSpanningMicropolygons / spanningTotal) : 1.0;
   const std::vector<SharedEdge> edges = SharedEdges(dice, closure);
   std::vector<std::vector<LatticeSnap>> snapsOf(leaves.size());
   for (const SharedEdge& e : edges) {
@@ -844,9 +858,10 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     const int parts = length >= 8.0 * 1e-300 ? kLatticeParts : 1;
     for (int part = 0; part < parts; ++part) {
       const double lo = e.lo + length * part / parts, hi = part + 1 == parts ? e.hi : e.lo + length * (part + 1) / parts;
-      auto peak = [&](bool flat) {
-        return std::max(PeakNeed(*measured[e.a], dice[e.a].surface->Range(), e.alongU, flat, lo, hi),
-                        PeakNeed(*measured[e.b], dice[e.b].surface->Range(), e.alongU, flat, lo, hi));
+      auto peak = [&](bool flat) {  // scaled as the counts are (the budget)
+        const double f = spanning[e.a] || spanning[e.b] ? planScale * spanningScale : planScale;
+        return f * std::max(PeakNeed(*measured[e.a], dice[e.a].surface->Range(), e.alongU, flat, lo, hi),
+                                    PeakNeed(*measured[e.b], dice[e.b].surface->Range(), e.alongU, flat, lo, hi));
       };
       // A displaced surface is not flat between lattice points whatever its
       // test grid says: its seams keep every micropolygon of the coarser side.
@@ -868,6 +883,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   // are independent), then the leaves onto the stack in order.
   auto finish = [&](size_t i) {
     Piece& leaf = leaves[i];
+    const double scale = spanning[i] ? planScale * spanningScale : planScale;
     const double share = dice[i].surface && total > 0.0 ? dice[i].Micropolygons() / total : 1.0;
     leaf.budgetShare *= share;
     if (!dice[i].surface) {
@@ -893,8 +909,8 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       // power-of-two gaps, an even lattice.
       const RootDensity& d = *measured[i];
       const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
-      const double density = alongU ? dice[i].du : dice[i].dv;
-      const double turns = (alongU ? d.turnsU : d.turnsV) * planScale;
+      const double density = (alongU ? dice[i].du : dice[i].dv) * scale / planScale;
+      const double turns = (alongU ? d.turnsU : d.turnsV) * scale;
       std::vector<double>& out = alongU ? lattice->u : lattice->v;
       const Spacing spacing(alongU ? d.lengthU : d.lengthV, lo, hi);
       for (size_t g = 0; g + 1 < points.size(); ++g) {
@@ -909,7 +925,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
         }
         const double lp = spacing.At(p), lq = spacing.At(q);
         const int parts = static_cast<int>(
-            std::min(std::max(count((lq - lp) * planScale), count(turns * (q - p))), kMaxRootRate));
+            std::min(std::max(count((lq - lp) * scale), count(turns * (q - p))), kMaxRootRate));
         out.push_back(p);
         for (int k = 1; k < parts; ++k) {
           double t = spacing.Inverse(lp + (lq - lp) * k / parts);
@@ -921,6 +937,27 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       out.push_back(points.back());
     }
     plan->snaps = std::move(snapsOf[i]);
+    if (spanning[i]) {
+      // A leaf still spanning the eye plane after every eye split (a surface
+      // through the eye point) dices at most one grid, evenly: there are up
+      // to kEyeSplitBudget of them.
+      const double cells = double(lattice->u.size() - 1) * double(lattice->v.size() - 1);
+      if (cells > s_.gridSize) {
+        const double f = std::sqrt(double(s_.gridSize) / cells);
+        for (const bool alongU : {true, false}) {
+          std::vector<double>& out = alongU ? lattice->u : lattice->v;
+          const double lo = out.front(), hi = out.back();
+          const int parts = std::max(1, static_cast<int>(double(out.size() - 1) * f));
+          out.clear();
+          for (int k = 0; k < parts; ++k) {
+            const double g = double(k) / parts;
+            out.push_back((1.0 - g) * lo + g * hi);
+          }
+          out.push_back(hi);
+        }
+        plan->snaps.clear();
+      }
+    }
     auto* surface = dynamic_cast<primitives::ParametricSurface*>(leaf.prim.get());
     surface->SetLattice(lattice);
     plan->lattice = std::move(lattice);
