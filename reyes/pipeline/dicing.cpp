@@ -45,8 +45,6 @@ constexpr double kDisplacedLatticeSpacing = 1.0;
 /// The most micropolygons a plan's leaves still spanning the eye plane (a
 /// surface through the eye point, diced whole and clipped) dice in all.
 constexpr double kMaxSpanningMicropolygons = 65536.0;
-/// A shared edge's lattice is chosen per this many equal parts of it.
-constexpr int kLatticeParts = 1;
 /// The same for the lattice of a mesh face's side (RootSides), which the
 /// mesh's outline and silhouettes follow: at most two micropolygons.
 constexpr double kSideLatticeSpacing = 2.0;
@@ -122,12 +120,11 @@ double PowerOfTwoBelow(double x) {
   return std::ldexp(1.0, std::ilogb(x));
 }
 
-/// A leaf of a plan as diced: its surface (null when not parametric), its
-/// densities per unit parameter and the largest need of each direction.
+/// A leaf of a plan as diced: its surface (null when not parametric) and
+/// its densities per unit parameter.
 struct LeafDice {
   const primitives::ParametricSurface* surface = nullptr;
   double du = 1.0, dv = 1.0;
-  double peakU = 0.0, peakV = 0.0;  ///< the largest need per unit parameter (RootDensity::lengthU)
   /// The micropolygons it dices at du x dv (0 when not parametric).
   double Micropolygons() const {
     if (!surface) return 0.0;
@@ -430,15 +427,16 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
         longestV = std::max(longestV, edge(i * row + j, (i + 1) * row + j));
       }
   }
+  // A raster edge's length, capped (0 when an end cannot be projected).
+  auto len = [&](size_t a, size_t b) {
+    if (!ok[a] || !ok[b]) return 0.0;
+    const double l = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
+    return std::isfinite(l) ? std::min(l, s_.maxEdge) : s_.maxEdge;
+  };
   // What halving the piece would save: its count goes with the product of
   // its longest edges along u and v; each half has its own.
   {
     const int half = testRate / 2;
-    auto len = [&](size_t a, size_t b) {
-      if (!ok[a] || !ok[b]) return 0.0;
-      const double l = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
-      return std::isfinite(l) ? std::min(l, s_.maxEdge) : s_.maxEdge;
-    };
     // Longest u and v edges over rows [j0, j1] x columns [i0, i1] of vertices.
     auto longest = [&](int i0, int i1, int j0, int j1, double* u, double* v) {
       *u = *v = 0.0;
@@ -501,11 +499,6 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       const double sy = std::hypot(hy.x / hy.w - rx[k], hy.y / hy.w - ry[k]) / d;
       if (std::isfinite(sx + sy)) scale[k] = std::max(sx, sy);
     }
-    auto len = [&](size_t a, size_t b) {
-      if (!ok[a] || !ok[b]) return 0.0;
-      const double l = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
-      return std::isfinite(l) ? std::min(l, s_.maxEdge) : s_.maxEdge;
-    };
     auto angle = [&](size_t a, size_t b, size_t c) {  // the turn at b between edges ab and bc
       const Vec3 e0 = P[b] - P[a], e1 = P[c] - P[b];
       const double l0 = glm::length(e0), l1 = glm::length(e1);
@@ -807,14 +800,6 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     l.surface = dynamic_cast<const primitives::ParametricSurface*>(leaves[i].prim.get());
     l.du = measured[i]->rawU;
     l.dv = measured[i]->rawV;
-    // The densest its need gets along u (v), per unit parameter.
-    if (l.surface) {
-      const primitives::ParamRange& r = l.surface->Range();
-      for (double need : measured[i]->lengthU)
-        l.peakU = std::max(l.peakU, need * double(measured[i]->lengthU.size()) / (r.u1 - r.u0));
-      for (double need : measured[i]->lengthV)
-        l.peakV = std::max(l.peakV, need * double(measured[i]->lengthV.size()) / (r.v1 - r.v0));
-    }
   }
   // All the parts together dice at most the budget of one root.
   double total = 0.0;
@@ -851,13 +836,10 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   const std::vector<SharedEdge> edges = SharedEdges(dice, closure);
   std::vector<std::vector<LatticeSnap>> snapsOf(leaves.size());
   for (const SharedEdge& e : edges) {
-    // Per eighth of the shared stretch, as fine as either side needs there
-    // (a seam across a silhouette keeps the silhouette's flatness, and is
-    // coarser where the surface faces the eye).
-    const double length = e.hi - e.lo;
-    const int parts = length >= 8.0 * 1e-300 ? kLatticeParts : 1;
-    for (int part = 0; part < parts; ++part) {
-      const double lo = e.lo + length * part / parts, hi = part + 1 == parts ? e.hi : e.lo + length * (part + 1) / parts;
+    // As fine as either side needs along the shared stretch (a seam across
+    // a silhouette keeps the silhouette's flatness).
+    {
+      const double lo = e.lo, hi = e.hi;
       auto peak = [&](bool flat) {  // scaled as the counts are (the budget)
         const double f = spanning[e.a] || spanning[e.b] ? planScale * spanningScale : planScale;
         return f * std::max(PeakNeed(*measured[e.a], dice[e.a].surface->Range(), e.alongU, flat, lo, hi),
