@@ -6,7 +6,6 @@ add_library(hider
   frame.cpp
   hider.cpp
   png_file.cpp
-  quantize.cpp
   sampler.cpp
   shaded_grid.cpp
   tiff_file.cpp

@@ -182,8 +182,21 @@ void Bucket::Reset(int bx, int by) {
   samplePixels_ = frame_.BucketSamplePixels(bx, by);
   strataW_ = std::max(0, samplePixels_.Width()) * xs_;
   strataH_ = std::max(0, samplePixels_.Height()) * ys_;
-  const std::size_t n = std::size_t(strataW_) * std::size_t(strataH_);
-  sampleCount_ = n;
+  sampleCount_ = std::size_t(strataW_) * std::size_t(strataH_);
+  // The samples wait for the first micropolygon or occlusion query: a
+  // bucket nothing reaches never generates them.
+  materialized_ = false;
+  nodes_.clear();
+  listData_.clear();
+  seq_ = 0;
+  anyTransparent_ = false;
+  stats_ = {};
+}
+
+void Bucket::Materialize() {
+  if (materialized_) return;
+  materialized_ = true;
+  const std::size_t n = sampleCount_;
   sampleX_.assign(n + kSamplePad, 0.0f);
   sampleY_.assign(n + kSamplePad, 0.0f);
   pixelScratch_.resize(std::size_t(xs_ * ys_));
@@ -193,11 +206,11 @@ void Bucket::Reset(int bx, int by) {
       frame_.Sampler().GeneratePositions(px, py, pixelScratch_.data());
       const int row0 = (py - samplePixels_.y0) * ys_, col0 = (px - samplePixels_.x0) * xs_;
       for (int j = 0; j < ys_; ++j) {
+        const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
+        const PixelSample* ps = &pixelScratch_[std::size_t(j * xs_)];
         for (int i = 0; i < xs_; ++i) {
-          const PixelSample& ps = pixelScratch_[std::size_t(j * xs_ + i)];
-          const std::size_t s = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0 + i);
-          sampleX_[s] = ps.x;
-          sampleY_[s] = ps.y;
+          sampleX_[s0 + std::size_t(i)] = ps[i].x;
+          sampleY_[s0 + std::size_t(i)] = ps[i].y;
         }
       }
     }
@@ -207,11 +220,6 @@ void Bucket::Reset(int bx, int by) {
   opaqueData_.resize(n * std::size_t(stride_));
   opaqueMatte_.assign(n, 0);
   listHead_.assign(n, -1);
-  nodes_.clear();
-  listData_.clear();
-  seq_ = 0;
-  anyTransparent_ = false;
-  stats_ = {};
 }
 
 void Bucket::SampleRegion(float* x0, float* y0, float* x1, float* y1) const {
@@ -241,6 +249,8 @@ int Bucket::MapAovs(const ShadedGrid& grid) {
 }
 
 void Bucket::Insert(const ShadedGrid& grid) {
+  if (!Samplable(grid)) return;
+  Materialize();
   if (grid.radius) {
     InsertPoints(grid);
     return;
@@ -615,11 +625,12 @@ void Bucket::InsertPoints(const ShadedGrid& grid) {
   stats_.samplesHit += hits;
 }
 
-bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) const {
+bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) {
   if (strataW_ == 0 || strataH_ == 0) return true;
   if (!(x1 >= x0) || !(y1 >= y0) || std::isnan(zmin)) return false;
   const float rx0 = float(samplePixels_.x0), ry0 = float(samplePixels_.y0);
   if (x1 < rx0 || y1 < ry0 || x0 >= float(samplePixels_.x1) || y0 >= float(samplePixels_.y1)) return true;
+  Materialize();
   // Strata whose sample may lie in the rectangle, one stratum wider on each
   // side (a sample may sit a rounding error across its stratum edge).
   const int c0 = ClampedIndex(std::floor((double(x0) - rx0) * xs_) - 1.0, strataW_ - 1);
@@ -718,12 +729,14 @@ void Bucket::Resolve(PixelBlock& block) {
   const PixelFilter& filter = frame_.Filter();
   // A bucket no point reached, with a filter that has no negative weight:
   // every sum below is +0 and every pixel comes out +0 with depth +infinity.
-  if (nodes_.empty() && filter.NonNegative() &&
-      std::all_of(opaqueZ_.begin(), opaqueZ_.end(), [](float z) { return z == kInfinity; })) {
+  if (filter.NonNegative() &&
+      (!materialized_ || (nodes_.empty() && std::all_of(opaqueZ_.begin(), opaqueZ_.end(),
+                                                        [](float z) { return z == kInfinity; })))) {
     for (int py = pixels_.y0; py < pixels_.y1; ++py)
       for (int px = pixels_.x0; px < pixels_.x1; ++px) block.At(px, py, kChanZ) = kInfinity;
     return;
   }
+  Materialize();
   ResolveSamples();
   const float hx = filter.HalfX(), hy = filter.HalfY();
   const int mx = filter.MarginX(), my = filter.MarginY();

@@ -85,7 +85,8 @@ class Bucket {
  public:
   /// The frame must outlive the bucket.
   explicit Bucket(const Frame& frame);
-  /// Starts bucket (bx, by): generates its samples and clears visibility.
+  /// Starts bucket (bx, by): its samples and their cleared visibility are
+  /// made when first needed (a bucket nothing reaches costs no samples).
   void Reset(int bx, int by);
   /// The output pixels of the current bucket.
   const PixelRect& Pixels() const { return pixels_; }
@@ -102,7 +103,7 @@ class Bucket {
   /// opaque point (opacity at or above the threshold, matte or not) strictly
   /// nearer than zmin. Transparent points never occlude. A rectangle that
   /// holds no sample of the bucket is occluded (it cannot reach a sample).
-  bool Occluded(float x0, float y0, float x1, float y1, float zmin) const;
+  bool Occluded(float x0, float y0, float x1, float y1, float zmin);
   /// Filters the samples into the bucket's output pixels (block is resized).
   void Resolve(PixelBlock& block);
   /// Turns the early depth reject on (the default) or off. Either way the
@@ -123,6 +124,9 @@ class Bucket {
     std::uint32_t data;  // offset of Ci(3) Oi(3) aovs in listData_
   };
   void ResolveSamples();
+  /// Generates the bucket's samples and clears their visibility, once per
+  /// Reset (Reset defers it until a grid, a query or Resolve needs them).
+  void Materialize();
   /// Matches the frame's AOVs to the grid's planes (aovMap_: index into
   /// grid.aovs, or -1); returns the frame's AOV count.
   int MapAovs(const ShadedGrid& grid);
@@ -152,6 +156,7 @@ class Bucket {
   std::vector<ListNode> nodes_;
   std::vector<float> listData_;
   std::uint32_t seq_ = 0;
+  bool materialized_ = false;
   bool anyTransparent_ = false;
   // Resolve scratch: per-sample r g b a aovs, and nearest depth.
   std::vector<float> sampleOut_, sampleDepth_;

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <type_traits>
 
 #include "hider/image_file.h"
 
@@ -228,21 +229,28 @@ class BufferedDisplay final : public Display {
       image.pixels = image_.data();
     } else {
       const std::size_t count = image_.size();
-      const int w = crop_.Width();
-      auto code = [&](std::size_t i) {
-        const std::size_t pixel = i / std::size_t(nc);
-        const int c = int(i % std::size_t(nc));
-        const int px = crop_.x0 + int(pixel % std::size_t(w)), py = crop_.y0 + int(pixel / std::size_t(w));
-        return QuantizeValue(image_[i], quantize_, DitherOffset(px, py, c, quantize_.ditherAmplitude));
+      const int w = crop_.Width(), h = crop_.Height();
+      // Per pixel its hash once, then each channel's code.
+      auto codes = [&](auto* out, int top) {
+        std::size_t i = 0;
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) {
+            const std::uint32_t pixelHash = HashPixelBase(crop_.x0 + x, crop_.y0 + y);
+            for (int c = 0; c < nc; ++c, ++i) {
+              const float dither = DitherOffsetOf(pixelHash, c, quantize_.ditherAmplitude);
+              out[i] = static_cast<std::remove_pointer_t<decltype(out)>>(
+                  std::clamp(QuantizeValue(image_[i], quantize_, dither), 0, top));
+            }
+          }
       };
       if (quantize_.IntegerBytes() == 1) {
         bytes.resize(count);
-        for (std::size_t i = 0; i < count; ++i) bytes[i] = (unsigned char)std::clamp(code(i), 0, 255);
+        codes(bytes.data(), 255);
         image.pixel = ImageFile::Pixel::UInt8;
         image.pixels = bytes.data();
       } else {
         shorts.resize(count);
-        for (std::size_t i = 0; i < count; ++i) shorts[i] = (unsigned short)std::clamp(code(i), 0, 65535);
+        codes(shorts.data(), 65535);
         image.pixel = ImageFile::Pixel::UInt16;
         image.pixels = shorts.data();
       }

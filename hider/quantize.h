@@ -1,6 +1,7 @@
 #pragma once
 // Quantize (RI 3.2 section 4.1.4): float pixel values to integer codes.
 
+#include <algorithm>
 #include <cstdint>
 
 #include "hider/sampler.h"
@@ -19,15 +20,32 @@ struct QuantizeSpec {
   int IntegerBytes() const { return max <= 255 ? 1 : 2; }
 };
 
+/// The dither offset of channel `channel` of a pixel whose HashPixelBase is
+/// pixelHash: uniform in [-amplitude, amplitude).
+inline float DitherOffsetOf(std::uint32_t pixelHash, int channel, float amplitude) {
+  if (amplitude == 0.0f) return 0.0f;
+  const std::uint32_t h = HashIndex(HashStream(pixelHash, 0x51u + std::uint32_t(channel)), 7u);
+  return amplitude * (2.0f * UnitFloat(h) - 1.0f);
+}
+
 /// The dither offset of channel `channel` of pixel (px, py): uniform in
 /// [-amplitude, amplitude), a hash of the pixel so it is bucket-independent.
 inline float DitherOffset(int px, int py, int channel, float amplitude) {
-  if (amplitude == 0.0f) return 0.0f;
-  return amplitude * (2.0f * UnitFloat(HashPixel(px, py, 0x51u + std::uint32_t(channel), 7u)) - 1.0f);
+  return DitherOffsetOf(HashPixelBase(px, py), channel, amplitude);
 }
 
 /// The integer code of value v: clamp(round(one * v + dither), min, max),
 /// round being round-half-up (floor(x + 0.5)).
-int QuantizeValue(float v, const QuantizeSpec& q, float dither);
+inline int QuantizeValue(float v, const QuantizeSpec& q, float dither) {
+  const double scaled = double(q.one) * double(v) + double(dither);
+  if (!(scaled == scaled)) return q.min;  // NaN
+  // Clamped first to [min - 1, max + 1], which rounds to the same clamped
+  // code and keeps the value in int range for the truncation below.
+  const double lo = double(q.min), hi = double(q.max);
+  const double x = std::clamp(scaled, lo - 1.0, hi + 1.0) + 0.5;
+  double rounded = double(static_cast<long long>(x));  // toward zero
+  if (rounded > x) rounded -= 1.0;                      // floor
+  return int(std::clamp(rounded, lo, hi));
+}
 
 }  // namespace hider

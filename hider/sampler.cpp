@@ -2,31 +2,75 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
+#include <vector>
 
 namespace hider {
 
 PixelSampler::PixelSampler(int xSamples, int ySamples)
     : xs_(std::max(1, xSamples)), ys_(std::max(1, ySamples)) {}
 
+namespace {
+
+typedef std::uint32_t U32x4 __attribute__((vector_size(16)));
+typedef std::int32_t I32x4 __attribute__((vector_size(16)));
+typedef float F32x4 __attribute__((vector_size(16)));
+
+// HashU32 on four lanes (the same arithmetic lane by lane).
+inline U32x4 HashU32x4(U32x4 a) {
+  a ^= a >> 16;
+  a *= 0x7feb352dU;
+  a ^= a >> 15;
+  a *= 0x846ca68bU;
+  a ^= a >> 16;
+  return a;
+}
+
+// UnitFloat(HashIndex(streamHash, k)) for k < n, four at a time; out has
+// room for n rounded up to four.
+inline void UnitFloats(std::uint32_t streamHash, int n, float* out) {
+  U32x4 k = {0, 1, 2, 3};
+  for (int i = 0; i < n; i += 4) {
+    const U32x4 h = HashU32x4(streamHash ^ (k * 0xc2b2ae35U + 0x27d4eb2fU)) >> 8;
+    // h < 2^24: exact as a signed integer and as a float.
+    const F32x4 f = __builtin_convertvector(I32x4(h), F32x4) * (1.0f / 16777216.0f);
+    std::memcpy(out + i, &f, sizeof f);
+    k += 4;
+  }
+}
+
+}  // namespace
+
 void PixelSampler::GeneratePositions(int px, int py, PixelSample* out) const {
   const float invXs = 1.0f / float(xs_), invYs = 1.0f / float(ys_);
   const std::uint32_t pixelHash = HashPixelBase(px, py);
-  const std::uint32_t stream[2] = {HashStream(pixelHash, 0), HashStream(pixelHash, 1)};
+  const int n = xs_ * ys_;
+  // Jitter along x and y per sample, then each stratum column's upper
+  // limit: the float just below its edge, which keeps a jittered position
+  // strictly inside its stratum even when the sum rounds up to the edge.
+  const std::size_t room = std::size_t(n) + 4;
+  constexpr int kInline = 256;
+  float inlineScratch[2 * (kInline + 4) + kInline];
+  std::vector<float> heapScratch;
+  float* jx = inlineScratch;
+  if (n > kInline) {
+    heapScratch.resize(2 * room + std::size_t(xs_));
+    jx = heapScratch.data();
+  }
+  float* jy = jx + room;
+  float* xBelow = jy + room;
+  UnitFloats(HashStream(pixelHash, 0), n, jx);
+  UnitFloats(HashStream(pixelHash, 1), n, jy);
+  for (int i = 0; i < xs_; ++i) xBelow[i] = std::nextafter(float(px) + float(i + 1) * invXs, -1e30f);
   for (int j = 0; j < ys_; ++j) {
-    // Keep the jittered position strictly inside its stratum even after
-    // rounding: below the stratum's upper edge (the float just below it
-    // when the sum rounds up to the edge).
-    const float yEdge = float(py) + float(j + 1) * invYs;
+    const float yBelow = std::nextafter(float(py) + float(j + 1) * invYs, -1e30f);
     for (int i = 0; i < xs_; ++i) {
       const int k = j * xs_ + i;
-      const float jx = UnitFloat(HashIndex(stream[0], std::uint32_t(k)));
-      const float jy = UnitFloat(HashIndex(stream[1], std::uint32_t(k)));
-      const float sx = float(px) + (float(i) + jx) * invXs;
-      const float sy = float(py) + (float(j) + jy) * invYs;
-      const float xEdge = float(px) + float(i + 1) * invXs;
-      out[k].x = sx < xEdge ? sx : std::nextafter(xEdge, -1e30f);
-      out[k].y = sy < yEdge ? sy : std::nextafter(yEdge, -1e30f);
+      const float sx = float(px) + (float(i) + jx[k]) * invXs;
+      const float sy = float(py) + (float(j) + jy[k]) * invYs;
+      out[k].x = std::min(sx, xBelow[i]);
+      out[k].y = std::min(sy, yBelow);
     }
   }
 }

@@ -277,3 +277,47 @@ TEST(FilterFootprint, NonNegativeAgreesWithTheFilterAndEmptyBucketsResolveToZero
 }
 
 }  // namespace
+
+namespace {
+
+// A bucket makes its samples only when something needs them, so a reused
+// bucket must never show what the bucket before it held: after a covered
+// bucket, the next one (nothing inserted) is empty whichever Resolve path
+// the filter takes, and an occlusion query there finds nothing in front.
+TEST(LazySamples, AReusedBucketThatNothingReachesHoldsNothingOfTheLastOne) {
+  for (const char* kind : {"gaussian", "catmull-rom"}) {
+    SCOPED_TRACE(kind);
+    const hider::Frame frame(Options(4, kind, 2.0f, 8));
+    hider::Bucket bucket(frame);
+    hider::PixelBlock block;
+    // Bucket (0, 0), covered by an opaque square over its whole sample region.
+    bucket.Reset(0, 0);
+    const hider::ShadedGridStorage cover = Layer(-4.0f, -4.0f, 8, 4.0f, 1.0f, 0.0f, 1.0f, 7);
+    bucket.Insert(cover.View());
+    bucket.Resolve(block);
+    ASSERT_GT(block.At(2, 2, hider::kChanA), 0.5f);
+    float x0, y0, x1, y1;
+    // Bucket (2, 2): nothing inserted. Its samples have the same indices as
+    // bucket (0, 0)'s.
+    bucket.Reset(2, 2);
+    bucket.SampleRegion(&x0, &y0, &x1, &y1);
+    EXPECT_FALSE(bucket.Occluded(x0, y0, x1, y1, 100.0f));
+    bucket.Resolve(block);
+    for (int y = block.rect.y0; y < block.rect.y1; ++y)
+      for (int x = block.rect.x0; x < block.rect.x1; ++x) {
+        for (int c = 0; c < hider::kChanZ; ++c) ASSERT_EQ(block.At(x, y, c), 0.0f) << x << "," << y;
+        ASSERT_EQ(block.At(x, y, hider::kChanZ), std::numeric_limits<float>::infinity());
+      }
+    // And without the query, straight to Resolve.
+    bucket.Reset(0, 0);
+    bucket.Insert(cover.View());
+    bucket.Resolve(block);
+    bucket.Reset(2, 2);
+    bucket.Resolve(block);
+    for (int y = block.rect.y0; y < block.rect.y1; ++y)
+      for (int x = block.rect.x0; x < block.rect.x1; ++x)
+        for (int c = 0; c < hider::kChanZ; ++c) ASSERT_EQ(block.At(x, y, c), 0.0f) << x << "," << y;
+  }
+}
+
+}  // namespace
