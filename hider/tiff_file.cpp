@@ -73,7 +73,10 @@ bool SetTags(TIFF* tif, const ImageFile& image) {
                     uint16_t(isFloat ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT)) &&
        TIFFSetField(tif, TIFFTAG_COMPRESSION, uint16_t(COMPRESSION_ADOBE_DEFLATE)) &&
        TIFFSetField(tif, TIFFTAG_PREDICTOR,
-                    uint16_t(isFloat ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL));
+                    uint16_t(isFloat ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL)) &&
+       // Deflate's fastest level: a render's image compresses about as well
+       // (the predictor does most of the work) at a fraction of the time.
+       TIFFSetField(tif, TIFFTAG_ZIPQUALITY, 1);
   const bool rgb = image.channels >= 3;
   ok = ok && TIFFSetField(tif, TIFFTAG_PHOTOMETRIC,
                           uint16_t(rgb ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
