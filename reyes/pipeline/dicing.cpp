@@ -381,6 +381,24 @@ Bound3 Dicer::WidenedBound(const Piece& piece) const {
   return b;
 }
 
+namespace {
+
+/// MeasureRoot's per-vertex arrays, kept per thread between calls.
+struct MeasureScratch {
+  std::vector<double> rx, ry, scale, turnAt;
+  std::vector<uint8_t> ok;
+  std::vector<Vec3> P;
+  void Resize(size_t n) {
+    rx.resize(n);
+    ry.resize(n);
+    ok.resize(n);
+    P.resize(n);
+    scale.resize(n);
+  }
+};
+
+}  // namespace
+
 std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate,
                                                      Grid& test) const {
   auto density = std::make_shared<RootDensity>();
@@ -392,8 +410,12 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   piece.prim->Dice(testRate, testRate, GridFields(GridField::P), test);
   const int row = testRate + 1;
   const size_t n = static_cast<size_t>(test.VertexCount());
-  std::vector<double> rx(n), ry(n);
-  std::vector<uint8_t> ok(n);
+  // Scratch per thread: a plan measures thousands of pieces.
+  thread_local MeasureScratch scratch;
+  scratch.Resize(n);
+  std::vector<double>& rx = scratch.rx;
+  std::vector<double>& ry = scratch.ry;
+  std::vector<uint8_t>& ok = scratch.ok;
   for (size_t k = 0; k < n; ++k) {
     Vec3 p(test.P[k], test.P[n + k], test.P[2 * n + k]);
     Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
@@ -403,6 +425,7 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       ry[k] = h.y / h.w;
     } else {
       ok[k] = 0;
+      rx[k] = ry[k] = 0.0;
     }
   }
   // Edges with an end on (or near) the screen set the rate: the parts far
@@ -486,8 +509,9 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   density->flatU.assign(size_t(testRate), 0.0);
   density->flatV.assign(size_t(testRate), 0.0);
   {
-    std::vector<Vec3> P(n);
-    std::vector<double> scale(n, 0.0);  // raster pixels per camera-space unit across the view at each vertex
+    std::vector<Vec3>& P = scratch.P;
+    std::vector<double>& scale = scratch.scale;  // raster pixels per camera-space unit across the view at each vertex
+    std::fill(scale.begin(), scale.end(), 0.0);
     for (size_t k = 0; k < n; ++k) {
       P[k] = Vec3(test.P[k], test.P[n + k], test.P[2 * n + k]);
       if (!ok[k]) continue;
@@ -506,12 +530,15 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       return std::acos(std::clamp(glm::dot(e0, e1) / (l0 * l1), -1.0, 1.0));
     };
     // Along a line of the test grid, vertex t of `count` + 1 at index at(t).
+    std::vector<double>& turnAt = scratch.turnAt;  // the turn at each inner vertex of the line, once
     auto line = [&](auto at, int count, std::vector<double>& need, std::vector<double>& flatNeed) {
+      turnAt.assign(size_t(count) + 1, 0.0);
+      for (int t = 1; t < count; ++t) turnAt[size_t(t)] = angle(at(t - 1), at(t), at(t + 1));
       for (int t = 0; t < count; ++t) {
         const size_t a = at(t), b = at(t + 1);
         double turn = 0.0;
-        if (t > 0) turn += 0.5 * angle(at(t - 1), a, b);
-        if (t + 1 < count) turn += 0.5 * angle(a, b, at(t + 2));
+        if (t > 0) turn += 0.5 * turnAt[size_t(t)];
+        if (t + 1 < count) turn += 0.5 * turnAt[size_t(t + 1)];
         if (t == 0 || t + 1 == count) turn *= 2.0;
         const double chord = glm::length(P[b] - P[a]) * 0.5 * (scale[a] + scale[b]);
         double flat = std::sqrt(std::max(0.0, chord * turn) / (8.0 * kFlatness));
