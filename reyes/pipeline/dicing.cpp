@@ -922,6 +922,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       const double turns = (alongU ? d.turnsU : d.turnsV) * scale;
       std::vector<double>& out = alongU ? lattice->u : lattice->v;
       const Spacing spacing(alongU ? d.lengthU : d.lengthV, lo, hi);
+      const Spacing flatSpacing(alongU ? d.flatU : d.flatV, lo, hi);
       for (size_t g = 0; g + 1 < points.size(); ++g) {
         const double p = points[g], q = points[g + 1];
         if (binary || !spacing.Usable()) {
@@ -933,8 +934,14 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
           continue;
         }
         const double lp = spacing.At(p), lq = spacing.At(q);
-        const int parts = static_cast<int>(
-            std::min(std::max(count((lq - lp) * scale), count(turns * (q - p))), kMaxRootRate));
+        // ShadingRate is an area (RISpec 3.2): the gap takes the count
+        // nearest what its length on screen asks, so its micropolygons'
+        // sides average the rate's side; never fewer than its flatness and
+        // its curvature ask (silhouettes stay round).
+        const double flatNeed = flatSpacing.Usable() ? (flatSpacing.At(q) - flatSpacing.At(p)) * scale : 0.0;
+        const int parts = static_cast<int>(std::min(
+            std::max({std::max(1.0, std::round((lq - lp) * scale)), count(flatNeed), count(turns * (q - p))}),
+            kMaxRootRate));
         out.push_back(p);
         for (int k = 1; k < parts; ++k) {
           double t = spacing.Inverse(lp + (lq - lp) * k / parts);
