@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 
@@ -172,14 +174,20 @@ class ExrDisplay final : public Display {
 
 // ------------------------------------------------------- TIFF and PNG
 
-// Buffers the image and writes it at Close as a TIFF (libtiff) or a PNG
-// (libpng), image_file.h.
+// Buffers the image and writes it as a TIFF (libtiff) or a PNG (libpng),
+// image_file.h. A TIFF is written strip by strip as each strip's pixels are
+// all in (the compression overlaps the render instead of following it), a
+// PNG at Close.
 class BufferedDisplay final : public Display {
  public:
   enum class Format { Tiff, Png };
 
   BufferedDisplay(const DisplaySpec& spec, Format format, std::string path, bool announce, bool depthMap = false)
       : spec_(spec), format_(format), path_(std::move(path)), announce_(announce), depthMap_(depthMap) {}
+
+  ~BufferedDisplay() override {
+    if (tiff_) Abort();
+  }
 
   void Open(const Frame& frame) override {
     channels_ = SelectChannels(frame, spec_.mode);
@@ -191,23 +199,86 @@ class BufferedDisplay final : public Display {
     bool onlyDepth = true;
     for (const OutputChannel& ch : channels_) onlyDepth = onlyDepth && ch.depth;
     quantize_ = onlyDepth ? spec_.depthQuantize : spec_.colorQuantize;
+    if (format_ == Format::Tiff) {
+      temp_ = TemporaryPathFor(path_);
+      tiff_ = std::make_unique<TiffWriter>();
+      std::string error;
+      if (!tiff_->Open(temp_, Header(), &error)) {
+        tiff_.reset();
+        RemoveQuietly(temp_);
+        throw std::runtime_error("display " + path_ + ": " + error);
+      }
+      written_.assign(std::size_t(crop_.Width()) * std::size_t(crop_.Height()), 0);
+      stripFilled_.assign(std::size_t(tiff_->Strips()), 0);
+      stripDone_.assign(std::size_t(tiff_->Strips()), 0);
+    }
     open_ = true;
   }
 
   void WriteBucket(const PixelBlock& block) override {
     if (!open_) return;
     const std::size_t nc = channels_.size();
-    for (int y = std::max(block.rect.y0, crop_.y0); y < std::min(block.rect.y1, crop_.y1); ++y)
-      for (int x = std::max(block.rect.x0, crop_.x0); x < std::min(block.rect.x1, crop_.x1); ++x)
-        for (std::size_t c = 0; c < nc; ++c)
-          image_[(std::size_t(y - crop_.y0) * std::size_t(crop_.Width()) + std::size_t(x - crop_.x0)) * nc + c] =
-              block.At(x, y, channels_[c].source);
+    const int y0 = std::max(block.rect.y0, crop_.y0), y1 = std::min(block.rect.y1, crop_.y1);
+    const int x0 = std::max(block.rect.x0, crop_.x0), x1 = std::min(block.rect.x1, crop_.x1);
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const std::size_t pixel = std::size_t(y - crop_.y0) * std::size_t(crop_.Width()) + std::size_t(x - crop_.x0);
+        for (std::size_t c = 0; c < nc; ++c) image_[pixel * nc + c] = block.At(x, y, channels_[c].source);
+        if (tiff_ && !written_[pixel]) {
+          written_[pixel] = 1;
+          ++stripFilled_[std::size_t((y - crop_.y0) / TiffWriter::kRowsPerStrip)];
+        }
+      }
+    if (!tiff_ || y0 >= y1 || x0 >= x1) return;
+    for (int s = (y0 - crop_.y0) / TiffWriter::kRowsPerStrip; s <= (y1 - 1 - crop_.y0) / TiffWriter::kRowsPerStrip; ++s)
+      if (!stripDone_[std::size_t(s)] &&
+          stripFilled_[std::size_t(s)] == std::size_t(tiff_->RowsOf(s)) * std::size_t(crop_.Width()))
+        EncodeStrip(s);
   }
 
   void Close() override {
     if (!open_) return;
     open_ = false;
-    const int nc = int(channels_.size());
+    std::string error;
+    if (tiff_) {
+      // Strips some pixel of which never came (none, in a finished render).
+      for (int s = 0; s < tiff_->Strips(); ++s)
+        if (!stripDone_[std::size_t(s)]) EncodeStrip(s);
+      const bool closed = tiff_->Close(&error);
+      tiff_.reset();
+      if (!closed) {
+        RemoveQuietly(temp_);
+        throw std::runtime_error("display " + path_ + ": " + error);
+      }
+      RenameOrThrow(temp_, path_);
+    } else {
+      Codes codes;
+      ImageFile image = Header();
+      image.pixels = Pixels(0, crop_.Height(), codes);
+      const std::string temp = TemporaryPathFor(path_);
+      if (!WritePng(temp, image, &error)) {
+        RemoveQuietly(temp);
+        throw std::runtime_error("display " + path_ + ": " + error);
+      }
+      RenameOrThrow(temp, path_);
+    }
+    if (announce_) std::printf("framebuffer display: wrote %s\n", path_.c_str());
+  }
+
+  void Abort() override {
+    open_ = false;
+    image_.clear();
+    if (tiff_) {
+      tiff_.reset();  // closes the file unfinished
+      RemoveQuietly(temp_);
+    }
+  }
+
+  const std::string& Path() const override { return path_; }
+
+ private:
+  // The file's description: everything but the pixels.
+  ImageFile Header() const {
     ImageFile image;
     image.width = crop_.Width();
     image.height = crop_.Height();
@@ -215,65 +286,62 @@ class BufferedDisplay final : public Display {
     image.y = crop_.y0;
     image.fullWidth = xRes_;
     image.fullHeight = yRes_;
-    image.channels = nc;
-    for (int c = 0; c < nc; ++c)
-      if (channels_[std::size_t(c)].name == "A") image.alphaChannel = c;
+    image.channels = int(channels_.size());
+    for (std::size_t c = 0; c < channels_.size(); ++c)
+      if (channels_[c].name == "A") image.alphaChannel = int(c);
     if (depthMap_) {
       image.worldToCamera = spec_.worldToCamera.data();
       image.worldToScreen = spec_.worldToScreen.data();
     }
+    image.pixel = quantize_.IsFloat()                 ? ImageFile::Pixel::Float
+                  : quantize_.IntegerBytes() == 1     ? ImageFile::Pixel::UInt8
+                                                      : ImageFile::Pixel::UInt16;
+    return image;
+  }
+
+  // Rows [r0, r1) of the image as the file stores them: the floats
+  // themselves, or their integer codes (Quantize, dithered per pixel)
+  // written into codes.
+  struct Codes {
     std::vector<unsigned char> bytes;
     std::vector<unsigned short> shorts;
-    if (quantize_.IsFloat()) {
-      image.pixel = ImageFile::Pixel::Float;
-      image.pixels = image_.data();
-    } else {
-      const std::size_t count = image_.size();
-      const int w = crop_.Width(), h = crop_.Height();
-      // Per pixel its hash once, then each channel's code.
-      auto codes = [&](auto* out, int top) {
-        std::size_t i = 0;
-        for (int y = 0; y < h; ++y)
-          for (int x = 0; x < w; ++x) {
-            const std::uint32_t pixelHash = HashPixelBase(crop_.x0 + x, crop_.y0 + y);
-            for (int c = 0; c < nc; ++c, ++i) {
-              const float dither = DitherOffsetOf(pixelHash, c, quantize_.ditherAmplitude);
-              out[i] = static_cast<std::remove_pointer_t<decltype(out)>>(
-                  std::clamp(QuantizeValue(image_[i], quantize_, dither), 0, top));
-            }
+  };
+  const void* Pixels(int r0, int r1, Codes& codes) const {
+    const int nc = int(channels_.size()), w = crop_.Width();
+    const std::size_t first = std::size_t(r0) * std::size_t(w) * std::size_t(nc);
+    if (quantize_.IsFloat()) return image_.data() + first;
+    const std::size_t count = std::size_t(r1 - r0) * std::size_t(w) * std::size_t(nc);
+    // Per pixel its hash once, then each channel's code.
+    auto quantize = [&](auto* out, int top) {
+      std::size_t i = 0;
+      for (int y = r0; y < r1; ++y)
+        for (int x = 0; x < w; ++x) {
+          const std::uint32_t pixelHash = HashPixelBase(crop_.x0 + x, crop_.y0 + y);
+          for (int c = 0; c < nc; ++c, ++i) {
+            const float dither = DitherOffsetOf(pixelHash, c, quantize_.ditherAmplitude);
+            out[i] = static_cast<std::remove_pointer_t<decltype(out)>>(
+                std::clamp(QuantizeValue(image_[first + i], quantize_, dither), 0, top));
           }
-      };
-      if (quantize_.IntegerBytes() == 1) {
-        bytes.resize(count);
-        codes(bytes.data(), 255);
-        image.pixel = ImageFile::Pixel::UInt8;
-        image.pixels = bytes.data();
-      } else {
-        shorts.resize(count);
-        codes(shorts.data(), 65535);
-        image.pixel = ImageFile::Pixel::UInt16;
-        image.pixels = shorts.data();
-      }
+        }
+    };
+    if (quantize_.IntegerBytes() == 1) {
+      codes.bytes.resize(count);
+      quantize(codes.bytes.data(), 255);
+      return codes.bytes.data();
     }
-    const std::string temp = TemporaryPathFor(path_);
+    codes.shorts.resize(count);
+    quantize(codes.shorts.data(), 65535);
+    return codes.shorts.data();
+  }
+
+  void EncodeStrip(int s) {
+    const int r0 = s * TiffWriter::kRowsPerStrip, r1 = r0 + tiff_->RowsOf(s);
     std::string error;
-    const bool written = format_ == Format::Tiff ? WriteTiff(temp, image, &error) : WritePng(temp, image, &error);
-    if (!written) {
-      RemoveQuietly(temp);
+    if (!tiff_->WriteStrip(s, Pixels(r0, r1, stripCodes_), &error))
       throw std::runtime_error("display " + path_ + ": " + error);
-    }
-    RenameOrThrow(temp, path_);
-    if (announce_) std::printf("framebuffer display: wrote %s\n", path_.c_str());
+    stripDone_[std::size_t(s)] = 1;
   }
 
-  void Abort() override {
-    open_ = false;
-    image_.clear();
-  }
-
-  const std::string& Path() const override { return path_; }
-
- private:
   DisplaySpec spec_;
   Format format_;
   std::string path_;
@@ -285,6 +353,13 @@ class BufferedDisplay final : public Display {
   int xRes_ = 0, yRes_ = 0;
   QuantizeSpec quantize_;
   std::vector<float> image_;
+  // TIFF: the file being written, and per pixel / per strip what is in.
+  std::string temp_;
+  std::unique_ptr<TiffWriter> tiff_;
+  std::vector<std::uint8_t> written_;
+  std::vector<std::size_t> stripFilled_;
+  std::vector<std::uint8_t> stripDone_;
+  Codes stripCodes_;
 };
 
 }  // namespace

@@ -19,7 +19,9 @@
 //       of a pixel with alpha (the 2nd or 4th channel) is un-premultiplied as
 //       PNG requires; the origin in an oFFs chunk; no full size.
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace hider {
 
@@ -40,6 +42,40 @@ struct ImageFile {
 /// Writes image as a TIFF file at path; false with *error set (the library's
 /// reason) when it cannot. A failed write may leave a partial file.
 bool WriteTiff(const std::string& path, const ImageFile& image, std::string* error);
+
+/// A TIFF written a strip at a time, in any order, as its rows become ready
+/// (a display that receives the image bucket by bucket compresses each strip
+/// while the rest renders). The same file WriteTiff writes once every strip
+/// is in. Use: Open(path, header) (its pixels unused); WriteStrip(s, rows)
+/// for each strip s < Strips(), rows holding its RowsOf(s) rows; Close().
+/// The destructor closes a file left open (without finishing it).
+class TiffWriter {
+ public:
+  static constexpr int kRowsPerStrip = 32;
+  TiffWriter() = default;
+  TiffWriter(const TiffWriter&) = delete;
+  TiffWriter& operator=(const TiffWriter&) = delete;
+  ~TiffWriter();
+  /// Creates the file and sets its tags; false with *error set when it cannot.
+  bool Open(const std::string& path, const ImageFile& header, std::string* error);
+  /// The number of strips, and the rows of strip s.
+  int Strips() const { return (height_ + kRowsPerStrip - 1) / kRowsPerStrip; }
+  int RowsOf(int s) const;
+  /// Bytes of one row (width x channels values of the header's type).
+  std::size_t RowBytes() const { return rowBytes_; }
+  /// Encodes strip s from rows (RowsOf(s) x RowBytes() bytes; not changed).
+  bool WriteStrip(int s, const void* rows, std::string* error);
+  /// Finishes the file; false with *error set when it cannot.
+  bool Close(std::string* error);
+
+ private:
+  bool Fail(const char* what, std::string* error);
+  struct tiff* tif_ = nullptr;
+  std::string reason_;  // the library's first error (its handler writes it)
+  int height_ = 0;
+  std::size_t rowBytes_ = 0;
+  std::vector<unsigned char> strip_;  // libtiff's predictors encode in place: a copy
+};
 
 /// Writes image as a PNG file at path; false with *error set when it cannot
 /// (more than 4 channels, or the library's reason).

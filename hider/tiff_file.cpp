@@ -65,7 +65,7 @@ bool SetTags(TIFF* tif, const ImageFile& image) {
   if (image.fullWidth != image.width || image.fullHeight != image.height)
     ok = ok && TIFFSetField(tif, TIFFTAG_PIXAR_IMAGEFULLWIDTH, uint32_t(image.fullWidth)) &&
          TIFFSetField(tif, TIFFTAG_PIXAR_IMAGEFULLLENGTH, uint32_t(image.fullHeight));
-  ok = ok && TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, uint32_t(32)) &&
+  ok = ok && TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, uint32_t(TiffWriter::kRowsPerStrip)) &&
        TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, uint16_t(image.channels)) &&
        TIFFSetField(tif, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT)) &&
        TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, uint16_t(bits)) &&
@@ -103,36 +103,61 @@ bool SetTags(TIFF* tif, const ImageFile& image) {
 
 }  // namespace
 
-bool WriteTiff(const std::string& path, const ImageFile& image, std::string* error) {
-  std::string reason;
+TiffWriter::~TiffWriter() {
+  if (tif_) TIFFClose(tif_);
+}
+
+bool TiffWriter::Fail(const char* what, std::string* error) {
+  if (error) *error = reason_.empty() ? std::string(what) : reason_;
+  return false;
+}
+
+bool TiffWriter::Open(const std::string& path, const ImageFile& header, std::string* error) {
+  reason_.clear();
   TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
-  TIFFOpenOptionsSetErrorHandlerExtR(options, KeepError, &reason);
+  TIFFOpenOptionsSetErrorHandlerExtR(options, KeepError, &reason_);
   TIFFOpenOptionsSetWarningHandlerExtR(options, DropWarning, nullptr);
-  TIFF* tif = TIFFOpenExt(path.c_str(), "w", options);
+  tif_ = TIFFOpenExt(path.c_str(), "w", options);
   TIFFOpenOptionsFree(options);
-  auto fail = [&](const char* what) {
-    if (error) *error = reason.empty() ? std::string(what) : reason;
-    return false;
-  };
-  if (!tif) return fail("cannot open the file");
-  bool ok = SetTags(tif, image);
-  const std::size_t bytesPerValue = image.pixel == ImageFile::Pixel::UInt8    ? 1
-                                    : image.pixel == ImageFile::Pixel::UInt16 ? 2
-                                                                              : 4;
-  const std::size_t rowBytes =
-      std::size_t(image.width) * std::size_t(image.channels) * bytesPerValue;
-  // libtiff's predictors encode in place: each strip goes through a copy.
-  std::vector<unsigned char> strip;
-  const auto* pixels = static_cast<const unsigned char*>(image.pixels);
-  for (int y0 = 0, s = 0; ok && y0 < image.height; y0 += 32, ++s) {
-    const int rows = std::min(32, image.height - y0);
-    strip.assign(pixels + std::size_t(y0) * rowBytes, pixels + std::size_t(y0 + rows) * rowBytes);
-    ok = TIFFWriteEncodedStrip(tif, uint32_t(s), strip.data(), tmsize_t(strip.size())) >= 0;
-  }
-  ok = ok && TIFFFlush(tif);
-  TIFFClose(tif);
-  if (!ok) return fail("cannot write the file");
+  if (!tif_) return Fail("cannot open the file", error);
+  if (!SetTags(tif_, header)) return Fail("cannot write the file", error);
+  const std::size_t bytesPerValue = header.pixel == ImageFile::Pixel::UInt8    ? 1
+                                    : header.pixel == ImageFile::Pixel::UInt16 ? 2
+                                                                               : 4;
+  height_ = header.height;
+  rowBytes_ = std::size_t(header.width) * std::size_t(header.channels) * bytesPerValue;
   return true;
+}
+
+int TiffWriter::RowsOf(int s) const {
+  return std::max(0, std::min(kRowsPerStrip, height_ - s * kRowsPerStrip));
+}
+
+bool TiffWriter::WriteStrip(int s, const void* rows, std::string* error) {
+  if (!tif_ || s < 0 || s >= Strips()) return Fail("no such strip", error);
+  const auto* bytes = static_cast<const unsigned char*>(rows);
+  strip_.assign(bytes, bytes + std::size_t(RowsOf(s)) * rowBytes_);
+  if (TIFFWriteEncodedStrip(tif_, uint32_t(s), strip_.data(), tmsize_t(strip_.size())) < 0)
+    return Fail("cannot write the file", error);
+  return true;
+}
+
+bool TiffWriter::Close(std::string* error) {
+  if (!tif_) return Fail("not open", error);
+  const bool ok = TIFFFlush(tif_) != 0;
+  TIFFClose(tif_);
+  tif_ = nullptr;
+  return ok ? true : Fail("cannot write the file", error);
+}
+
+bool WriteTiff(const std::string& path, const ImageFile& image, std::string* error) {
+  TiffWriter writer;
+  if (!writer.Open(path, image, error)) return false;
+  const auto* pixels = static_cast<const unsigned char*>(image.pixels);
+  for (int s = 0; s < writer.Strips(); ++s)
+    if (!writer.WriteStrip(s, pixels + std::size_t(s) * TiffWriter::kRowsPerStrip * writer.RowBytes(), error))
+      return false;
+  return writer.Close(error);
 }
 
 }  // namespace hider

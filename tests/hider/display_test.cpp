@@ -458,3 +458,81 @@ TEST(Display, DepthMapHoldsItsMatricesAndFloatPngIsEightBit) {
 }
 
 }  // namespace
+
+namespace {
+
+// The TIFF display writes each 32-row strip as soon as all its pixels are
+// in, whatever order the buckets come in: buckets delivered last to first
+// into a 48x100 crop of a 64x120 image (four strips, the last short) give
+// back every pixel exactly (float) and its code (16-bit), and the strips
+// are on disk before Close (the partial file grows). A strip a bucket never
+// reached is written at Close, black.
+TEST(Display, TiffStripsAreWrittenAsTheyFillInAnyBucketOrder) {
+  const ScopedDir scoped("tiff_strips");
+  const fs::path& dir = scoped.path;
+  hider::FrameOptions opt;
+  opt.xResolution = 64;
+  opt.yResolution = 120;
+  opt.cropXMin = 0.125f;
+  opt.cropXMax = 0.875f;
+  opt.cropYMin = 1.0f / 12.0f;
+  opt.cropYMax = 1.0f;
+  opt.bucketSize = 16;
+  const hider::Frame frame(opt);
+  const hider::PixelRect crop = frame.CropPixels();
+  ASSERT_EQ(crop.Width(), 48);
+  ASSERT_EQ(crop.Height(), 110);
+  auto value = [](int x, int y, int c) { return 0.001f * float(x) + 0.01f * float(y % 50) + 0.1f * float(c); };
+  for (const bool leaveOneOut : {false, true}) {
+    SCOPED_TRACE(leaveOneOut ? "one bucket missing" : "every bucket");
+    hider::DisplaySpec f{(dir / "f.tif").string(), "tiff", "rgba"};
+    f.colorQuantize = {0, 0, 0, 0.0f};
+    hider::DisplaySpec s{(dir / "s.tif").string(), "tiff", "rgba"};
+    s.colorQuantize = {65535, 0, 65535, 0.0f};
+    auto floatDisplay = hider::CreateDisplay(f), shortDisplay = hider::CreateDisplay(s);
+    floatDisplay->Open(frame);
+    shortDisplay->Open(frame);
+    std::uintmax_t sizeBefore = 0;
+    for (const auto& e : fs::directory_iterator(dir)) sizeBefore += fs::file_size(e.path());
+    const int count = frame.BucketsX() * frame.BucketsY();
+    const int missing = leaveOneOut ? 0 : -1;  // bucket 0: the first strip's
+    for (int k = count - 1; k >= 0; --k) {
+      if (k == missing) continue;
+      hider::PixelBlock block;
+      block.rect = frame.BucketPixels(k % frame.BucketsX(), k / frame.BucketsX());
+      block.channels = frame.ChannelCount();
+      block.data.assign(std::size_t(block.rect.Width()) * std::size_t(block.rect.Height()) *
+                            std::size_t(block.channels),
+                        0.0f);
+      for (int y = block.rect.y0; y < block.rect.y1; ++y)
+        for (int x = block.rect.x0; x < block.rect.x1; ++x)
+          for (int c = 0; c < 4; ++c) block.At(x, y, c) = value(x, y, c);
+      floatDisplay->WriteBucket(block);
+      shortDisplay->WriteBucket(block);
+    }
+    std::uintmax_t sizeAfter = 0;
+    for (const auto& e : fs::directory_iterator(dir)) sizeAfter += fs::file_size(e.path());
+    EXPECT_GT(sizeAfter, sizeBefore + 4000u) << "no strip was written before Close";
+    floatDisplay->Close();
+    shortDisplay->Close();
+    const ReadImage a = Read(f.name), b = Read(s.name);
+    ASSERT_EQ(a.spec.width, 48);
+    ASSERT_EQ(a.spec.height, 110);
+    const hider::PixelRect gone = frame.BucketPixels(0, 0);
+    for (int y = crop.y0; y < crop.y1; ++y)
+      for (int x = crop.x0; x < crop.x1; ++x)
+        for (int c = 0; c < 4; ++c) {
+          const bool black = leaveOneOut && x >= gone.x0 && x < gone.x1 && y >= gone.y0 && y < gone.y1;
+          const float v = black ? 0.0f : value(x, y, c);
+          const char* name[4] = {"R", "G", "B", "A"};
+          ASSERT_EQ(a.At(x, y, name[c]), v) << x << "," << y << "," << c;
+          // Quantize's code (RI 3.2 4.1.4): round(one * v), clamped, in double.
+          const long code = std::lround(std::clamp(std::floor(65535.0 * double(v) + 0.5), 0.0, 65535.0));
+          ASSERT_EQ(std::lround(b.At(x, y, name[c]) * 65535.0f), code) << x << "," << y << "," << c;
+        }
+    fs::remove(f.name);
+    fs::remove(s.name);
+  }
+}
+
+}  // namespace
