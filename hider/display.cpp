@@ -67,6 +67,9 @@ class ExrDisplay final : public Display {
     Imath::Box2i dataWindow(Imath::V2i(crop_.x0, crop_.y0), Imath::V2i(crop_.x1 - 1, crop_.y1 - 1));
     Imf::Header header(displayWindow, dataWindow);
     header.compression() = Imf::ZIP_COMPRESSION;
+    // zlib's fastest level: a tile is compressed while its bucket's thread
+    // waits, and the fastest level costs a few per cent of file size.
+    header.zipCompressionLevel() = 1;
     header.lineOrder() = Imf::RANDOM_Y;
     header.setTileDescription(Imf::TileDescription(unsigned(tileSize_), unsigned(tileSize_), Imf::ONE_LEVEL));
     for (const OutputChannel& ch : channels_) {
