@@ -386,6 +386,7 @@ namespace {
 /// MeasureRoot's per-vertex arrays, kept per thread between calls.
 struct MeasureScratch {
   std::vector<double> rx, ry, scale, turnAt;
+  std::vector<double> lengthAlong[2];
   std::vector<uint8_t> ok;
   std::vector<Vec3> P;
   void Resize(size_t n) {
@@ -435,14 +436,30 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
     return rx[a] >= s_.regionX0 - slackX && rx[a] <= s_.regionX1 + slackX && ry[a] >= s_.regionY0 - slackY &&
            ry[a] <= s_.regionY1 + slackY;
   };
+  // A raster edge's length, capped (0 when an end cannot be projected):
+  // each edge of the test grid once (lengthAlong[0] the edge from vertex k
+  // along u, [1] along v), read by the measures below.
+  std::vector<double>* lengthAlong = scratch.lengthAlong;
+  for (int d = 0; d < 2; ++d) lengthAlong[d].assign(n, 0.0);
+  for (int j = 0; j < row; ++j)
+    for (int i = 0; i < row; ++i) {
+      const size_t a = size_t(j * row + i);
+      for (int d = 0; d < 2; ++d) {
+        if (d == 0 ? i + 1 >= row : j + 1 >= row) continue;
+        const size_t b = d == 0 ? a + 1 : a + size_t(row);
+        if (!ok[a] || !ok[b]) continue;
+        const double l = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
+        lengthAlong[d][a] = std::isfinite(l) ? std::min(l, s_.maxEdge) : s_.maxEdge;
+      }
+    }
+  auto len = [&](size_t a, size_t b) { return b == a + 1 ? lengthAlong[0][a] : lengthAlong[1][a]; };
   double longestU = 0.0, longestV = 0.0;
   for (int pass = 0; pass < (onScreenOnly ? 1 : 2) && longestU == 0.0 && longestV == 0.0; ++pass) {
     auto edge = [&](size_t a, size_t b) {
       if (!ok[a] || !ok[b]) return 0.0;
       if (pass == 0 && !onScreen(a) && !onScreen(b)) return 0.0;
       if (onScreenOnly && !(onScreen(a) && onScreen(b))) return 0.0;
-      double len = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
-      return std::isfinite(len) ? std::min(len, s_.maxEdge) : s_.maxEdge;
+      return len(a, b);
     };
     for (int j = 0; j < row; ++j)
       for (int i = 0; i + 1 < row; ++i) {
@@ -450,12 +467,6 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
         longestV = std::max(longestV, edge(i * row + j, (i + 1) * row + j));
       }
   }
-  // A raster edge's length, capped (0 when an end cannot be projected).
-  auto len = [&](size_t a, size_t b) {
-    if (!ok[a] || !ok[b]) return 0.0;
-    const double l = std::hypot(rx[b] - rx[a], ry[b] - ry[a]);
-    return std::isfinite(l) ? std::min(l, s_.maxEdge) : s_.maxEdge;
-  };
   // What halving the piece would save: its count goes with the product of
   // its longest edges along u and v; each half has its own.
   {
