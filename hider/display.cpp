@@ -320,8 +320,10 @@ class BufferedDisplay final : public Display {
       for (int y = r0; y < r1; ++y)
         for (int x = 0; x < w; ++x) {
           const std::uint32_t pixelHash = HashPixelBase(crop_.x0 + x, crop_.y0 + y);
+          float dither4[4];
+          if (nc <= 4) DitherOffsetsOf4(pixelHash, quantize_.ditherAmplitude, dither4);
           for (int c = 0; c < nc; ++c, ++i) {
-            const float dither = DitherOffsetOf(pixelHash, c, quantize_.ditherAmplitude);
+            const float dither = nc <= 4 ? dither4[c] : DitherOffsetOf(pixelHash, c, quantize_.ditherAmplitude);
             out[i] = static_cast<std::remove_pointer_t<decltype(out)>>(
                 std::clamp(QuantizeValue(image_[first + i], quantize_, dither), 0, top));
           }

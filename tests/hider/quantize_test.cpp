@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <cmath>
 
 #include "hider/frame.h"
@@ -84,3 +86,18 @@ TEST(CropWindow, PixelCentresInsideTheWindow) {
 }
 
 }  // namespace
+
+// The four-channel dither is DitherOffset itself, channel by channel, bit
+// for bit (an independent scalar computation per channel).
+TEST(Quantize, FourChannelDitherIsTheScalarOne) {
+  for (int py = -3; py < 40; ++py)
+    for (int px = -3; px < 40; ++px)
+      for (float amplitude : {0.0f, 0.5f, 0.25f, 3.0f}) {
+        float four[4];
+        hider::DitherOffsetsOf4(hider::HashPixelBase(px, py), amplitude, four);
+        for (int c = 0; c < 4; ++c) {
+          const float one = hider::DitherOffset(px, py, c, amplitude);
+          ASSERT_EQ(std::memcmp(&four[c], &one, sizeof one), 0) << px << "," << py << " c" << c;
+        }
+      }
+}
