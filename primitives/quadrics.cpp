@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "primitives/parametric.h"
 
@@ -53,11 +54,30 @@ struct Profile {
 };
 
 // Each shape gives P and its derivatives along theta and v in object space.
+// The cosine and sine of an angle that is a function of v, kept for the
+// last v asked (a grid's vertices come row by row, one v per row).
+struct AngleCache {
+  double v = 0.0, c = 1.0, s = 0.0;
+  bool valid = false;
+  template <class Angle>
+  void At(double at, Angle angle, double* cosine, double* sine) {
+    if (!valid || !(at == v)) {
+      const double a = angle();
+      c = std::cos(a);
+      s = std::sin(a);
+      v = at;
+      valid = true;
+    }
+    *cosine = c;
+    *sine = s;
+  }
+};
+
 struct SphereShape {
   double r, phiMin, phiMax;
-  void Eval(double theta, double v, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
-    double phi = phiMin + v * (phiMax - phiMin);
-    double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
+  void Eval(double ct, double st, double v, AngleCache& cache, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
+    double cp, sp;
+    cache.At(v, [&] { return phiMin + v * (phiMax - phiMin); }, &cp, &sp);
     *P = Vec3(r * ct * cp, r * st * cp, r * sp);
     *dPdTheta = Vec3(-r * st * cp, r * ct * cp, 0.0);
     *dPdv = (phiMax - phiMin) * Vec3(-r * ct * sp, -r * st * sp, r * cp);
@@ -70,8 +90,9 @@ struct SphereShape {
 
 struct ConeShape {
   double height, r;
-  void Eval(double theta, double v, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
-    double ct = std::cos(theta), st = std::sin(theta), rv = r * (1.0 - v);
+  void Eval(double ct, double st, double v, AngleCache& cache, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
+    (void)cache;
+    double rv = r * (1.0 - v);
     *P = Vec3(rv * ct, rv * st, v * height);
     *dPdTheta = Vec3(-rv * st, rv * ct, 0.0);
     *dPdv = Vec3(-r * ct, -r * st, height);
@@ -83,8 +104,8 @@ struct ConeShape {
 
 struct CylinderShape {
   double r, zMin, zMax;
-  void Eval(double theta, double v, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
-    double ct = std::cos(theta), st = std::sin(theta);
+  void Eval(double ct, double st, double v, AngleCache& cache, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
+    (void)cache;
     *P = Vec3(r * ct, r * st, zMin + v * (zMax - zMin));
     *dPdTheta = Vec3(-r * st, r * ct, 0.0);
     *dPdv = Vec3(0.0, 0.0, zMax - zMin);
@@ -96,8 +117,8 @@ struct CylinderShape {
 
 struct HyperboloidShape {
   Vec3 p1, p2;
-  void Eval(double theta, double v, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
-    double ct = std::cos(theta), st = std::sin(theta);
+  void Eval(double ct, double st, double v, AngleCache& cache, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
+    (void)cache;
     Vec3 q = (1.0 - v) * p1 + v * p2, d = p2 - p1;
     *P = Vec3(q.x * ct - q.y * st, q.x * st + q.y * ct, q.z);
     *dPdTheta = Vec3(-q.x * st - q.y * ct, q.x * ct - q.y * st, 0.0);
@@ -113,8 +134,8 @@ struct HyperboloidShape {
 
 struct ParaboloidShape {
   double rMax, zMin, zMax;
-  void Eval(double theta, double v, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
-    double ct = std::cos(theta), st = std::sin(theta);
+  void Eval(double ct, double st, double v, AngleCache& cache, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
+    (void)cache;
     double z = zMin + v * (zMax - zMin);
     double ratio = zMax != 0.0 ? std::max(z / zMax, 0.0) : 0.0;
     double rz = rMax * std::sqrt(ratio);
@@ -128,16 +149,18 @@ struct ParaboloidShape {
   }
   Profile Over(double v0, double v1) const {
     Vec3 a, b, unused;
-    Eval(0.0, v0, &a, &unused, &unused);
-    Eval(0.0, v1, &b, &unused, &unused);
+    AngleCache cache;
+    Eval(1.0, 0.0, v0, cache, &a, &unused, &unused);  // theta = 0
+    Eval(1.0, 0.0, v1, cache, &b, &unused, &unused);
     return {Sorted(a.x, b.x), Sorted(a.z, b.z)};
   }
 };
 
 struct DiskShape {
   double height, r;
-  void Eval(double theta, double v, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
-    double ct = std::cos(theta), st = std::sin(theta), rv = r * (1.0 - v);
+  void Eval(double ct, double st, double v, AngleCache& cache, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
+    (void)cache;
+    double rv = r * (1.0 - v);
     *P = Vec3(rv * ct, rv * st, height);
     *dPdTheta = Vec3(-rv * st, rv * ct, 0.0);
     *dPdv = Vec3(-r * ct, -r * st, 0.0);
@@ -150,9 +173,9 @@ struct DiskShape {
 struct TorusShape {
   double majorRadius, minorRadius, phiMin, phiMax;
   bool fullPhi;
-  void Eval(double theta, double v, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
-    double phi = fullPhi && v == 1.0 ? phiMin : phiMin + v * (phiMax - phiMin);
-    double ct = std::cos(theta), st = std::sin(theta), cp = std::cos(phi), sp = std::sin(phi);
+  void Eval(double ct, double st, double v, AngleCache& cache, Vec3* P, Vec3* dPdTheta, Vec3* dPdv) const {
+    double cp, sp;
+    cache.At(v, [&] { return fullPhi && v == 1.0 ? phiMin : phiMin + v * (phiMax - phiMin); }, &cp, &sp);
     double rho = majorRadius + minorRadius * cp;
     *P = Vec3(rho * ct, rho * st, minorRadius * sp);
     *dPdTheta = Vec3(-rho * st, rho * ct, 0.0);
@@ -199,10 +222,30 @@ class Quadric final : public ParametricSurface {
   void EvaluateGeometry(const double* u, const double* v, size_t n, Vec3* P, Vec3* dPdu,
                         Vec3* dPdv) const override {
     const Matrix4& m = shared_->setup.cameraFromObject;
+    // A grid's vertices come row by row: every row has the same angles
+    // theta (the cosines and sines of the first row serve the others) and
+    // each row one v (the shape's angle of v is computed once per row).
+    size_t row = n;
+    for (size_t k = 1; k < n; ++k)
+      if (v[k] != v[0]) {
+        row = k;
+        break;
+      }
+    thread_local std::vector<double> cosTheta, sinTheta;
+    cosTheta.resize(n);
+    sinTheta.resize(n);
+    AngleCache cache;
     for (size_t k = 0; k < n; ++k) {
-      double theta = fullTheta_ && u[k] == 1.0 ? 0.0 : u[k] * thetaMax_;
+      if (k >= row && u[k] == u[k - row]) {
+        cosTheta[k] = cosTheta[k - row];
+        sinTheta[k] = sinTheta[k - row];
+      } else {
+        const double theta = fullTheta_ && u[k] == 1.0 ? 0.0 : u[k] * thetaMax_;
+        cosTheta[k] = std::cos(theta);
+        sinTheta[k] = std::sin(theta);
+      }
       Vec3 p, dTheta, dv;
-      shape_.Eval(theta, v[k], &p, &dTheta, &dv);
+      shape_.Eval(cosTheta[k], sinTheta[k], v[k], cache, &p, &dTheta, &dv);
       P[k] = m.TransformPoint(p);
       dPdu[k] = m.TransformVector(dTheta * thetaMax_);
       dPdv[k] = m.TransformVector(dv);
