@@ -21,15 +21,13 @@ float Diff(const ValueView& x, int i, int c, int stride, int k, int len, float s
 } // namespace
 
 float SpacingU(const Exec& ex, int i) {
-    ShadingGrid& g = ex.grid;
-    if (!g.HasGlobal("du")) return 0;
-    return g.Global("du")[i];
+    const float* du = ex.grid.SpacingPlane(0);
+    return du ? du[i] : 0;
 }
 
 float SpacingV(const Exec& ex, int i) {
-    ShadingGrid& g = ex.grid;
-    if (!g.HasGlobal("dv")) return 0;
-    return g.Global("dv")[i];
+    const float* dv = ex.grid.SpacingPlane(1);
+    return dv ? dv[i] : 0;
 }
 
 float DerivU(const Exec& ex, const ValueView& x, int i, int c) {

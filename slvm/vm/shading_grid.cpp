@@ -45,6 +45,7 @@ void ShadingGrid::Begin(int nu, int nv) {
     nv_ = nv < 1 ? 1 : nv;
     n_ = nu_ * nv_;
     globals_.clear();
+    spacingKnown_[0] = spacingKnown_[1] = false;
     blockIndex_ = 0;
     blockUsed_ = 0;
     stringBlocksUsed_ = 0;
@@ -102,7 +103,17 @@ float* ShadingGrid::Global(std::string_view name) {
     std::memset(g.data, 0, size * sizeof(float));
     if (name == "ncomps") g.data[0] = 3;
     globals_.push_back(g);
+    spacingKnown_[0] = spacingKnown_[1] = false;
     return g.data;
+}
+
+const float* ShadingGrid::SpacingPlane(int axis) {
+    if (!spacingKnown_[axis]) {
+        const char* name = axis == 0 ? "du" : "dv";
+        spacing_[axis] = HasGlobal(name) ? Global(name) : nullptr;
+        spacingKnown_[axis] = true;
+    }
+    return spacing_[axis];
 }
 
 bool ShadingGrid::HasGlobal(std::string_view name) const {

@@ -77,6 +77,10 @@ public:
     bool HasGlobal(std::string_view name) const;
     /// A view of a global; type Error when unknown.
     ValueView GlobalView(std::string_view name);
+    /// The plane of du (axis 0) or dv (axis 1) when the grid has it, else
+    /// nullptr: HasGlobal and Global of that name, looked up once per grid
+    /// (derivatives read it at every point).
+    const float* SpacingPlane(int axis);
 
     /// The shaders bound to the primitive, for message passing and
     /// shadername(); lights are run on first use by a surface.
@@ -140,6 +144,8 @@ private:
         bool varying = true;
     };
     std::vector<GlobalBuffer> globals_;
+    const float* spacing_[2] = {nullptr, nullptr};
+    bool spacingKnown_[2] = {false, false};  // reset when a global is created or the grid begins
     struct Block {
         std::unique_ptr<float[]> data;
         size_t size = 0;
