@@ -70,25 +70,47 @@ float GradientNoise(const float* x, int dims, uint32_t seed, const int* period) 
         cell[k] = int32_t(f);
         frac[k] = std::isfinite(x[k]) ? x[k] - f : 0;
     }
-    // Sum over the 2^dims corners with quintic fade weights.
+    // Sum over the 2^dims corners with quintic fade weights. Each fade once
+    // per dimension, and the corners' lattice hashes (HashInts of the
+    // corner, a chain over the dimensions) level by level: corners that
+    // agree in their first k coordinates share the chain's first k steps.
+    float fade[4], weight[4][2];
+    int32_t coord[4][2];
+    for (int k = 0; k < dims; ++k) {
+        fade[k] = Fade(frac[k]);
+        weight[k][0] = 1 - fade[k];
+        weight[k][1] = fade[k];
+        for (int bit = 0; bit < 2; ++bit) {
+            int32_t c = cell[k] + bit;
+            if (period && period[k] >= 1) {
+                c %= period[k];
+                if (c < 0) c += period[k];
+            }
+            coord[k][bit] = c;
+        }
+    }
+    uint32_t hash[16];
+    hash[0] = Mix(seed * 0x9e3779b9U + 0x632be5abU);
+    for (int k = 0, count = 1; k < dims; ++k, count *= 2) {
+        // Corners 0 .. 2 count - 1 over the first k + 1 dimensions: corner
+        // m + count * bit extends corner m (its first k bits) by bit.
+        for (int m = count - 1; m >= 0; --m) {
+            const uint32_t h = hash[m];
+            for (int bit = 1; bit >= 0; --bit)
+                hash[m + count * bit] = Mix(h ^ (uint32_t(coord[k][bit]) + 0x9e3779b9U + (h << 6) + (h >> 2)));
+        }
+    }
     float total = 0;
     for (int corner = 0; corner < (1 << dims); ++corner) {
-        int32_t c[4];
         float d[4];
         float w = 1;
         for (int k = 0; k < dims; ++k) {
             int bit = (corner >> k) & 1;
-            c[k] = cell[k] + bit;
-            if (period && period[k] >= 1) {
-                c[k] %= period[k];
-                if (c[k] < 0) c[k] += period[k];
-            }
             d[k] = frac[k] - float(bit);
-            float t = Fade(frac[k]);
-            w *= bit ? t : 1 - t;
+            w *= weight[k][bit];
         }
         if (w == 0) continue;
-        total += w * Grad(HashInts(c, dims, seed), d, dims);
+        total += w * Grad(hash[corner], d, dims);
     }
     // Scale the typical range to about [-1, 1], then map to [0, 1].
     static const float kScale[5] = {0, 2.0f, 1.0f, 1.0f, 0.75f};

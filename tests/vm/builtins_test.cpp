@@ -5,6 +5,7 @@
 #include "slvm/vm/noise.h"
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <set>
 
@@ -542,3 +543,95 @@ TEST(Builtins, TexturesAndQueriesThroughServices) {
 
 } // namespace
 } // namespace slvm::vm::test
+
+namespace slvm::vm::test {
+namespace {
+
+// Gradient noise the plain way, corner by corner: each corner's lattice
+// hash is HashInts of its (wrapped) coordinates and its weight the product
+// of the quintic fades. GradientNoise shares the hash chain between corners
+// and the fades between dimensions; the values must be the same bits.
+float PlainGradientNoise(const float* x, int dims, uint32_t seed, const int* period) {
+    auto fade = [](float t) { return t * t * t * (t * (t * 6 - 15) + 10); };
+    auto grad = [](uint32_t h, const float* d, int n) {
+        switch (n) {
+        case 1: {
+            float g = 1 + float(h & 7);
+            return ((h & 8) ? -g : g) * d[0] * (1.0f / 8.0f);
+        }
+        case 2: {
+            static const float g2[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
+            return g2[h & 7][0] * d[0] + g2[h & 7][1] * d[1];
+        }
+        case 3: {
+            static const float g3[16][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1},
+                                            {1, 0, -1}, {-1, 0, -1}, {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
+                                            {1, 1, 0}, {-1, 1, 0}, {0, -1, 1}, {0, -1, -1}};
+            const float* g = g3[h & 15];
+            return g[0] * d[0] + g[1] * d[1] + g[2] * d[2];
+        }
+        default: {
+            int zero = int(h & 3), bit = 2;
+            float r = 0;
+            for (int k = 0; k < 4; ++k) {
+                if (k == zero) continue;
+                r += ((h >> bit) & 1) ? -d[k] : d[k];
+                ++bit;
+            }
+            return r;
+        }
+        }
+    };
+    int32_t cell[4];
+    float frac[4];
+    for (int k = 0; k < dims; ++k) {
+        float f = std::floor(x[k]);
+        if (!std::isfinite(f)) f = 0;
+        f = std::fmax(std::fmin(f, 1e9f), -1e9f);
+        cell[k] = int32_t(f);
+        frac[k] = std::isfinite(x[k]) ? x[k] - f : 0;
+    }
+    float total = 0;
+    for (int corner = 0; corner < (1 << dims); ++corner) {
+        int32_t c[4];
+        float d[4], w = 1;
+        for (int k = 0; k < dims; ++k) {
+            const int bit = (corner >> k) & 1;
+            c[k] = cell[k] + bit;
+            if (period && period[k] >= 1) {
+                c[k] %= period[k];
+                if (c[k] < 0) c[k] += period[k];
+            }
+            d[k] = frac[k] - float(bit);
+            const float t = fade(frac[k]);
+            w *= bit ? t : 1 - t;
+        }
+        if (w == 0) continue;
+        total += w * grad(HashInts(c, dims, seed), d, dims);
+    }
+    static const float kScale[5] = {0, 2.0f, 1.0f, 1.0f, 0.75f};
+    const float v = 0.5f + 0.5f * total * kScale[dims];
+    return v < 0 ? 0.0f : (v > 1 ? 1.0f : v);
+}
+
+TEST(Builtins, GradientNoiseIsThePlainCornerByCornerSum) {
+    const int periods[4] = {3, 1, 7, 2};
+    uint32_t state = 12345;
+    auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return (float(state >> 8) / 16777216.0f - 0.5f) * 40.0f;
+    };
+    for (int trial = 0; trial < 4000; ++trial) {
+        float x[4] = {next(), next(), next(), next()};
+        if (trial % 50 == 0) x[trial / 50 % 4] = float(trial % 7);  // on lattice planes
+        for (int dims = 1; dims <= 4; ++dims)
+            for (const int* period : {static_cast<const int*>(nullptr), periods}) {
+                const uint32_t seed = uint32_t(trial) * 7919u + 17u;
+                const float a = GradientNoise(x, dims, seed, period), b = PlainGradientNoise(x, dims, seed, period);
+                ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << trial << " dims " << dims;
+            }
+    }
+}
+
+}  // namespace
+}  // namespace slvm::vm::test
