@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "primitives/basis.h"
 #include "primitives/parametric.h"
@@ -122,16 +123,43 @@ class MeshSurface final : public ParametricSurface {
                         Vec3* dPdv) const override {
     const MeshData& m = *mesh_;
     const Matrix4& cameraFromObject = shared_->setup.cameraFromObject;
+    // A grid's vertices come row by row: every row has the same u (each
+    // column's patch and basis weights are found once, in the first row),
+    // and each row one v (its weights found once per row).
+    size_t row = n;
+    for (size_t k = 1; k < n; ++k)
+      if (v[k] != v[0]) {
+        row = k;
+        break;
+      }
+    struct Along {
+      int patch = 0;
+      double local = 0.0, w[4] = {}, dw[4] = {};
+    };
+    thread_local std::vector<Along> columns;
+    columns.resize(n);
+    Along across;
+    bool acrossSet = false;
+    double acrossV = 0.0;
     for (size_t k = 0; k < n; ++k) {
-      int pi, pj;
-      double s, t;
-      Locate(u[k], m.uPatches, m.uPeriodic, &pi, &s);
-      Locate(v[k], m.vPatches, m.vPeriodic, &pj, &t);
+      Along& col = columns[k];
+      if (k >= row && u[k] == u[k - row]) {
+        col = columns[k - row];
+      } else {
+        Locate(u[k], m.uPatches, m.uPeriodic, &col.patch, &col.local);
+        if (m.cubic) BasisWeights(m.uBasis, col.local, col.w, col.dw);
+      }
+      if (!acrossSet || !(v[k] == acrossV)) {
+        Locate(v[k], m.vPatches, m.vPeriodic, &across.patch, &across.local);
+        if (m.cubic) BasisWeights(m.vBasis, across.local, across.w, across.dw);
+        acrossSet = true;
+        acrossV = v[k];
+      }
+      const int pi = col.patch, pj = across.patch;
+      const double s = col.local, t = across.local;
       Vec4 h, hu, hv;
       if (m.cubic) {
-        double wu[4], dwu[4], wv[4], dwv[4];
-        BasisWeights(m.uBasis, s, wu, dwu);
-        BasisWeights(m.vBasis, t, wv, dwv);
+        const double *wu = col.w, *dwu = col.dw, *wv = across.w, *dwv = across.dw;
         h = hu = hv = Vec4(0.0);
         for (int b = 0; b < 4; ++b) {
           Vec4 row(0.0), rowU(0.0);
