@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace hider {
 namespace {
@@ -779,20 +780,25 @@ void Bucket::Resolve(PixelBlock& block) {
   reach(spanY, my, ys_, hy, reachY_);
   const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
   if (separable) {
-    weightX_.resize(n * std::size_t(spanX));
-    weightY_.resize(n * std::size_t(spanY));
-    // Only the footprint's weights are read below: per pixel offset, the
-    // strata columns (rows) in its reach, in every sample pixel.
+    // Four weights at a time (WeightX4 / WeightY4: the same arithmetic per
+    // lane); a run's last group may write up to three weights past the run,
+    // into places a later run (or row) writes again or nothing reads, and
+    // the tables hold kSamplePad floats past their end for the last one.
+    // Reads stay inside the sample arrays' padding.
+    weightX_.resize(n * std::size_t(spanX) + kSamplePad);
+    weightY_.resize(n * std::size_t(spanY) + kSamplePad);
     for (int kx = 0; kx < spanX; ++kx) {
       const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
+      if (i0 > i1) continue;
       float* w = &weightX_[std::size_t(kx) * n];
       for (int r = 0; r < strataH_; ++r)
         for (int q = 0; q < sampleW; ++q) {
           // Pixel qx - k has its centre at qx - k + 0.5.
           const int qx = samplePixels_.x0 + q;
           const float centre = float(qx - k) + 0.5f;
+          const float c4[4] = {centre, centre, centre, centre};
           const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(q * xs_);
-          for (int i = i0; i <= i1; ++i) w[s0 + std::size_t(i)] = filter.WeightX(sampleX[s0 + std::size_t(i)] - centre);
+          for (int i = i0; i <= i1; i += 4) filter.WeightX4(sampleX + s0 + std::size_t(i), c4, w + s0 + std::size_t(i));
         }
     }
     for (int ky = 0; ky < spanY; ++ky) {
@@ -801,9 +807,10 @@ void Bucket::Resolve(PixelBlock& block) {
       for (int q = 0; q < sampleH; ++q) {
         const int qy = samplePixels_.y0 + q;
         const float centre = float(qy - k) + 0.5f;
+        const float c4[4] = {centre, centre, centre, centre};
         for (int j = j0; j <= j1; ++j) {
           const std::size_t s0 = std::size_t(q * ys_ + j) * std::size_t(strataW_);
-          for (int c = 0; c < strataW_; ++c) w[s0 + std::size_t(c)] = filter.WeightY(sampleY[s0 + std::size_t(c)] - centre);
+          for (int c = 0; c < strataW_; c += 4) filter.WeightY4(sampleY + s0 + std::size_t(c), c4, w + s0 + std::size_t(c));
         }
       }
     }
@@ -814,10 +821,15 @@ void Bucket::Resolve(PixelBlock& block) {
   const bool skipEmpty = filter.NonNegative();
   if (skipEmpty) {
     occupied_.assign(std::size_t(sampleW) * std::size_t(sampleH), 0);
-    for (int r = 0; r < strataH_; ++r)
-      for (int c = 0; c < strataW_; ++c)
-        if (sampleDepth_[std::size_t(r) * std::size_t(strataW_) + std::size_t(c)] != kInfinity)
-          occupied_[std::size_t(r / ys_) * std::size_t(sampleW) + std::size_t(c / xs_)] = 1;
+    for (int q = 0; q < sampleH; ++q)
+      for (int p = 0; p < sampleW; ++p) {
+        bool any = false;
+        for (int j = 0; j < ys_; ++j) {
+          const float* d = &sampleDepth_[std::size_t(q * ys_ + j) * std::size_t(strataW_) + std::size_t(p * xs_)];
+          for (int i = 0; i < xs_; ++i) any |= d[i] != kInfinity;
+        }
+        occupied_[std::size_t(q) * std::size_t(sampleW) + std::size_t(p)] = any ? 1 : 0;
+      }
   }
   auto footprintEmpty = [&](int px, int py) {
     for (int qy = py - my; qy <= py + my; ++qy)
@@ -826,77 +838,112 @@ void Bucket::Resolve(PixelBlock& block) {
           return false;
     return true;
   };
-  // r g b a of a sample as one vector: the four sums below are the scalar
-  // ones, lane by lane, in the same order.
-  for (int py = pixels_.y0; py < pixels_.y1; ++py) {
-    for (int px = pixels_.x0; px < pixels_.x1; ++px) {
-      if (skipEmpty && footprintEmpty(px, py)) {
-        block.At(px, py, kChanZ) = kInfinity;
-        continue;
+  acc.resize(std::size_t(2 * aovComps));
+  // Filters kP pixels at once, (px, py), (px + 1, py), ...: each pixel's
+  // sums are its own, in the order of the one-pixel loop (the pixels are
+  // interleaved only so that their independent sums overlap in time);
+  // kAov: the frame has AOVs.
+  auto filterPixels = [&](auto pixelCount, auto hasAov, int px, int py) {
+    constexpr int kP = decltype(pixelCount)::value;
+    constexpr bool kAov = decltype(hasAov)::value;
+    float wsum[kP];
+    Float4 acc4[kP];
+    float cx[kP];
+    for (int p = 0; p < kP; ++p) {
+      wsum[p] = 0.0f;
+      acc4[p] = Float4{0, 0, 0, 0};
+      cx[p] = float(px + p) + 0.5f;
+    }
+    if (kAov) std::fill(acc.begin(), acc.end(), 0.0f);
+    const float cy = float(py) + 0.5f;
+    // r g b a of a sample as one vector: the four sums are the scalar ones,
+    // lane by lane. A zero weight adds nothing (the sample's values are
+    // masked to 0 rather than branched around: adding +-0 leaves every sum
+    // as it was, since none of them is ever -0).
+    auto add = [&](int p, float w, std::size_t s) {
+      const float* v = &sampleOut[s * std::size_t(os)];
+      Float4 v4;
+      std::memcpy(&v4, v, sizeof v4);
+      const Float4 w4 = Float4{0, 0, 0, 0} + w;
+      const Int4 keep = w4 != Float4{0, 0, 0, 0};
+      Int4 bits;
+      std::memcpy(&bits, &v4, sizeof bits);
+      bits &= keep;
+      std::memcpy(&v4, &bits, sizeof v4);
+      wsum[p] += w;
+      acc4[p] += w4 * v4;
+      if (kAov && w != 0.0f) {
+        float* a = &acc[std::size_t(p * aovComps)];
+        for (int c = 0; c < aovComps; ++c) a[c] += w * v[4 + c];
       }
-      const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
-      std::fill(acc.begin(), acc.end(), 0.0f);
-      float wsum = 0;
-      Float4 acc4 = {0, 0, 0, 0};
-      // One sample: a zero weight adds nothing (the sample's values are
-      // masked to 0 rather than branched around: adding +-0 leaves every
-      // sum as it was, since none of them is ever -0).
-      auto add = [&](float w, std::size_t s) {
-        const float* v = &sampleOut[s * std::size_t(os)];
-        Float4 v4;
-        std::memcpy(&v4, v, sizeof v4);
-        const Int4 keep = Int4{} + (w != 0.0f ? -1 : 0);
-        Int4 bits;
-        std::memcpy(&bits, &v4, sizeof bits);
-        bits &= keep;
-        std::memcpy(&v4, &bits, sizeof v4);
-        wsum += w;
-        acc4 += w * v4;
-        if (aovComps > 0 && w != 0.0f)
-          for (int c = 0; c < aovComps; ++c) acc[std::size_t(c)] += w * v[4 + c];
-      };
-      for (int qy = py - my; qy <= py + my; ++qy) {
-        const int row0 = (qy - samplePixels_.y0) * ys_;
-        const std::size_t ky = std::size_t(qy - py + my);
-        for (int qx = px - mx; qx <= px + mx; ++qx) {
-          const int col0 = (qx - samplePixels_.x0) * xs_;
-          const std::size_t kx = std::size_t(qx - px + mx);
-          const int i0 = reachX_[2 * kx], i1 = reachX_[2 * kx + 1];
-          const int j0 = reachY_[2 * ky], j1 = reachY_[2 * ky + 1];
-          for (int j = j0; j <= j1; ++j) {
-            const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
-            if (separable) {
-              const float* wx = &weightX_[kx * n + s0];
-              const float* wy = &weightY_[ky * n + s0];
-              for (int i = i0; i <= i1; ++i) add(wx[i] * wy[i], s0 + std::size_t(i));
-            } else {
-              for (int i = i0; i <= i1; ++i) {
-                const std::size_t s = s0 + std::size_t(i);
-                const float dx = sampleX[s] - cx, dy = sampleY[s] - cy;
-                if (dx < -hx || dx >= hx || dy < -hy || dy >= hy) continue;
-                add(filter.Weight(dx, dy), s);
+    };
+    const std::size_t pixelStep = std::size_t(xs_);
+    for (int qy = py - my; qy <= py + my; ++qy) {
+      const int row0 = (qy - samplePixels_.y0) * ys_;
+      const std::size_t ky = std::size_t(qy - py + my);
+      for (int qx = px - mx; qx <= px + mx; ++qx) {
+        const int col0 = (qx - samplePixels_.x0) * xs_;
+        const std::size_t kx = std::size_t(qx - px + mx);
+        const int i0 = reachX_[2 * kx], i1 = reachX_[2 * kx + 1];
+        const int j0 = reachY_[2 * ky], j1 = reachY_[2 * ky + 1];
+        for (int j = j0; j <= j1; ++j) {
+          const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
+          if (separable) {
+            const float* wx = &weightX_[kx * n + s0];
+            const float* wy = &weightY_[ky * n + s0];
+            for (int i = i0; i <= i1; ++i)
+              for (int p = 0; p < kP; ++p) {
+                const std::size_t o = std::size_t(i) + std::size_t(p) * pixelStep;
+                add(p, wx[o] * wy[o], s0 + o);
               }
-            }
+          } else {
+            for (int i = i0; i <= i1; ++i)
+              for (int p = 0; p < kP; ++p) {
+                const std::size_t s = s0 + std::size_t(i) + std::size_t(p) * pixelStep;
+                const float dx = sampleX[s] - cx[p], dy = sampleY[s] - cy;
+                if (dx < -hx || dx >= hx || dy < -hy || dy >= hy) continue;
+                add(p, filter.Weight(dx, dy), s);
+              }
           }
         }
       }
-      const float accR = acc4[0], accG = acc4[1], accB = acc4[2], accA = acc4[3];
-      float* dst = &block.At(px, py, 0);
-      if (wsum != 0.0f) {
+    }
+    for (int p = 0; p < kP; ++p) {
+      float* dst = &block.At(px + p, py, 0);
+      if (wsum[p] != 0.0f) {
         // A division (not a reciprocal) so that a constant image stays exact.
-        dst[kChanR] = accR / wsum;
-        dst[kChanG] = accG / wsum;
-        dst[kChanB] = accB / wsum;
-        dst[kChanA] = accA / wsum;
-        for (int c = 0; c < aovComps; ++c) dst[kFirstAov + c] = acc[std::size_t(c)] / wsum;
+        dst[kChanR] = acc4[p][0] / wsum[p];
+        dst[kChanG] = acc4[p][1] / wsum[p];
+        dst[kChanB] = acc4[p][2] / wsum[p];
+        dst[kChanA] = acc4[p][3] / wsum[p];
+        if (kAov)
+          for (int c = 0; c < aovComps; ++c) dst[kFirstAov + c] = acc[std::size_t(p * aovComps + c)] / wsum[p];
       }
+    }
+  };
+  auto filterPixelsAov = [&](auto pixelCount, int px, int py) {
+    if (aovComps > 0) filterPixels(pixelCount, std::true_type{}, px, py);
+    else filterPixels(pixelCount, std::false_type{}, px, py);
+  };
+  for (int py = pixels_.y0; py < pixels_.y1; ++py) {
+    for (int px = pixels_.x0; px < pixels_.x1;) {
+      const bool empty = skipEmpty && footprintEmpty(px, py);
+      if (!empty && px + 1 < pixels_.x1 && !(skipEmpty && footprintEmpty(px + 1, py))) {
+        filterPixelsAov(std::integral_constant<int, 2>{}, px, py);
+        px += 2;
+      } else {
+        if (!empty) filterPixelsAov(std::integral_constant<int, 1>{}, px, py);
+        ++px;
+      }
+    }
+    for (int px = pixels_.x0; px < pixels_.x1; ++px) {
       // Depth: nearest visible point among the pixel's own samples.
       float zmin = kInfinity;
       const int row0 = (py - samplePixels_.y0) * ys_, col0 = (px - samplePixels_.x0) * xs_;
       for (int j = 0; j < ys_; ++j)
         for (int i = 0; i < xs_; ++i)
           zmin = std::min(zmin, sampleDepth_[std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0 + i)]);
-      dst[kChanZ] = zmin;
+      block.At(px, py, kChanZ) = zmin;
     }
   }
 }

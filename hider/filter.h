@@ -10,6 +10,8 @@
 // truncated at the width, as in the RI reference code.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -63,6 +65,12 @@ class PixelFilter {
   /// Tabulated profile along y of a separable filter; 0 outside [-halfY, halfY).
   inline float WeightY(float y) const { return y < -halfY_ || y >= halfY_ ? 0.0f : Lookup(tableY_, y * scaleY_); }
 
+  /// w[k] = WeightX(x[k] - centre[k]) for k < 4, the same single-precision
+  /// arithmetic lane by lane (four lookups at once).
+  inline void WeightX4(const float* x, const float* centre, float* w) const { Weight4(tableX_, halfX_, scaleX_, x, centre, w); }
+  /// w[k] = WeightY(y[k] - centre[k]) for k < 4, as WeightX4.
+  inline void WeightY4(const float* y, const float* centre, float* w) const { Weight4(tableY_, halfY_, scaleY_, y, centre, w); }
+
   /// Half widths: the support is [-halfX, halfX) x [-halfY, halfY).
   float HalfX() const { return halfX_; }
   float HalfY() const { return halfY_; }
@@ -81,6 +89,8 @@ class PixelFilter {
     i = i < kTable - 1 ? i : kTable - 1;
     return table[std::size_t(i)] + (table[std::size_t(i) + 1] - table[std::size_t(i)]) * (t - float(i));
   }
+  static inline void Weight4(const std::vector<float>& table, float half, float scale, const float* x,
+                             const float* centre, float* w);
   float Profile1D(float u, float half) const;  // separable: u = |offset| / half in [0, 1]
   float ProfileRadial(float r) const;           // radial: r = normalised radius in [0, 1]
   FilterKind kind_;
@@ -100,6 +110,35 @@ inline float PixelFilter::Weight(float x, float y) const {
   if (t >= float(kTable)) return 0.0f;
   const int i = int(t);
   return tableR_[std::size_t(i)] + (tableR_[std::size_t(i) + 1] - tableR_[std::size_t(i)]) * (t - float(i));
+}
+
+inline void PixelFilter::Weight4(const std::vector<float>& table, float half, float scale, const float* xs,
+                                 const float* centre, float* w) {
+  typedef float F4 __attribute__((vector_size(16)));
+  typedef std::int32_t I4 __attribute__((vector_size(16)));
+  F4 x, c;
+  std::memcpy(&x, xs, sizeof x);
+  std::memcpy(&c, centre, sizeof c);
+  x -= c;
+  // Lookup(table, x * scale), lane by lane: |t|, its integer part clamped to
+  // the last interval (t is clamped below 2048 before the conversion, which
+  // gives the same clamped index and keeps the conversion in range).
+  F4 t = x * scale;
+  I4 bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  bits &= 0x7fffffff;
+  std::memcpy(&t, &bits, sizeof t);
+  const F4 tc = t < 2048.0f ? t : F4{} + 2048.0f;
+  I4 i = __builtin_convertvector(tc, I4);
+  i = i < kTable - 1 ? i : I4{} + (kTable - 1);
+  const F4 fi = __builtin_convertvector(i, F4);
+  const float* tb = table.data();
+  const F4 a = {tb[i[0]], tb[i[1]], tb[i[2]], tb[i[3]]};
+  const F4 b = {tb[i[0] + 1], tb[i[1] + 1], tb[i[2] + 1], tb[i[3] + 1]};
+  F4 r = a + (b - a) * (t - fi);
+  const I4 out = (x < -half) | (x >= half);
+  r = out ? F4{} : r;
+  std::memcpy(w, &r, sizeof r);
 }
 
 }  // namespace hider

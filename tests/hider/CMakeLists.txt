@@ -9,6 +9,7 @@ add_executable(hider_test
   points_test.cpp
   quantize_test.cpp
   reference_hider_test.cpp
+  resolve_exact_test.cpp
   sampler_test.cpp
   test_scenes.cpp
   watertight_test.cpp

@@ -1,0 +1,195 @@
+// Resolve's fast paths (separable weights tabulated four at a time per
+// bucket, the filter footprint, neighbouring pixels filtered two at a time)
+// against a plain float sum written here from the rules in bucket.h: each
+// pixel's weighted sum over every sample of its neighbour pixels inside the
+// filter's support, in the order pixel row, pixel, stratum row, stratum,
+// must come out the same bits.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hider/bucket.h"
+#include "hider/filter.h"
+#include "hider/frame.h"
+#include "hider/sampler.h"
+#include "hider/shaded_grid.h"
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+const char* const kKinds[] = {"box",  "triangle", "catmull-rom",     "gaussian",
+                              "sinc", "mitchell", "blackman-harris", "separable-catmull-rom",
+                              "disk", "bessel"};
+
+bool SameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// WeightX4 / WeightY4 against WeightX / WeightY, offsets over and past the
+// support (its ends exactly included), per lane with a different centre.
+TEST(ResolveExact, FourWeightsAtOnceAreTheScalarOnes) {
+  for (const char* kind : kKinds)
+    for (float width : {1.0f, 1.5f, 2.0f, 3.3f, 4.0f, 6.4894f}) {
+      const auto filter = hider::PixelFilter::Create({kind, width, 0.5f * width + 1.0f});
+      ASSERT_TRUE(filter);
+      if (!filter->Separable()) continue;
+      SCOPED_TRACE(std::string(kind) + " " + std::to_string(width));
+      std::vector<float> xs;
+      for (int i = -5000; i <= 5000; ++i) xs.push_back(float(i) * (width / 4000.0f));
+      for (float h : {filter->HalfX(), filter->HalfY()})
+        for (float e : {h, -h, std::nextafter(h, 0.0f), std::nextafter(-h, 0.0f), std::nextafter(h, 1e9f),
+                        std::nextafter(-h, -1e9f), 0.0f, -0.0f, 1e30f, -1e30f})
+          xs.push_back(e);
+      while (xs.size() % 4) xs.push_back(0.25f);
+      for (std::size_t k = 0; k + 4 <= xs.size(); k += 4) {
+        // x = position - centre: positions around pixel centres k / 4 + 0.5.
+        float pos[4], centre[4], wx[4], wy[4];
+        for (int l = 0; l < 4; ++l) {
+          centre[l] = float(int(k % 64) + l) + 0.5f;
+          pos[l] = xs[k + std::size_t(l)] + centre[l];
+        }
+        filter->WeightX4(pos, centre, wx);
+        filter->WeightY4(pos, centre, wy);
+        for (int l = 0; l < 4; ++l) {
+          const float d = pos[l] - centre[l];
+          ASSERT_TRUE(SameBits(wx[l], filter->WeightX(d))) << d << " " << wx[l] << " " << filter->WeightX(d);
+          ASSERT_TRUE(SameBits(wy[l], filter->WeightY(d))) << d << " " << wy[l] << " " << filter->WeightY(d);
+        }
+      }
+    }
+}
+
+// One opaque grid of one micropolygon per covered pixel, exactly on the
+// pixel, constant shading: every sample strictly inside the pixel takes the
+// micropolygon's colour (the mean of its corners, as bucket.h says).
+struct Scene {
+  int w = 0, h = 0;
+  std::vector<hider::ShadedGridStorage> grids;
+  std::vector<int> gridX, gridY;
+  std::vector<char> covered;     // per pixel of [-4, w + 4) x [-4, h + 4)
+  std::vector<float> colour;     // r g b per such pixel
+  std::vector<float> depth;
+  int Index(int px, int py) const { return (py + 4) * (w + 8) + (px + 4); }
+};
+
+Scene MakeScene(int w, int h, unsigned seed) {
+  Scene sc;
+  sc.w = w;
+  sc.h = h;
+  const std::size_t count = std::size_t(w + 8) * std::size_t(h + 8);
+  sc.covered.assign(count, 0);
+  sc.colour.assign(count * 3, 0.0f);
+  sc.depth.assign(count, kInf);
+  for (int py = -4; py < h + 4; ++py)
+    for (int px = -4; px < w + 4; ++px) {
+      // About two thirds covered: empty footprints, partly empty ones and full ones.
+      if (hider::UnitFloat(hider::HashPixel(px + 8, py + 8, seed, 7)) < 0.35f) continue;
+      hider::ShadedGridStorage g;
+      g.Resize(1, 1);
+      g.interpolation = hider::ShadingInterpolation::Constant;
+      float c[4][3];
+      for (int k = 0; k < 4; ++k) {
+        const int i = k & 1, j = k >> 1;
+        g.x[std::size_t(k)] = float(px + i);
+        g.y[std::size_t(k)] = float(py + j);
+        g.z[std::size_t(k)] = 1.0f + 0.01f * float(px + 2 * py + 20);
+        for (int ch = 0; ch < 3; ++ch)
+          c[k][ch] = hider::UnitFloat(hider::HashPixel(px + 8, py + 8, seed, unsigned(3 * k + ch)));
+        g.SetColor(std::size_t(k), c[k][0], c[k][1], c[k][2]);
+        g.SetOpacity(std::size_t(k), 1.0f, 1.0f, 1.0f);
+      }
+      const int idx = sc.Index(px, py);
+      sc.covered[std::size_t(idx)] = 1;
+      sc.depth[std::size_t(idx)] = g.z[0];
+      // Corners in the order v00, v10, v11, v01 (vertex k = i + 2 j).
+      for (int ch = 0; ch < 3; ++ch)
+        sc.colour[std::size_t(idx) * 3 + std::size_t(ch)] = 0.25f * ((c[0][ch] + c[1][ch]) + (c[3][ch] + c[2][ch]));
+      sc.grids.push_back(std::move(g));
+      sc.gridX.push_back(px);
+      sc.gridY.push_back(py);
+    }
+  return sc;
+}
+
+void ExpectResolveIsThePlainSum(const Scene& sc, const char* kind, float width, int samples, int bucketSize) {
+  hider::FrameOptions opt;
+  opt.xResolution = sc.w;
+  opt.yResolution = sc.h;
+  opt.xSamples = opt.ySamples = samples;
+  opt.filter = {kind, width, width};
+  opt.bucketSize = bucketSize;
+  const hider::Frame frame(opt);
+  const hider::PixelFilter& filter = frame.Filter();
+  const int mx = filter.MarginX(), my = filter.MarginY();
+  ASSERT_LE(mx, 4);
+  ASSERT_LE(my, 4);
+  std::vector<hider::PixelSample> ps(std::size_t(samples * samples));
+  hider::Bucket bucket(frame);
+  hider::PixelBlock block;
+  int checked = 0;
+  for (int by = 0; by < frame.BucketsY(); ++by)
+    for (int bx = 0; bx < frame.BucketsX(); ++bx) {
+      bucket.Reset(bx, by);
+      const hider::PixelRect sp = bucket.SamplePixels();
+      for (std::size_t g = 0; g < sc.grids.size(); ++g)
+        if (sc.gridX[g] >= sp.x0 && sc.gridX[g] < sp.x1 && sc.gridY[g] >= sp.y0 && sc.gridY[g] < sp.y1)
+          bucket.Insert(sc.grids[g].View());
+      bucket.Resolve(block);
+      for (int py = block.rect.y0; py < block.rect.y1; ++py)
+        for (int px = block.rect.x0; px < block.rect.x1; ++px) {
+          const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
+          float wsum = 0.0f, acc[4] = {0, 0, 0, 0}, zmin = kInf;
+          bool onEdge = false;
+          for (int qy = py - my; qy <= py + my; ++qy)
+            for (int qx = px - mx; qx <= px + mx; ++qx) {
+              frame.Sampler().GeneratePositions(qx, qy, ps.data());
+              const int idx = sc.Index(qx, qy);
+              const bool cov = sc.covered[std::size_t(idx)] != 0;
+              for (const hider::PixelSample& s : ps) {
+                // A sample on a pixel edge is on a micropolygon edge: which
+                // side takes it is the coverage tests' business.
+                if (s.x == std::floor(s.x) || s.y == std::floor(s.y)) onEdge = true;
+                if (qx == px && qy == py && cov) zmin = sc.depth[std::size_t(idx)];
+                const float dx = s.x - cx, dy = s.y - cy;
+                if (dx < -filter.HalfX() || dx >= filter.HalfX() || dy < -filter.HalfY() || dy >= filter.HalfY())
+                  continue;
+                const float wt = filter.Separable() ? filter.WeightX(dx) * filter.WeightY(dy) : filter.Weight(dx, dy);
+                wsum += wt;
+                if (cov && wt != 0.0f) {
+                  for (int ch = 0; ch < 3; ++ch) acc[ch] += wt * sc.colour[std::size_t(idx) * 3 + std::size_t(ch)];
+                  acc[3] += wt * 1.0f;
+                }
+              }
+            }
+          if (onEdge) continue;
+          ++checked;
+          const float* got = &block.At(px, py, 0);
+          for (int ch = 0; ch < 4; ++ch) {
+            const float want = wsum != 0.0f ? acc[ch] / wsum : 0.0f;
+            ASSERT_TRUE(SameBits(got[ch], want))
+                << "pixel " << px << "," << py << " channel " << ch << ": " << got[ch] << " vs " << want;
+          }
+          ASSERT_TRUE(SameBits(got[hider::kChanZ], zmin)) << "pixel " << px << "," << py;
+        }
+    }
+  EXPECT_GT(checked, sc.w * sc.h / 2);
+}
+
+TEST(ResolveExact, EveryFilterMatchesThePlainSumBitForBit) {
+  const Scene sc = MakeScene(29, 23, 11u);
+  for (const char* kind : kKinds)
+    for (float width : {1.0f, 2.0f, 2.5f, 4.0f})
+      for (int samples : {1, 2, 3, 4})
+        for (int bucketSize : {5, 16}) {
+          SCOPED_TRACE(std::string(kind) + " width " + std::to_string(width) + " samples " +
+                       std::to_string(samples) + " bucket " + std::to_string(bucketSize));
+          ExpectResolveIsThePlainSum(sc, kind, width, samples, bucketSize);
+          if (HasFatalFailure()) return;
+        }
+}
+
+}  // namespace
