@@ -121,7 +121,7 @@ inline Long2 Inside2(const Triangle& t, Double2 e0, Double2 e1, Double2 e2) {
 // tri[1] holds sample k, bit k of *first when tri[0] does. ev[i][k] receives
 // edge i's value at sample k (EdgeValue, lane by lane the same arithmetic).
 // sx, sy have room for one sample past m (an odd m is padded).
-inline std::uint64_t CoverMask(const Edge* edge, const Triangle* tri, double* sx, double* sy, int m,
+__attribute__((always_inline)) inline std::uint64_t CoverMask(const Edge* edge, const Triangle* tri, double* sx, double* sy, int m,
                                double (*ev)[kChunk], std::uint64_t* first) {
   if (m & 1) {
     sx[m] = sx[m - 1];
@@ -315,10 +315,34 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
         val[out++] = at(ga.data + std::size_t(std::min(c, ga.components - 1)) * vertexCount);
     }
   };
-  // Smooth grids: the values at barycentrics `b` of vertices `v`.
-  auto shade = [&](const int* v, const double* b) {
+  // Smooth grids: the values at barycentrics `b` of vertices `v`, into
+  // out[0, stride_): write's planes in write's order (planes_, null where
+  // the grid lacks the AOV: 0), the same arithmetic, without its per-AOV
+  // bookkeeping per sample.
+  planes_.clear();
+  for (int c = 0; c < 3; ++c) planes_.push_back(grid.ci[c]);
+  for (int c = 0; c < 3; ++c) planes_.push_back(grid.oi[c]);
+  for (int a = 0; a < aovCount; ++a) {
+    const int comps = opt.aovs[std::size_t(a)].Components();
+    const int g = aovMap_[std::size_t(a)];
+    for (int c = 0; c < comps; ++c)
+      planes_.push_back(g < 0 ? nullptr
+                              : grid.aovs[std::size_t(g)].data +
+                                    std::size_t(std::min(c, grid.aovs[std::size_t(g)].components - 1)) * vertexCount);
+  }
+  const float* const* planes = planes_.data();
+  auto shade = [&](float* out, const int* v, const double* b) {
     const float b0 = float(b[0]), b1 = float(b[1]), b2 = float(b[2]);
-    write([&](const float* p) { return b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]]; });
+    const int v0 = v[0], v1 = v[1], v2 = v[2];
+#pragma GCC unroll 6
+    for (int q = 0; q < 6; ++q) {
+      const float* p = planes[q];
+      out[q] = b0 * p[v0] + b1 * p[v1] + b2 * p[v2];
+    }
+    for (int q = 6; q < stride_; ++q) {
+      const float* p = planes[q];
+      out[q] = p ? b0 * p[v0] + b1 * p[v1] + b2 * p[v2] : 0.0f;
+    }
   };
   // Constant grids: the values at the centre of the micropolygon with
   // corners `v`, the mean of the four (one value for the micropolygon,
@@ -522,11 +546,14 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
             if (grid.matte) {
               for (int q = 0; q < stride_; ++q) dst[q] = 0.0f;
             } else {
-              if (!constant) shade(hit->vert, bary);
-              for (int q = 0; q < stride_; ++q) dst[q] = val[q];
+              if (constant) {
+                for (int q = 0; q < stride_; ++q) dst[q] = val[q];
+              } else {
+                shade(dst, hit->vert, bary);
+              }
             }
           } else {
-            if (!constant) shade(hit->vert, bary);
+            if (!constant) shade(val, hit->vert, bary);
             ListNode node;
             node.z = sz;
             node.next = listHead_[s];

@@ -166,6 +166,7 @@ class Bucket {
   bool depthReject_ = true;
   std::vector<PixelSample> pixelScratch_;
   std::vector<int> aovMap_;
+  std::vector<const float*> planes_;  // Insert scratch: per stored float, its grid plane (null: 0)
   std::vector<float> rowBound_;  // Insert scratch: per vertex row x0 x1 y0 y1  // per frame AOV: index into grid.aovs or -1
   BucketStats stats_;
 };
