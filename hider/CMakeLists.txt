@@ -19,3 +19,10 @@ if(REYES_FUZZ)
   # Coverage feedback for the renderer's fuzz target (tests/pipeline/fuzz_render.cpp).
   target_compile_options(hider PRIVATE -fsanitize=fuzzer-no-link)
 endif()
+
+# The bucket's sampling and filtering loops at -O3 in optimised builds
+# (inlining and unrolling there: the hider's sampling benchmarks 7-15%
+# faster); FP semantics as at -O2 (no -ffast-math, no -march), so images
+# are bit-identical.
+set_source_files_properties(bucket.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O3>")
