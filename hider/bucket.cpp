@@ -6,6 +6,10 @@
 #include <limits>
 #include <type_traits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hider {
 namespace {
 
@@ -100,20 +104,13 @@ typedef std::int32_t Int4 __attribute__((vector_size(16)));
 constexpr std::size_t kSamplePad = 4;
 typedef std::int64_t Long2 __attribute__((vector_size(16)));
 
-// Edge k of a triangle passes when the sample is on its inside, or exactly
-// on it and the edge's inside is its canonical positive side; evaluated on
-// two samples at once without branches (all ones in a lane that passes).
-inline Long2 EdgePasses2(double sigma, Double2 e) {
-  const Double2 s = sigma * e, zero = {0.0, 0.0};
-  const Long2 onEdgeFails = sigma < 0.0 ? Long2{-1, -1} : Long2{0, 0};
-  return ~((s < zero) | ((s == zero) & onEdgeFails));
-}
-
-// The triangle's test of its edge values e0 e1 e2 (edge k opposite vertex k),
-// on two samples at once.
-inline Long2 Inside2(const Triangle& t, Double2 e0, Double2 e1, Double2 e2) {
-  const Long2 valid = t.valid ? Long2{-1, -1} : Long2{0, 0};
-  return valid & EdgePasses2(t.sigma[0], e0) & EdgePasses2(t.sigma[1], e1) & EdgePasses2(t.sigma[2], e2);
+// The sign bit of each lane of a two-lane mask, in bits 0 and 1.
+inline unsigned LaneBits(Long2 mask) {
+#if defined(__SSE2__)
+  return unsigned(_mm_movemask_pd(reinterpret_cast<__m128d>(mask)));
+#else
+  return unsigned(mask[0] & 1) | (unsigned(mask[1] & 1) << 1);
+#endif
 }
 
 // The coverage test of samples (sx[k], sy[k]), k < m <= kChunk, against a
@@ -121,27 +118,49 @@ inline Long2 Inside2(const Triangle& t, Double2 e0, Double2 e1, Double2 e2) {
 // tri[1] holds sample k, bit k of *first when tri[0] does. ev[i][k] receives
 // edge i's value at sample k (EdgeValue, lane by lane the same arithmetic).
 // sx, sy have room for one sample past m (an odd m is padded).
-__attribute__((always_inline)) inline std::uint64_t CoverMask(const Edge* edge, const Triangle* tri, double* sx, double* sy, int m,
-                               double (*ev)[kChunk], std::uint64_t* first) {
+//
+// Edge k of a triangle passes when the sample is on its inside, or exactly
+// on it and the edge's inside is its canonical positive side: with s =
+// sigma * e, not (s < 0 or (s == 0 and sigma < 0)). The edge values are
+// never NaN (the micropolygon's vertices are finite floats, checked before
+// this, and so are the samples: every difference and product of such
+// numbers is finite in double), so this is: e >= 0 when sigma > 0, e < 0
+// when sigma < 0; that is, (e < 0) xor (sigma > 0), one comparison per edge
+// value shared by the triangles that use it (the diagonal's).
+__attribute__((always_inline)) inline std::uint64_t CoverMask(const Edge* edge, const Triangle* tri, float* sx,
+                                                              float* sy, int m, double (*ev)[kChunk],
+                                                              std::uint64_t* first) {
   if (m & 1) {
     sx[m] = sx[m - 1];
     sy[m] = sy[m - 1];
   }
+  auto laneMask = [](bool b) { return b ? Long2{-1, -1} : Long2{0, 0}; };
+  // Triangle 0 reads edges 1, 4, 0 (opposite its vertices 0, 1, 2), triangle 1 edges 2, 3, 4.
+  const Long2 valid0 = laneMask(tri[0].valid), valid1 = laneMask(tri[1].valid);
+  const Long2 p00 = laneMask(tri[0].sigma[0] > 0), p01 = laneMask(tri[0].sigma[1] > 0),
+              p02 = laneMask(tri[0].sigma[2] > 0);
+  const Long2 p10 = laneMask(tri[1].sigma[0] > 0), p11 = laneMask(tri[1].sigma[1] > 0),
+              p12 = laneMask(tri[1].sigma[2] > 0);
+  const Double2 zero = {0.0, 0.0};
   std::uint64_t any = 0, in0 = 0;
   for (int k = 0; k < m; k += 2) {
-    Double2 px, py;
-    std::memcpy(&px, sx + k, sizeof px);
-    std::memcpy(&py, sy + k, sizeof py);
+    // The positions converted to double here, two at a time (exact).
+    typedef float Float2 __attribute__((vector_size(8)));
+    Float2 fx, fy;
+    std::memcpy(&fx, sx + k, sizeof fx);
+    std::memcpy(&fy, sy + k, sizeof fy);
+    const Double2 px = __builtin_convertvector(fx, Double2), py = __builtin_convertvector(fy, Double2);
     Double2 e[5];
+    Long2 neg[5];
     for (int i = 0; i < 5; ++i) {
       e[i] = edge[i].dx * (py - edge[i].ay) - edge[i].dy * (px - edge[i].ax);
       std::memcpy(&ev[i][k], &e[i], sizeof e[i]);
+      neg[i] = e[i] < zero;
     }
-    const Long2 t0 = Inside2(tri[0], e[1], e[4], e[0]);
-    const Long2 t1 = Inside2(tri[1], e[2], e[3], e[4]);
-    const Long2 either = t0 | t1;
-    any |= (std::uint64_t(either[0] & 1) << k) | (std::uint64_t(either[1] & 1) << (k + 1));
-    in0 |= (std::uint64_t(t0[0] & 1) << k) | (std::uint64_t(t0[1] & 1) << (k + 1));
+    const Long2 t0 = valid0 & (neg[1] ^ p00) & (neg[4] ^ p01) & (neg[0] ^ p02);
+    const Long2 t1 = valid1 & (neg[2] ^ p10) & (neg[3] ^ p11) & (neg[4] ^ p12);
+    any |= std::uint64_t(LaneBits(t0 | t1)) << k;
+    in0 |= std::uint64_t(LaneBits(t0)) << k;
   }
   const std::uint64_t valid = m >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << m) - 1;
   *first = in0 & valid;
@@ -386,7 +405,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
   // A chunk of the strata range: sample indices and positions of the
   // samples inside the bound, and the edge values there.
   std::uint32_t chunkSample[kChunk];  // (a chunk ends when fewer than four places are left)
-  double chunkX[kChunk], chunkY[kChunk];
+  float chunkX[kChunk], chunkY[kChunk];
   double chunkEdge[5][kChunk];
   std::uint64_t rejected = 0;
   // The five edges of a micropolygon: 0 = v00->v10, 1 = v10->v11,
@@ -453,8 +472,8 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           far4 = in ? (pz > far4 ? pz : far4) : far4;
           for (int l = 0; l < 4; ++l) {
             chunkSample[m] = std::uint32_t(s) + std::uint32_t(l);
-            chunkX[m] = double(px[l]);
-            chunkY[m] = double(py[l]);
+            chunkX[m] = px[l];
+            chunkY[m] = py[l];
             m += int(in[l] & 1);
           }
           c += 4;
