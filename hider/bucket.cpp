@@ -219,20 +219,12 @@ void Bucket::Materialize() {
   const std::size_t n = sampleCount_;
   sampleX_.assign(n + kSamplePad, 0.0f);
   sampleY_.assign(n + kSamplePad, 0.0f);
-  pixelScratch_.resize(std::size_t(xs_ * ys_));
   for (int py = samplePixels_.y0; py < samplePixels_.y1; ++py) {
     for (int px = samplePixels_.x0; px < samplePixels_.x1; ++px) {
       // No motion blur or depth of field here: positions only.
-      frame_.Sampler().GeneratePositions(px, py, pixelScratch_.data());
       const int row0 = (py - samplePixels_.y0) * ys_, col0 = (px - samplePixels_.x0) * xs_;
-      for (int j = 0; j < ys_; ++j) {
-        const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
-        const PixelSample* ps = &pixelScratch_[std::size_t(j * xs_)];
-        for (int i = 0; i < xs_; ++i) {
-          sampleX_[s0 + std::size_t(i)] = ps[i].x;
-          sampleY_[s0 + std::size_t(i)] = ps[i].y;
-        }
-      }
+      const std::size_t s0 = std::size_t(row0) * std::size_t(strataW_) + std::size_t(col0);
+      frame_.Sampler().GeneratePositionsPlanar(px, py, &sampleX_[s0], &sampleY_[s0], std::size_t(strataW_));
     }
   }
   opaqueZ_.assign(n + kSamplePad, kInfinity);

@@ -164,7 +164,6 @@ class Bucket {
   std::vector<int> reachX_, reachY_;      // per pixel offset: first and last strata column (row) in the support
   std::vector<std::uint8_t> occupied_;   // per sample pixel: a sample holds a point (Resolve)
   bool depthReject_ = true;
-  std::vector<PixelSample> pixelScratch_;
   std::vector<int> aovMap_;
   std::vector<const float*> planes_;  // Insert scratch: per stored float, its grid plane (null: 0)
   std::vector<float> rowBound_;  // Insert scratch: per vertex row x0 x1 y0 y1  // per frame AOV: index into grid.aovs or -1

@@ -75,6 +75,56 @@ void PixelSampler::GeneratePositions(int px, int py, PixelSample* out) const {
   }
 }
 
+void PixelSampler::GeneratePositionsPlanar(int px, int py, float* x, float* y, std::size_t rowStride) const {
+  // GeneratePositions' arithmetic, four strata of a row at a time.
+  const float invXs = 1.0f / float(xs_), invYs = 1.0f / float(ys_);
+  const std::uint32_t pixelHash = HashPixelBase(px, py);
+  const int n = xs_ * ys_;
+  const std::size_t room = std::size_t(n) + 4;
+  constexpr int kInline = 256;
+  float inlineScratch[2 * (kInline + 4) + kInline + 4];
+  std::vector<float> heapScratch;
+  float* jx = inlineScratch;
+  if (n > kInline) {
+    heapScratch.resize(2 * room + std::size_t(xs_) + 4);
+    jx = heapScratch.data();
+  }
+  float* jy = jx + room;
+  float* xBelow = jy + room;
+  UnitFloats(HashStream(pixelHash, 0), n, jx);
+  UnitFloats(HashStream(pixelHash, 1), n, jy);
+  for (int i = 0; i < xs_; ++i) xBelow[i] = std::nextafter(float(px) + float(i + 1) * invXs, -1e30f);
+  const F32x4 fpx = F32x4{0, 0, 0, 0} + float(px), vInvXs = F32x4{0, 0, 0, 0} + invXs;
+  for (int j = 0; j < ys_; ++j) {
+    const float yBelow = std::nextafter(float(py) + float(j + 1) * invYs, -1e30f);
+    float* xr = x + std::size_t(j) * rowStride;
+    float* yr = y + std::size_t(j) * rowStride;
+    const float* jxr = jx + j * xs_;
+    const float* jyr = jy + j * xs_;
+    int i = 0;
+    for (; i + 4 <= xs_; i += 4) {
+      F32x4 ex, ey, xb;
+      std::memcpy(&ex, jxr + i, sizeof ex);
+      std::memcpy(&ey, jyr + i, sizeof ey);
+      std::memcpy(&xb, xBelow + i, sizeof xb);
+      const F32x4 fi = F32x4{float(i), float(i + 1), float(i + 2), float(i + 3)};
+      const F32x4 sx = fpx + (fi + ex) * vInvXs;
+      const F32x4 sy = float(py) + (float(j) + ey) * invYs;
+      // std::min(s, below): below when below < s.
+      const F32x4 rx = xb < sx ? xb : sx;
+      const F32x4 ry = yBelow < sy ? F32x4{0, 0, 0, 0} + yBelow : sy;
+      std::memcpy(xr + i, &rx, sizeof rx);
+      std::memcpy(yr + i, &ry, sizeof ry);
+    }
+    for (; i < xs_; ++i) {
+      const float sx = float(px) + (float(i) + jxr[i]) * invXs;
+      const float sy = float(py) + (float(j) + jyr[i]) * invYs;
+      xr[i] = std::min(sx, xBelow[i]);
+      yr[i] = std::min(sy, yBelow);
+    }
+  }
+}
+
 void PixelSampler::Generate(int px, int py, PixelSample* out) const {
   GeneratePositions(px, py, out);
   const int n = xs_ * ys_;

@@ -8,6 +8,7 @@
 // or thread computes them (pixels outside the image included: the filter
 // margin reads them).
 
+#include <cstddef>
 #include <cstdint>
 
 namespace hider {
@@ -63,6 +64,10 @@ class PixelSampler {
   /// The positions only (the x and y Generate writes), for a hider without
   /// motion blur or depth of field; time and lens are left as they are.
   void GeneratePositions(int px, int py, PixelSample* out) const;
+  /// GeneratePositions' x and y, the same bits, written planar: stratum
+  /// (i, j) to x[j * rowStride + i] and y[j * rowStride + i] (a bucket's
+  /// sample arrays); nothing else is written.
+  void GeneratePositionsPlanar(int px, int py, float* x, float* y, std::size_t rowStride) const;
 
  private:
   int xs_, ys_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace {
@@ -125,3 +126,38 @@ TEST(PixelSampler, HashStagesComposeToHashPixel) {
 }
 
 }  // namespace
+
+// The planar positions (four strata at a time, into a bucket's arrays)
+// against GeneratePositions, bit for bit, for strata counts that leave a
+// tail, pixels far from the origin and negative ones; nothing outside the
+// pixel's places in the arrays is written.
+TEST(PixelSampler, PlanarPositionsAreGeneratePositionsBitForBit) {
+  for (int xs : {1, 2, 3, 4, 5, 7, 8, 9, 16, 17})
+    for (int ys : {1, 3, 4, 8}) {
+      const hider::PixelSampler sampler(xs, ys);
+      std::vector<hider::PixelSample> ref(std::size_t(xs * ys));
+      const std::size_t stride = std::size_t(xs) + 6;
+      const float kGuard = -12345.0f;
+      std::vector<float> x(stride * std::size_t(ys + 1), kGuard), y(x.size(), kGuard);
+      for (int p : {0, 1, -1, 37, -1000, 4095, 1 << 20}) {
+        const int px = p, py = 3 - p / 2;
+        sampler.GeneratePositions(px, py, ref.data());
+        std::fill(x.begin(), x.end(), kGuard);
+        std::fill(y.begin(), y.end(), kGuard);
+        sampler.GeneratePositionsPlanar(px, py, x.data() + 2, y.data() + 2, stride);
+        for (int j = 0; j <= ys; ++j)
+          for (std::size_t c = 0; c < stride; ++c) {
+            const std::size_t at = std::size_t(j) * stride + c;
+            const bool mine = j < ys && c >= 2 && c < 2 + std::size_t(xs);
+            if (!mine) {
+              ASSERT_EQ(x[at], kGuard) << xs << "x" << ys << " pixel " << px << " at " << at;
+              ASSERT_EQ(y[at], kGuard) << xs << "x" << ys << " pixel " << px << " at " << at;
+              continue;
+            }
+            const hider::PixelSample& s = ref[std::size_t(j * xs) + (c - 2)];
+            ASSERT_EQ(std::memcmp(&x[at], &s.x, sizeof(float)), 0) << xs << "x" << ys << " pixel " << px;
+            ASSERT_EQ(std::memcmp(&y[at], &s.y, sizeof(float)), 0) << xs << "x" << ys << " pixel " << px;
+          }
+      }
+    }
+}
