@@ -676,12 +676,19 @@ bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) {
   const int c1 = ClampedIndex(std::floor((double(x1) - rx0) * xs_) + 1.0, strataW_ - 1);
   const int r0 = ClampedIndex(std::floor((double(y0) - ry0) * ys_) - 1.0, strataH_ - 1);
   const int r1 = ClampedIndex(std::floor((double(y1) - ry0) * ys_) + 1.0, strataH_ - 1);
+  // Four samples at a time (the arrays hold kSamplePad floats past the
+  // last sample; lanes past the row's range are off): a sample inside the
+  // rectangle whose opaque depth is not strictly nearer than zmin answers.
+  const Int4 lane = {0, 1, 2, 3};
   for (int r = r0; r <= r1; ++r) {
-    std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
-    for (int c = c0; c <= c1; ++c, ++s) {
-      const float sx = sampleX_[s], sy = sampleY_[s];
-      if (sx < x0 || sx > x1 || sy < y0 || sy > y1) continue;
-      if (!(opaqueZ_[s] < zmin)) return false;
+    const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
+    for (int c = 0; c <= c1 - c0; c += 4) {
+      Float4 sx, sy, oz;
+      std::memcpy(&sx, &sampleX_[s0 + std::size_t(c)], sizeof sx);
+      std::memcpy(&sy, &sampleY_[s0 + std::size_t(c)], sizeof sy);
+      std::memcpy(&oz, &opaqueZ_[s0 + std::size_t(c)], sizeof oz);
+      const Int4 open = (lane <= (c1 - c0 - c)) & ~((sx < x0) | (sx > x1) | (sy < y0) | (sy > y1)) & ~(oz < zmin);
+      if ((open[0] | open[1] | open[2] | open[3]) != 0) return false;
     }
   }
   return true;

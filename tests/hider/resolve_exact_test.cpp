@@ -3,7 +3,8 @@
 // against a plain float sum written here from the rules in bucket.h: each
 // pixel's weighted sum over every sample of its neighbour pixels inside the
 // filter's support, in the order pixel row, pixel, stratum row, stratum,
-// must come out the same bits.
+// must come out the same bits. Occluded (four samples at a time) against a
+// scan of every sample of the bucket written the same way.
 
 #include <gtest/gtest.h>
 
@@ -190,6 +191,66 @@ TEST(ResolveExact, EveryFilterMatchesThePlainSumBitForBit) {
           ExpectResolveIsThePlainSum(sc, kind, width, samples, bucketSize);
           if (HasFatalFailure()) return;
         }
+}
+
+
+// Occluded against its definition: every sample of the bucket inside the
+// rectangle holds an opaque point strictly nearer than zmin. Depths per
+// covered pixel from the scene; rectangles whose samples include one on a
+// pixel edge (whose owner is the coverage tests' business) are left out.
+TEST(ResolveExact, OccludedIsThePlainScanOfTheSamples) {
+  const Scene sc = MakeScene(29, 23, 5u);
+  for (int samples : {1, 2, 3, 4}) {
+    hider::FrameOptions opt;
+    opt.xResolution = sc.w;
+    opt.yResolution = sc.h;
+    opt.xSamples = opt.ySamples = samples;
+    opt.filter = {"gaussian", 2.0f, 2.0f};
+    opt.bucketSize = 7;
+    const hider::Frame frame(opt);
+    hider::Bucket bucket(frame);
+    std::vector<hider::PixelSample> ps(std::size_t(samples * samples));
+    int checked = 0, occluded = 0;
+    for (int by = 0; by < frame.BucketsY(); ++by)
+      for (int bx = 0; bx < frame.BucketsX(); ++bx) {
+        bucket.Reset(bx, by);
+        const hider::PixelRect sp = bucket.SamplePixels();
+        for (std::size_t g = 0; g < sc.grids.size(); ++g)
+          if (sc.gridX[g] >= sp.x0 && sc.gridX[g] < sp.x1 && sc.gridY[g] >= sp.y0 && sc.gridY[g] < sp.y1)
+            bucket.Insert(sc.grids[g].View());
+        for (int q = 0; q < 300; ++q) {
+          const unsigned seed = unsigned(q * 131 + bx * 17 + by * 7 + samples);
+          auto u = [&](unsigned k) { return hider::UnitFloat(hider::HashPixel(bx, by, seed, k)); };
+          // Rectangles from a fraction of a pixel to past the bucket, some empty.
+          const float x0 = float(sp.x0) - 1.5f + u(0) * float(sp.Width() + 2);
+          const float y0 = float(sp.y0) - 1.5f + u(1) * float(sp.Height() + 2);
+          const float x1 = x0 + (u(2) < 0.1f ? -0.5f : u(3) * u(3) * float(sp.Width()));
+          const float y1 = y0 + (u(4) < 0.1f ? -0.5f : u(5) * u(5) * float(sp.Height()));
+          const float zmin = u(6) < 0.2f ? 1e30f : 1.0f + 0.01f * float(int(u(7) * 90.0f));
+          bool want = true, onEdge = false;
+          if (!(x1 >= x0) || !(y1 >= y0)) want = false;
+          for (int py = sp.y0; py < sp.y1 && want; ++py)
+            for (int px = sp.x0; px < sp.x1 && want; ++px) {
+              frame.Sampler().GeneratePositions(px, py, ps.data());
+              for (const hider::PixelSample& s : ps) {
+                if (s.x < x0 || s.x > x1 || s.y < y0 || s.y > y1) continue;
+                if (s.x == std::floor(s.x) || s.y == std::floor(s.y)) onEdge = true;
+                const float z = sc.depth[std::size_t(sc.Index(px, py))];
+                if (!(z < zmin)) want = false;
+              }
+            }
+          // A rectangle that misses the bucket's samples entirely is occluded either way.
+          if (onEdge) continue;
+          ++checked;
+          occluded += want ? 1 : 0;
+          ASSERT_EQ(bucket.Occluded(x0, y0, x1, y1, zmin), want)
+              << "bucket " << bx << "," << by << " rect " << x0 << "," << y0 << " " << x1 << "," << y1 << " z " << zmin;
+        }
+      }
+    EXPECT_GT(checked, 1000);
+    EXPECT_GT(occluded, checked / 20);
+    EXPECT_LT(occluded, checked - checked / 20);
+  }
 }
 
 }  // namespace
