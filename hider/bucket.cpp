@@ -836,8 +836,15 @@ void Bucket::Resolve(PixelBlock& block) {
       const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
       if (i0 > i1) continue;
       float* w = &weightX_[std::size_t(kx) * n];
-      for (int r = 0; r < strataH_; ++r)
-        for (int q = 0; q < sampleW; ++q) {
+      // Read only for the sample pixels qx = px + k of output pixels px, in
+      // the strata rows some output pixel's footprint reaches: the top
+      // margin row's from reachY_'s first offset, the bottom one's to its last.
+      const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
+      const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
+      const int rLo = std::max(0, reachY_[0]);
+      const int rHi = std::min(strataH_ - 1, (sampleH - 1) * ys_ + reachY_[std::size_t(2 * spanY - 1)]);
+      for (int r = rLo; r <= rHi; ++r)
+        for (int q = q0; q < q1; ++q) {
           // Pixel qx - k has its centre at qx - k + 0.5.
           const int qx = samplePixels_.x0 + q;
           const float centre = float(qx - k) + 0.5f;
@@ -849,7 +856,10 @@ void Bucket::Resolve(PixelBlock& block) {
     for (int ky = 0; ky < spanY; ++ky) {
       const int k = ky - my, j0 = reachY_[std::size_t(2 * ky)], j1 = reachY_[std::size_t(2 * ky + 1)];
       float* w = &weightY_[std::size_t(ky) * n];
-      for (int q = 0; q < sampleH; ++q) {
+      // Read only for the sample pixel rows qy = py + k of output pixels py.
+      const int q0 = std::max(0, pixels_.y0 + k - samplePixels_.y0);
+      const int q1 = std::min(sampleH, pixels_.y1 + k - samplePixels_.y0);
+      for (int q = q0; q < q1; ++q) {
         const int qy = samplePixels_.y0 + q;
         const float centre = float(qy - k) + 0.5f;
         const float c4[4] = {centre, centre, centre, centre};
@@ -982,12 +992,29 @@ void Bucket::Resolve(PixelBlock& block) {
       }
     }
     for (int px = pixels_.x0; px < pixels_.x1; ++px) {
-      // Depth: nearest visible point among the pixel's own samples.
+      // Depth: nearest visible point among the pixel's own samples. The
+      // depths are never NaN (each passed the clipping tests, or is
+      // +infinity), so their minimum is one value whatever the order,
+      // except that +0 and -0 tie: four lanes at a time, and the scan in
+      // order when the minimum is a zero.
       float zmin = kInfinity;
       const int row0 = (py - samplePixels_.y0) * ys_, col0 = (px - samplePixels_.x0) * xs_;
-      for (int j = 0; j < ys_; ++j)
-        for (int i = 0; i < xs_; ++i)
-          zmin = std::min(zmin, sampleDepth_[std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0 + i)]);
+      const float* depth0 = &sampleDepth_[std::size_t(row0) * std::size_t(strataW_) + std::size_t(col0)];
+      if (xs_ % 4 == 0) {
+        Float4 m4 = {kInfinity, kInfinity, kInfinity, kInfinity};
+        for (int j = 0; j < ys_; ++j)
+          for (int i = 0; i < xs_; i += 4) {
+            Float4 d;
+            std::memcpy(&d, depth0 + std::size_t(j) * std::size_t(strataW_) + std::size_t(i), sizeof d);
+            m4 = d < m4 ? d : m4;
+          }
+        zmin = std::min(std::min(m4[0], m4[1]), std::min(m4[2], m4[3]));
+      }
+      if (xs_ % 4 != 0 || zmin == 0.0f) {
+        zmin = kInfinity;
+        for (int j = 0; j < ys_; ++j)
+          for (int i = 0; i < xs_; ++i) zmin = std::min(zmin, depth0[std::size_t(j) * std::size_t(strataW_) + std::size_t(i)]);
+      }
       block.At(px, py, kChanZ) = zmin;
     }
   }
