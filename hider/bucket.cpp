@@ -893,8 +893,8 @@ void Bucket::Resolve(PixelBlock& block) {
           return false;
     return true;
   };
-  acc.resize(std::size_t(2 * aovComps));
-  // Filters kP pixels at once, (px, py), (px + 1, py), ...: each pixel's
+  acc.resize(std::size_t(4 * aovComps));
+  // Filters kP pixels at once, (px, py), (px + 1, py), ... (kP = 1, 2, 4): each pixel's
   // sums are its own, in the order of the one-pixel loop (the pixels are
   // interleaved only so that their independent sums overlap in time);
   // kAov: the frame has AOVs.
@@ -983,7 +983,11 @@ void Bucket::Resolve(PixelBlock& block) {
   for (int py = pixels_.y0; py < pixels_.y1; ++py) {
     for (int px = pixels_.x0; px < pixels_.x1;) {
       const bool empty = skipEmpty && footprintEmpty(px, py);
-      if (!empty && px + 1 < pixels_.x1 && !(skipEmpty && footprintEmpty(px + 1, py))) {
+      auto full = [&](int q) { return q < pixels_.x1 && !(skipEmpty && footprintEmpty(q, py)); };
+      if (!empty && full(px + 1) && full(px + 2) && full(px + 3)) {
+        filterPixelsAov(std::integral_constant<int, 4>{}, px, py);
+        px += 4;
+      } else if (!empty && full(px + 1)) {
         filterPixelsAov(std::integral_constant<int, 2>{}, px, py);
         px += 2;
       } else {
