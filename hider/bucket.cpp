@@ -4,6 +4,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace hider {
 namespace {
@@ -99,20 +104,13 @@ typedef std::int32_t Int4 __attribute__((vector_size(16)));
 constexpr std::size_t kSamplePad = 4;
 typedef std::int64_t Long2 __attribute__((vector_size(16)));
 
-// Edge k of a triangle passes when the sample is on its inside, or exactly
-// on it and the edge's inside is its canonical positive side; evaluated on
-// two samples at once without branches (all ones in a lane that passes).
-inline Long2 EdgePasses2(double sigma, Double2 e) {
-  const Double2 s = sigma * e, zero = {0.0, 0.0};
-  const Long2 onEdgeFails = sigma < 0.0 ? Long2{-1, -1} : Long2{0, 0};
-  return ~((s < zero) | ((s == zero) & onEdgeFails));
-}
-
-// The triangle's test of its edge values e0 e1 e2 (edge k opposite vertex k),
-// on two samples at once.
-inline Long2 Inside2(const Triangle& t, Double2 e0, Double2 e1, Double2 e2) {
-  const Long2 valid = t.valid ? Long2{-1, -1} : Long2{0, 0};
-  return valid & EdgePasses2(t.sigma[0], e0) & EdgePasses2(t.sigma[1], e1) & EdgePasses2(t.sigma[2], e2);
+// The sign bit of each lane of a two-lane mask, in bits 0 and 1.
+inline unsigned LaneBits(Long2 mask) {
+#if defined(__SSE2__)
+  return unsigned(_mm_movemask_pd(reinterpret_cast<__m128d>(mask)));
+#else
+  return unsigned(mask[0] & 1) | (unsigned(mask[1] & 1) << 1);
+#endif
 }
 
 // The coverage test of samples (sx[k], sy[k]), k < m <= kChunk, against a
@@ -120,27 +118,49 @@ inline Long2 Inside2(const Triangle& t, Double2 e0, Double2 e1, Double2 e2) {
 // tri[1] holds sample k, bit k of *first when tri[0] does. ev[i][k] receives
 // edge i's value at sample k (EdgeValue, lane by lane the same arithmetic).
 // sx, sy have room for one sample past m (an odd m is padded).
-inline std::uint64_t CoverMask(const Edge* edge, const Triangle* tri, double* sx, double* sy, int m,
-                               double (*ev)[kChunk], std::uint64_t* first) {
+//
+// Edge k of a triangle passes when the sample is on its inside, or exactly
+// on it and the edge's inside is its canonical positive side: with s =
+// sigma * e, not (s < 0 or (s == 0 and sigma < 0)). The edge values are
+// never NaN (the micropolygon's vertices are finite floats, checked before
+// this, and so are the samples: every difference and product of such
+// numbers is finite in double), so this is: e >= 0 when sigma > 0, e < 0
+// when sigma < 0; that is, (e < 0) xor (sigma > 0), one comparison per edge
+// value shared by the triangles that use it (the diagonal's).
+__attribute__((always_inline)) inline std::uint64_t CoverMask(const Edge* edge, const Triangle* tri, float* sx,
+                                                              float* sy, int m, double (*ev)[kChunk],
+                                                              std::uint64_t* first) {
   if (m & 1) {
     sx[m] = sx[m - 1];
     sy[m] = sy[m - 1];
   }
+  auto laneMask = [](bool b) { return b ? Long2{-1, -1} : Long2{0, 0}; };
+  // Triangle 0 reads edges 1, 4, 0 (opposite its vertices 0, 1, 2), triangle 1 edges 2, 3, 4.
+  const Long2 valid0 = laneMask(tri[0].valid), valid1 = laneMask(tri[1].valid);
+  const Long2 p00 = laneMask(tri[0].sigma[0] > 0), p01 = laneMask(tri[0].sigma[1] > 0),
+              p02 = laneMask(tri[0].sigma[2] > 0);
+  const Long2 p10 = laneMask(tri[1].sigma[0] > 0), p11 = laneMask(tri[1].sigma[1] > 0),
+              p12 = laneMask(tri[1].sigma[2] > 0);
+  const Double2 zero = {0.0, 0.0};
   std::uint64_t any = 0, in0 = 0;
   for (int k = 0; k < m; k += 2) {
-    Double2 px, py;
-    std::memcpy(&px, sx + k, sizeof px);
-    std::memcpy(&py, sy + k, sizeof py);
+    // The positions converted to double here, two at a time (exact).
+    typedef float Float2 __attribute__((vector_size(8)));
+    Float2 fx, fy;
+    std::memcpy(&fx, sx + k, sizeof fx);
+    std::memcpy(&fy, sy + k, sizeof fy);
+    const Double2 px = __builtin_convertvector(fx, Double2), py = __builtin_convertvector(fy, Double2);
     Double2 e[5];
+    Long2 neg[5];
     for (int i = 0; i < 5; ++i) {
       e[i] = edge[i].dx * (py - edge[i].ay) - edge[i].dy * (px - edge[i].ax);
       std::memcpy(&ev[i][k], &e[i], sizeof e[i]);
+      neg[i] = e[i] < zero;
     }
-    const Long2 t0 = Inside2(tri[0], e[1], e[4], e[0]);
-    const Long2 t1 = Inside2(tri[1], e[2], e[3], e[4]);
-    const Long2 either = t0 | t1;
-    any |= (std::uint64_t(either[0] & 1) << k) | (std::uint64_t(either[1] & 1) << (k + 1));
-    in0 |= (std::uint64_t(t0[0] & 1) << k) | (std::uint64_t(t0[1] & 1) << (k + 1));
+    const Long2 t0 = valid0 & (neg[1] ^ p00) & (neg[4] ^ p01) & (neg[0] ^ p02);
+    const Long2 t1 = valid1 & (neg[2] ^ p10) & (neg[3] ^ p11) & (neg[4] ^ p12);
+    any |= std::uint64_t(LaneBits(t0 | t1)) << k;
+    in0 |= std::uint64_t(LaneBits(t0)) << k;
   }
   const std::uint64_t valid = m >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << m) - 1;
   *first = in0 & valid;
@@ -199,20 +219,12 @@ void Bucket::Materialize() {
   const std::size_t n = sampleCount_;
   sampleX_.assign(n + kSamplePad, 0.0f);
   sampleY_.assign(n + kSamplePad, 0.0f);
-  pixelScratch_.resize(std::size_t(xs_ * ys_));
   for (int py = samplePixels_.y0; py < samplePixels_.y1; ++py) {
     for (int px = samplePixels_.x0; px < samplePixels_.x1; ++px) {
       // No motion blur or depth of field here: positions only.
-      frame_.Sampler().GeneratePositions(px, py, pixelScratch_.data());
       const int row0 = (py - samplePixels_.y0) * ys_, col0 = (px - samplePixels_.x0) * xs_;
-      for (int j = 0; j < ys_; ++j) {
-        const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
-        const PixelSample* ps = &pixelScratch_[std::size_t(j * xs_)];
-        for (int i = 0; i < xs_; ++i) {
-          sampleX_[s0 + std::size_t(i)] = ps[i].x;
-          sampleY_[s0 + std::size_t(i)] = ps[i].y;
-        }
-      }
+      const std::size_t s0 = std::size_t(row0) * std::size_t(strataW_) + std::size_t(col0);
+      frame_.Sampler().GeneratePositionsPlanar(px, py, &sampleX_[s0], &sampleY_[s0], std::size_t(strataW_));
     }
   }
   opaqueZ_.assign(n + kSamplePad, kInfinity);
@@ -314,10 +326,34 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
         val[out++] = at(ga.data + std::size_t(std::min(c, ga.components - 1)) * vertexCount);
     }
   };
-  // Smooth grids: the values at barycentrics `b` of vertices `v`.
-  auto shade = [&](const int* v, const double* b) {
+  // Smooth grids: the values at barycentrics `b` of vertices `v`, into
+  // out[0, stride_): write's planes in write's order (planes_, null where
+  // the grid lacks the AOV: 0), the same arithmetic, without its per-AOV
+  // bookkeeping per sample.
+  planes_.clear();
+  for (int c = 0; c < 3; ++c) planes_.push_back(grid.ci[c]);
+  for (int c = 0; c < 3; ++c) planes_.push_back(grid.oi[c]);
+  for (int a = 0; a < aovCount; ++a) {
+    const int comps = opt.aovs[std::size_t(a)].Components();
+    const int g = aovMap_[std::size_t(a)];
+    for (int c = 0; c < comps; ++c)
+      planes_.push_back(g < 0 ? nullptr
+                              : grid.aovs[std::size_t(g)].data +
+                                    std::size_t(std::min(c, grid.aovs[std::size_t(g)].components - 1)) * vertexCount);
+  }
+  const float* const* planes = planes_.data();
+  auto shade = [&](float* out, const int* v, const double* b) {
     const float b0 = float(b[0]), b1 = float(b[1]), b2 = float(b[2]);
-    write([&](const float* p) { return b0 * p[v[0]] + b1 * p[v[1]] + b2 * p[v[2]]; });
+    const int v0 = v[0], v1 = v[1], v2 = v[2];
+#pragma GCC unroll 6
+    for (int q = 0; q < 6; ++q) {
+      const float* p = planes[q];
+      out[q] = b0 * p[v0] + b1 * p[v1] + b2 * p[v2];
+    }
+    for (int q = 6; q < stride_; ++q) {
+      const float* p = planes[q];
+      out[q] = p ? b0 * p[v0] + b1 * p[v1] + b2 * p[v2] : 0.0f;
+    }
   };
   // Constant grids: the values at the centre of the micropolygon with
   // corners `v`, the mean of the four (one value for the micropolygon,
@@ -361,7 +397,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
   // A chunk of the strata range: sample indices and positions of the
   // samples inside the bound, and the edge values there.
   std::uint32_t chunkSample[kChunk];  // (a chunk ends when fewer than four places are left)
-  double chunkX[kChunk], chunkY[kChunk];
+  float chunkX[kChunk], chunkY[kChunk];
   double chunkEdge[5][kChunk];
   std::uint64_t rejected = 0;
   // The five edges of a micropolygon: 0 = v00->v10, 1 = v10->v11,
@@ -428,8 +464,8 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           far4 = in ? (pz > far4 ? pz : far4) : far4;
           for (int l = 0; l < 4; ++l) {
             chunkSample[m] = std::uint32_t(s) + std::uint32_t(l);
-            chunkX[m] = double(px[l]);
-            chunkY[m] = double(py[l]);
+            chunkX[m] = px[l];
+            chunkY[m] = py[l];
             m += int(in[l] & 1);
           }
           c += 4;
@@ -521,11 +557,14 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
             if (grid.matte) {
               for (int q = 0; q < stride_; ++q) dst[q] = 0.0f;
             } else {
-              if (!constant) shade(hit->vert, bary);
-              for (int q = 0; q < stride_; ++q) dst[q] = val[q];
+              if (constant) {
+                for (int q = 0; q < stride_; ++q) dst[q] = val[q];
+              } else {
+                shade(dst, hit->vert, bary);
+              }
             }
           } else {
-            if (!constant) shade(hit->vert, bary);
+            if (!constant) shade(val, hit->vert, bary);
             ListNode node;
             node.z = sz;
             node.next = listHead_[s];
@@ -637,12 +676,19 @@ bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) {
   const int c1 = ClampedIndex(std::floor((double(x1) - rx0) * xs_) + 1.0, strataW_ - 1);
   const int r0 = ClampedIndex(std::floor((double(y0) - ry0) * ys_) - 1.0, strataH_ - 1);
   const int r1 = ClampedIndex(std::floor((double(y1) - ry0) * ys_) + 1.0, strataH_ - 1);
+  // Four samples at a time (the arrays hold kSamplePad floats past the
+  // last sample; lanes past the row's range are off): a sample inside the
+  // rectangle whose opaque depth is not strictly nearer than zmin answers.
+  const Int4 lane = {0, 1, 2, 3};
   for (int r = r0; r <= r1; ++r) {
-    std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
-    for (int c = c0; c <= c1; ++c, ++s) {
-      const float sx = sampleX_[s], sy = sampleY_[s];
-      if (sx < x0 || sx > x1 || sy < y0 || sy > y1) continue;
-      if (!(opaqueZ_[s] < zmin)) return false;
+    const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
+    for (int c = 0; c <= c1 - c0; c += 4) {
+      Float4 sx, sy, oz;
+      std::memcpy(&sx, &sampleX_[s0 + std::size_t(c)], sizeof sx);
+      std::memcpy(&sy, &sampleY_[s0 + std::size_t(c)], sizeof sy);
+      std::memcpy(&oz, &opaqueZ_[s0 + std::size_t(c)], sizeof oz);
+      const Int4 open = (lane <= (c1 - c0 - c)) & ~((sx < x0) | (sx > x1) | (sy < y0) | (sy > y1)) & ~(oz < zmin);
+      if ((open[0] | open[1] | open[2] | open[3]) != 0) return false;
     }
   }
   return true;
@@ -779,31 +825,47 @@ void Bucket::Resolve(PixelBlock& block) {
   reach(spanY, my, ys_, hy, reachY_);
   const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
   if (separable) {
-    weightX_.resize(n * std::size_t(spanX));
-    weightY_.resize(n * std::size_t(spanY));
-    // Only the footprint's weights are read below: per pixel offset, the
-    // strata columns (rows) in its reach, in every sample pixel.
+    // Four weights at a time (WeightX4 / WeightY4: the same arithmetic per
+    // lane); a run's last group may write up to three weights past the run,
+    // into places a later run (or row) writes again or nothing reads, and
+    // the tables hold kSamplePad floats past their end for the last one.
+    // Reads stay inside the sample arrays' padding.
+    weightX_.resize(n * std::size_t(spanX) + kSamplePad);
+    weightY_.resize(n * std::size_t(spanY) + kSamplePad);
     for (int kx = 0; kx < spanX; ++kx) {
       const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
+      if (i0 > i1) continue;
       float* w = &weightX_[std::size_t(kx) * n];
-      for (int r = 0; r < strataH_; ++r)
-        for (int q = 0; q < sampleW; ++q) {
+      // Read only for the sample pixels qx = px + k of output pixels px, in
+      // the strata rows some output pixel's footprint reaches: the top
+      // margin row's from reachY_'s first offset, the bottom one's to its last.
+      const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
+      const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
+      const int rLo = std::max(0, reachY_[0]);
+      const int rHi = std::min(strataH_ - 1, (sampleH - 1) * ys_ + reachY_[std::size_t(2 * spanY - 1)]);
+      for (int r = rLo; r <= rHi; ++r)
+        for (int q = q0; q < q1; ++q) {
           // Pixel qx - k has its centre at qx - k + 0.5.
           const int qx = samplePixels_.x0 + q;
           const float centre = float(qx - k) + 0.5f;
+          const float c4[4] = {centre, centre, centre, centre};
           const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(q * xs_);
-          for (int i = i0; i <= i1; ++i) w[s0 + std::size_t(i)] = filter.WeightX(sampleX[s0 + std::size_t(i)] - centre);
+          for (int i = i0; i <= i1; i += 4) filter.WeightX4(sampleX + s0 + std::size_t(i), c4, w + s0 + std::size_t(i));
         }
     }
     for (int ky = 0; ky < spanY; ++ky) {
       const int k = ky - my, j0 = reachY_[std::size_t(2 * ky)], j1 = reachY_[std::size_t(2 * ky + 1)];
       float* w = &weightY_[std::size_t(ky) * n];
-      for (int q = 0; q < sampleH; ++q) {
+      // Read only for the sample pixel rows qy = py + k of output pixels py.
+      const int q0 = std::max(0, pixels_.y0 + k - samplePixels_.y0);
+      const int q1 = std::min(sampleH, pixels_.y1 + k - samplePixels_.y0);
+      for (int q = q0; q < q1; ++q) {
         const int qy = samplePixels_.y0 + q;
         const float centre = float(qy - k) + 0.5f;
+        const float c4[4] = {centre, centre, centre, centre};
         for (int j = j0; j <= j1; ++j) {
           const std::size_t s0 = std::size_t(q * ys_ + j) * std::size_t(strataW_);
-          for (int c = 0; c < strataW_; ++c) w[s0 + std::size_t(c)] = filter.WeightY(sampleY[s0 + std::size_t(c)] - centre);
+          for (int c = 0; c < strataW_; c += 4) filter.WeightY4(sampleY + s0 + std::size_t(c), c4, w + s0 + std::size_t(c));
         }
       }
     }
@@ -814,10 +876,15 @@ void Bucket::Resolve(PixelBlock& block) {
   const bool skipEmpty = filter.NonNegative();
   if (skipEmpty) {
     occupied_.assign(std::size_t(sampleW) * std::size_t(sampleH), 0);
-    for (int r = 0; r < strataH_; ++r)
-      for (int c = 0; c < strataW_; ++c)
-        if (sampleDepth_[std::size_t(r) * std::size_t(strataW_) + std::size_t(c)] != kInfinity)
-          occupied_[std::size_t(r / ys_) * std::size_t(sampleW) + std::size_t(c / xs_)] = 1;
+    for (int q = 0; q < sampleH; ++q)
+      for (int p = 0; p < sampleW; ++p) {
+        bool any = false;
+        for (int j = 0; j < ys_; ++j) {
+          const float* d = &sampleDepth_[std::size_t(q * ys_ + j) * std::size_t(strataW_) + std::size_t(p * xs_)];
+          for (int i = 0; i < xs_; ++i) any |= d[i] != kInfinity;
+        }
+        occupied_[std::size_t(q) * std::size_t(sampleW) + std::size_t(p)] = any ? 1 : 0;
+      }
   }
   auto footprintEmpty = [&](int px, int py) {
     for (int qy = py - my; qy <= py + my; ++qy)
@@ -826,77 +893,133 @@ void Bucket::Resolve(PixelBlock& block) {
           return false;
     return true;
   };
-  // r g b a of a sample as one vector: the four sums below are the scalar
-  // ones, lane by lane, in the same order.
-  for (int py = pixels_.y0; py < pixels_.y1; ++py) {
-    for (int px = pixels_.x0; px < pixels_.x1; ++px) {
-      if (skipEmpty && footprintEmpty(px, py)) {
-        block.At(px, py, kChanZ) = kInfinity;
-        continue;
+  acc.resize(std::size_t(4 * aovComps));
+  // Filters kP pixels at once, (px, py), (px + 1, py), ... (kP = 1, 2, 4): each pixel's
+  // sums are its own, in the order of the one-pixel loop (the pixels are
+  // interleaved only so that their independent sums overlap in time);
+  // kAov: the frame has AOVs.
+  auto filterPixels = [&](auto pixelCount, auto hasAov, int px, int py) {
+    constexpr int kP = decltype(pixelCount)::value;
+    constexpr bool kAov = decltype(hasAov)::value;
+    float wsum[kP];
+    Float4 acc4[kP];
+    float cx[kP];
+    for (int p = 0; p < kP; ++p) {
+      wsum[p] = 0.0f;
+      acc4[p] = Float4{0, 0, 0, 0};
+      cx[p] = float(px + p) + 0.5f;
+    }
+    if (kAov) std::fill(acc.begin(), acc.end(), 0.0f);
+    const float cy = float(py) + 0.5f;
+    // r g b a of a sample as one vector: the four sums are the scalar ones,
+    // lane by lane. A zero weight adds nothing (the sample's values are
+    // masked to 0 rather than branched around: adding +-0 leaves every sum
+    // as it was, since none of them is ever -0).
+    auto add = [&](int p, float w, std::size_t s) {
+      const float* v = &sampleOut[s * std::size_t(os)];
+      Float4 v4;
+      std::memcpy(&v4, v, sizeof v4);
+      const Float4 w4 = Float4{0, 0, 0, 0} + w;
+      const Int4 keep = w4 != Float4{0, 0, 0, 0};
+      Int4 bits;
+      std::memcpy(&bits, &v4, sizeof bits);
+      bits &= keep;
+      std::memcpy(&v4, &bits, sizeof v4);
+      wsum[p] += w;
+      acc4[p] += w4 * v4;
+      if (kAov && w != 0.0f) {
+        float* a = &acc[std::size_t(p * aovComps)];
+        for (int c = 0; c < aovComps; ++c) a[c] += w * v[4 + c];
       }
-      const float cx = float(px) + 0.5f, cy = float(py) + 0.5f;
-      std::fill(acc.begin(), acc.end(), 0.0f);
-      float wsum = 0;
-      Float4 acc4 = {0, 0, 0, 0};
-      // One sample: a zero weight adds nothing (the sample's values are
-      // masked to 0 rather than branched around: adding +-0 leaves every
-      // sum as it was, since none of them is ever -0).
-      auto add = [&](float w, std::size_t s) {
-        const float* v = &sampleOut[s * std::size_t(os)];
-        Float4 v4;
-        std::memcpy(&v4, v, sizeof v4);
-        const Int4 keep = Int4{} + (w != 0.0f ? -1 : 0);
-        Int4 bits;
-        std::memcpy(&bits, &v4, sizeof bits);
-        bits &= keep;
-        std::memcpy(&v4, &bits, sizeof v4);
-        wsum += w;
-        acc4 += w * v4;
-        if (aovComps > 0 && w != 0.0f)
-          for (int c = 0; c < aovComps; ++c) acc[std::size_t(c)] += w * v[4 + c];
-      };
-      for (int qy = py - my; qy <= py + my; ++qy) {
-        const int row0 = (qy - samplePixels_.y0) * ys_;
-        const std::size_t ky = std::size_t(qy - py + my);
-        for (int qx = px - mx; qx <= px + mx; ++qx) {
-          const int col0 = (qx - samplePixels_.x0) * xs_;
-          const std::size_t kx = std::size_t(qx - px + mx);
-          const int i0 = reachX_[2 * kx], i1 = reachX_[2 * kx + 1];
-          const int j0 = reachY_[2 * ky], j1 = reachY_[2 * ky + 1];
-          for (int j = j0; j <= j1; ++j) {
-            const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
-            if (separable) {
-              const float* wx = &weightX_[kx * n + s0];
-              const float* wy = &weightY_[ky * n + s0];
-              for (int i = i0; i <= i1; ++i) add(wx[i] * wy[i], s0 + std::size_t(i));
-            } else {
-              for (int i = i0; i <= i1; ++i) {
-                const std::size_t s = s0 + std::size_t(i);
-                const float dx = sampleX[s] - cx, dy = sampleY[s] - cy;
-                if (dx < -hx || dx >= hx || dy < -hy || dy >= hy) continue;
-                add(filter.Weight(dx, dy), s);
+    };
+    const std::size_t pixelStep = std::size_t(xs_);
+    for (int qy = py - my; qy <= py + my; ++qy) {
+      const int row0 = (qy - samplePixels_.y0) * ys_;
+      const std::size_t ky = std::size_t(qy - py + my);
+      for (int qx = px - mx; qx <= px + mx; ++qx) {
+        const int col0 = (qx - samplePixels_.x0) * xs_;
+        const std::size_t kx = std::size_t(qx - px + mx);
+        const int i0 = reachX_[2 * kx], i1 = reachX_[2 * kx + 1];
+        const int j0 = reachY_[2 * ky], j1 = reachY_[2 * ky + 1];
+        for (int j = j0; j <= j1; ++j) {
+          const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
+          if (separable) {
+            const float* wx = &weightX_[kx * n + s0];
+            const float* wy = &weightY_[ky * n + s0];
+            for (int i = i0; i <= i1; ++i)
+              for (int p = 0; p < kP; ++p) {
+                const std::size_t o = std::size_t(i) + std::size_t(p) * pixelStep;
+                add(p, wx[o] * wy[o], s0 + o);
               }
-            }
+          } else {
+            for (int i = i0; i <= i1; ++i)
+              for (int p = 0; p < kP; ++p) {
+                const std::size_t s = s0 + std::size_t(i) + std::size_t(p) * pixelStep;
+                const float dx = sampleX[s] - cx[p], dy = sampleY[s] - cy;
+                if (dx < -hx || dx >= hx || dy < -hy || dy >= hy) continue;
+                add(p, filter.Weight(dx, dy), s);
+              }
           }
         }
       }
-      const float accR = acc4[0], accG = acc4[1], accB = acc4[2], accA = acc4[3];
-      float* dst = &block.At(px, py, 0);
-      if (wsum != 0.0f) {
+    }
+    for (int p = 0; p < kP; ++p) {
+      float* dst = &block.At(px + p, py, 0);
+      if (wsum[p] != 0.0f) {
         // A division (not a reciprocal) so that a constant image stays exact.
-        dst[kChanR] = accR / wsum;
-        dst[kChanG] = accG / wsum;
-        dst[kChanB] = accB / wsum;
-        dst[kChanA] = accA / wsum;
-        for (int c = 0; c < aovComps; ++c) dst[kFirstAov + c] = acc[std::size_t(c)] / wsum;
+        dst[kChanR] = acc4[p][0] / wsum[p];
+        dst[kChanG] = acc4[p][1] / wsum[p];
+        dst[kChanB] = acc4[p][2] / wsum[p];
+        dst[kChanA] = acc4[p][3] / wsum[p];
+        if (kAov)
+          for (int c = 0; c < aovComps; ++c) dst[kFirstAov + c] = acc[std::size_t(p * aovComps + c)] / wsum[p];
       }
-      // Depth: nearest visible point among the pixel's own samples.
+    }
+  };
+  auto filterPixelsAov = [&](auto pixelCount, int px, int py) {
+    if (aovComps > 0) filterPixels(pixelCount, std::true_type{}, px, py);
+    else filterPixels(pixelCount, std::false_type{}, px, py);
+  };
+  for (int py = pixels_.y0; py < pixels_.y1; ++py) {
+    for (int px = pixels_.x0; px < pixels_.x1;) {
+      const bool empty = skipEmpty && footprintEmpty(px, py);
+      auto full = [&](int q) { return q < pixels_.x1 && !(skipEmpty && footprintEmpty(q, py)); };
+      if (!empty && full(px + 1) && full(px + 2) && full(px + 3)) {
+        filterPixelsAov(std::integral_constant<int, 4>{}, px, py);
+        px += 4;
+      } else if (!empty && full(px + 1)) {
+        filterPixelsAov(std::integral_constant<int, 2>{}, px, py);
+        px += 2;
+      } else {
+        if (!empty) filterPixelsAov(std::integral_constant<int, 1>{}, px, py);
+        ++px;
+      }
+    }
+    for (int px = pixels_.x0; px < pixels_.x1; ++px) {
+      // Depth: nearest visible point among the pixel's own samples. The
+      // depths are never NaN (each passed the clipping tests, or is
+      // +infinity), so their minimum is one value whatever the order,
+      // except that +0 and -0 tie: four lanes at a time, and the scan in
+      // order when the minimum is a zero.
       float zmin = kInfinity;
       const int row0 = (py - samplePixels_.y0) * ys_, col0 = (px - samplePixels_.x0) * xs_;
-      for (int j = 0; j < ys_; ++j)
-        for (int i = 0; i < xs_; ++i)
-          zmin = std::min(zmin, sampleDepth_[std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0 + i)]);
-      dst[kChanZ] = zmin;
+      const float* depth0 = &sampleDepth_[std::size_t(row0) * std::size_t(strataW_) + std::size_t(col0)];
+      if (xs_ % 4 == 0) {
+        Float4 m4 = {kInfinity, kInfinity, kInfinity, kInfinity};
+        for (int j = 0; j < ys_; ++j)
+          for (int i = 0; i < xs_; i += 4) {
+            Float4 d;
+            std::memcpy(&d, depth0 + std::size_t(j) * std::size_t(strataW_) + std::size_t(i), sizeof d);
+            m4 = d < m4 ? d : m4;
+          }
+        zmin = std::min(std::min(m4[0], m4[1]), std::min(m4[2], m4[3]));
+      }
+      if (xs_ % 4 != 0 || zmin == 0.0f) {
+        zmin = kInfinity;
+        for (int j = 0; j < ys_; ++j)
+          for (int i = 0; i < xs_; ++i) zmin = std::min(zmin, depth0[std::size_t(j) * std::size_t(strataW_) + std::size_t(i)]);
+      }
+      block.At(px, py, kChanZ) = zmin;
     }
   }
 }
