@@ -30,24 +30,15 @@ inline float DitherOffsetOf(std::uint32_t pixelHash, int channel, float amplitud
 
 /// DitherOffsetOf for channels 0 to 3 at once (the same arithmetic per lane).
 inline void DitherOffsetsOf4(std::uint32_t pixelHash, float amplitude, float* out) {
-  typedef std::uint32_t U4 __attribute__((vector_size(16)));
   typedef std::int32_t I4 __attribute__((vector_size(16)));
   typedef float F4 __attribute__((vector_size(16)));
   if (amplitude == 0.0f) {
     for (int c = 0; c < 4; ++c) out[c] = 0.0f;
     return;
   }
-  auto hash = [](U4 a) {  // HashU32, lane by lane
-    a ^= a >> 16;
-    a *= 0x7feb352dU;
-    a ^= a >> 15;
-    a *= 0x846ca68bU;
-    a ^= a >> 16;
-    return a;
-  };
-  const U4 channel = {0x51u, 0x52u, 0x53u, 0x54u};
-  const U4 stream = hash(pixelHash ^ (channel * 0x85ebca6bU));              // HashStream
-  const U4 h = hash(stream ^ (7u * 0xc2b2ae35U + 0x27d4eb2fU)) >> 8;       // HashIndex(., 7)
+  const U32x4 channel = {0x51u, 0x52u, 0x53u, 0x54u};
+  const U32x4 stream = HashU32x4(pixelHash ^ (channel * 0x85ebca6bU));         // HashStream
+  const U32x4 h = HashU32x4(stream ^ (7u * 0xc2b2ae35U + 0x27d4eb2fU)) >> 8;  // HashIndex(., 7)
   const F4 unit = __builtin_convertvector(I4(h), F4) * (1.0f / 16777216.0f);  // UnitFloat
   const F4 d = amplitude * (2.0f * unit - 1.0f);
   for (int c = 0; c < 4; ++c) out[c] = d[c];

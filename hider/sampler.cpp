@@ -13,19 +13,8 @@ PixelSampler::PixelSampler(int xSamples, int ySamples)
 
 namespace {
 
-typedef std::uint32_t U32x4 __attribute__((vector_size(16)));
 typedef std::int32_t I32x4 __attribute__((vector_size(16)));
 typedef float F32x4 __attribute__((vector_size(16)));
-
-// HashU32 on four lanes (the same arithmetic lane by lane).
-inline U32x4 HashU32x4(U32x4 a) {
-  a ^= a >> 16;
-  a *= 0x7feb352dU;
-  a ^= a >> 15;
-  a *= 0x846ca68bU;
-  a ^= a >> 16;
-  return a;
-}
 
 // UnitFloat(HashIndex(streamHash, k)) for k < n, four at a time; out has
 // room for n rounded up to four.
@@ -40,29 +29,41 @@ inline void UnitFloats(std::uint32_t streamHash, int n, float* out) {
   }
 }
 
+// A pixel's jitter along x and y per stratum, then each stratum column's
+// upper limit: the float just below its edge, which keeps a jittered
+// position strictly inside its stratum even when the sum rounds up to the
+// edge. Every array has room for four-wide reads past its end.
+struct PixelJitter {
+  static constexpr int kInline = 256;
+  float inlineScratch[2 * (kInline + 4) + kInline + 4];
+  std::vector<float> heapScratch;
+  float *jx = nullptr, *jy = nullptr, *xBelow = nullptr;
+  PixelJitter(int px, int py, int xs, int ys) {
+    const int n = xs * ys;
+    const std::size_t room = std::size_t(n) + 4;
+    jx = inlineScratch;
+    if (n > kInline) {
+      heapScratch.resize(2 * room + std::size_t(xs) + 4);
+      jx = heapScratch.data();
+    }
+    jy = jx + room;
+    xBelow = jy + room;
+    const std::uint32_t pixelHash = HashPixelBase(px, py);
+    UnitFloats(HashStream(pixelHash, 0), n, jx);
+    UnitFloats(HashStream(pixelHash, 1), n, jy);
+    const float invXs = 1.0f / float(xs);
+    for (int i = 0; i < xs; ++i) xBelow[i] = std::nextafter(float(px) + float(i + 1) * invXs, -1e30f);
+  }
+  PixelJitter(const PixelJitter&) = delete;
+  PixelJitter& operator=(const PixelJitter&) = delete;
+};
+
 }  // namespace
 
 void PixelSampler::GeneratePositions(int px, int py, PixelSample* out) const {
   const float invXs = 1.0f / float(xs_), invYs = 1.0f / float(ys_);
-  const std::uint32_t pixelHash = HashPixelBase(px, py);
-  const int n = xs_ * ys_;
-  // Jitter along x and y per sample, then each stratum column's upper
-  // limit: the float just below its edge, which keeps a jittered position
-  // strictly inside its stratum even when the sum rounds up to the edge.
-  const std::size_t room = std::size_t(n) + 4;
-  constexpr int kInline = 256;
-  float inlineScratch[2 * (kInline + 4) + kInline];
-  std::vector<float> heapScratch;
-  float* jx = inlineScratch;
-  if (n > kInline) {
-    heapScratch.resize(2 * room + std::size_t(xs_));
-    jx = heapScratch.data();
-  }
-  float* jy = jx + room;
-  float* xBelow = jy + room;
-  UnitFloats(HashStream(pixelHash, 0), n, jx);
-  UnitFloats(HashStream(pixelHash, 1), n, jy);
-  for (int i = 0; i < xs_; ++i) xBelow[i] = std::nextafter(float(px) + float(i + 1) * invXs, -1e30f);
+  const PixelJitter jitter(px, py, xs_, ys_);
+  const float *jx = jitter.jx, *jy = jitter.jy, *xBelow = jitter.xBelow;
   for (int j = 0; j < ys_; ++j) {
     const float yBelow = std::nextafter(float(py) + float(j + 1) * invYs, -1e30f);
     for (int i = 0; i < xs_; ++i) {
@@ -78,22 +79,8 @@ void PixelSampler::GeneratePositions(int px, int py, PixelSample* out) const {
 void PixelSampler::GeneratePositionsPlanar(int px, int py, float* x, float* y, std::size_t rowStride) const {
   // GeneratePositions' arithmetic, four strata of a row at a time.
   const float invXs = 1.0f / float(xs_), invYs = 1.0f / float(ys_);
-  const std::uint32_t pixelHash = HashPixelBase(px, py);
-  const int n = xs_ * ys_;
-  const std::size_t room = std::size_t(n) + 4;
-  constexpr int kInline = 256;
-  float inlineScratch[2 * (kInline + 4) + kInline + 4];
-  std::vector<float> heapScratch;
-  float* jx = inlineScratch;
-  if (n > kInline) {
-    heapScratch.resize(2 * room + std::size_t(xs_) + 4);
-    jx = heapScratch.data();
-  }
-  float* jy = jx + room;
-  float* xBelow = jy + room;
-  UnitFloats(HashStream(pixelHash, 0), n, jx);
-  UnitFloats(HashStream(pixelHash, 1), n, jy);
-  for (int i = 0; i < xs_; ++i) xBelow[i] = std::nextafter(float(px) + float(i + 1) * invXs, -1e30f);
+  const PixelJitter jitter(px, py, xs_, ys_);
+  const float *jx = jitter.jx, *jy = jitter.jy, *xBelow = jitter.xBelow;
   const F32x4 fpx = F32x4{0, 0, 0, 0} + float(px), vInvXs = F32x4{0, 0, 0, 0} + invXs;
   for (int j = 0; j < ys_; ++j) {
     const float yBelow = std::nextafter(float(py) + float(j + 1) * invYs, -1e30f);

@@ -13,8 +13,10 @@
 
 namespace hider {
 
-/// A 32-bit integer hash (avalanching); the basis of every random number here.
-inline std::uint32_t HashU32(std::uint32_t a) {
+/// A 32-bit integer hash (avalanching); the basis of every random number
+/// here. Hash is std::uint32_t, or four of them in a vector (HashU32x4).
+template <class Hash>
+inline Hash HashU32Lanes(Hash a) {
   a ^= a >> 16;
   a *= 0x7feb352dU;
   a ^= a >> 15;
@@ -22,6 +24,11 @@ inline std::uint32_t HashU32(std::uint32_t a) {
   a ^= a >> 16;
   return a;
 }
+inline std::uint32_t HashU32(std::uint32_t a) { return HashU32Lanes(a); }
+
+/// Four 32-bit lanes, and HashU32 on each (the same arithmetic lane by lane).
+typedef std::uint32_t U32x4 __attribute__((vector_size(16)));
+inline U32x4 HashU32x4(U32x4 a) { return HashU32Lanes(a); }
 
 /// The three stages of HashPixel, for callers that hash many indices of
 /// one pixel and stream: the pixel's hash, then the stream's, then the index's.

@@ -17,9 +17,9 @@ uint32_t Mix(uint32_t h) {
 
 float Fade(float t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 
-// Gradient component k of the lattice point with hash h: a random direction
-// from a fixed set (components in {-1, 0, 1}, not all zero).
-float Grad(uint32_t h, const float* d, int dims) {
+} // namespace
+
+float NoiseGradient(uint32_t h, const float* d, int dims) {
     switch (dims) {
     case 1: {
         float g = 1 + float(h & 7); // 1..8
@@ -52,7 +52,6 @@ float Grad(uint32_t h, const float* d, int dims) {
     }
 }
 
-} // namespace
 
 uint32_t HashInts(const int32_t* v, int count, uint32_t seed) {
     uint32_t h = Mix(seed * 0x9e3779b9U + 0x632be5abU);
@@ -110,7 +109,7 @@ float GradientNoise(const float* x, int dims, uint32_t seed, const int* period) 
             w *= weight[k][bit];
         }
         if (w == 0) continue;
-        total += w * Grad(hash[corner], d, dims);
+        total += w * NoiseGradient(hash[corner], d, dims);
     }
     // Scale the typical range to about [-1, 1], then map to [0, 1].
     static const float kScale[5] = {0, 2.0f, 1.0f, 1.0f, 0.75f};

@@ -10,6 +10,10 @@ namespace slvm::vm {
 /// independent noise (one per result component). period[k] >= 1 makes
 /// dimension k periodic with that integer period (nullptr: none).
 float GradientNoise(const float* x, int dims, uint32_t seed, const int* period = nullptr);
+/// The gradient term of a lattice corner with hash h at offset d from it
+/// (dims components): the dot product with a direction from a fixed set
+/// (components in {-1, 0, 1}, not all zero; in 1-D a slope of 1/8 to 1).
+float NoiseGradient(uint32_t h, const float* d, int dims);
 /// A value in [0, 1) constant on each unit cell of the integer lattice.
 float CellNoise(const float* x, int dims, uint32_t seed);
 /// A 32-bit hash of a few integers.

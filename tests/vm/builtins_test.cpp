@@ -548,40 +548,12 @@ namespace slvm::vm::test {
 namespace {
 
 // Gradient noise the plain way, corner by corner: each corner's lattice
-// hash is HashInts of its (wrapped) coordinates and its weight the product
-// of the quintic fades. GradientNoise shares the hash chain between corners
-// and the fades between dimensions; the values must be the same bits.
+// hash is HashInts of its (wrapped) coordinates, its term NoiseGradient of
+// that hash and its weight the product of the quintic fades. GradientNoise
+// shares the hash chain between corners and the fades between dimensions;
+// the values must be the same bits.
 float PlainGradientNoise(const float* x, int dims, uint32_t seed, const int* period) {
     auto fade = [](float t) { return t * t * t * (t * (t * 6 - 15) + 10); };
-    auto grad = [](uint32_t h, const float* d, int n) {
-        switch (n) {
-        case 1: {
-            float g = 1 + float(h & 7);
-            return ((h & 8) ? -g : g) * d[0] * (1.0f / 8.0f);
-        }
-        case 2: {
-            static const float g2[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
-            return g2[h & 7][0] * d[0] + g2[h & 7][1] * d[1];
-        }
-        case 3: {
-            static const float g3[16][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1},
-                                            {1, 0, -1}, {-1, 0, -1}, {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1},
-                                            {1, 1, 0}, {-1, 1, 0}, {0, -1, 1}, {0, -1, -1}};
-            const float* g = g3[h & 15];
-            return g[0] * d[0] + g[1] * d[1] + g[2] * d[2];
-        }
-        default: {
-            int zero = int(h & 3), bit = 2;
-            float r = 0;
-            for (int k = 0; k < 4; ++k) {
-                if (k == zero) continue;
-                r += ((h >> bit) & 1) ? -d[k] : d[k];
-                ++bit;
-            }
-            return r;
-        }
-        }
-    };
     int32_t cell[4];
     float frac[4];
     for (int k = 0; k < dims; ++k) {
@@ -607,7 +579,7 @@ float PlainGradientNoise(const float* x, int dims, uint32_t seed, const int* per
             w *= bit ? t : 1 - t;
         }
         if (w == 0) continue;
-        total += w * grad(HashInts(c, dims, seed), d, dims);
+        total += w * NoiseGradient(HashInts(c, dims, seed), d, dims);
     }
     static const float kScale[5] = {0, 2.0f, 1.0f, 1.0f, 0.75f};
     const float v = 0.5f + 0.5f * total * kScale[dims];
