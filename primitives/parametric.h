@@ -39,6 +39,16 @@ struct SurfaceShared {
   void Init(const PrimitiveSetup& s, PrimVarSet v);
 };
 
+/// The vertices EvaluateGeometry gets from a grid come row by row, one v
+/// per row: the length of the first row (n when every v is the same). An
+/// evaluator may take what depends on u alone from vertex k - RowLength
+/// when u[k] equals u there, and what depends on v alone once per row.
+inline size_t RowLength(const double* v, size_t n) {
+  for (size_t k = 1; k < n; ++k)
+    if (v[k] != v[0]) return k;
+  return n;
+}
+
 /// A surface over [0, DomainU()] x [0, DomainV()] restricted to a range.
 class ParametricSurface : public Primitive {
  public:

@@ -126,12 +126,7 @@ class MeshSurface final : public ParametricSurface {
     // A grid's vertices come row by row: every row has the same u (each
     // column's patch and basis weights are found once, in the first row),
     // and each row one v (its weights found once per row).
-    size_t row = n;
-    for (size_t k = 1; k < n; ++k)
-      if (v[k] != v[0]) {
-        row = k;
-        break;
-      }
+    const size_t row = RowLength(v, n);
     struct Along {
       int patch = 0;
       double local = 0.0, w[4] = {}, dw[4] = {};

@@ -225,12 +225,7 @@ class Quadric final : public ParametricSurface {
     // A grid's vertices come row by row: every row has the same angles
     // theta (the cosines and sines of the first row serve the others) and
     // each row one v (the shape's angle of v is computed once per row).
-    size_t row = n;
-    for (size_t k = 1; k < n; ++k)
-      if (v[k] != v[0]) {
-        row = k;
-        break;
-      }
+    const size_t row = RowLength(v, n);
     thread_local std::vector<double> cosTheta, sinTheta;
     cosTheta.resize(n);
     sinTheta.resize(n);

@@ -75,6 +75,13 @@ struct Scene {
   std::vector<float> colour;     // r g b per such pixel
   std::vector<float> depth;
   int Index(int px, int py) const { return (py + 4) * (w + 8) + (px + 4); }
+  // Inserts into the bucket the grids on its sample pixels.
+  void InsertInto(hider::Bucket& bucket) const {
+    const hider::PixelRect sp = bucket.SamplePixels();
+    for (std::size_t g = 0; g < grids.size(); ++g)
+      if (gridX[g] >= sp.x0 && gridX[g] < sp.x1 && gridY[g] >= sp.y0 && gridY[g] < sp.y1)
+        bucket.Insert(grids[g].View());
+  }
 };
 
 Scene MakeScene(int w, int h, unsigned seed) {
@@ -135,10 +142,7 @@ void ExpectResolveIsThePlainSum(const Scene& sc, const char* kind, float width, 
   for (int by = 0; by < frame.BucketsY(); ++by)
     for (int bx = 0; bx < frame.BucketsX(); ++bx) {
       bucket.Reset(bx, by);
-      const hider::PixelRect sp = bucket.SamplePixels();
-      for (std::size_t g = 0; g < sc.grids.size(); ++g)
-        if (sc.gridX[g] >= sp.x0 && sc.gridX[g] < sp.x1 && sc.gridY[g] >= sp.y0 && sc.gridY[g] < sp.y1)
-          bucket.Insert(sc.grids[g].View());
+      sc.InsertInto(bucket);
       bucket.Resolve(block);
       for (int py = block.rect.y0; py < block.rect.y1; ++py)
         for (int px = block.rect.x0; px < block.rect.x1; ++px) {
@@ -215,9 +219,7 @@ TEST(ResolveExact, OccludedIsThePlainScanOfTheSamples) {
       for (int bx = 0; bx < frame.BucketsX(); ++bx) {
         bucket.Reset(bx, by);
         const hider::PixelRect sp = bucket.SamplePixels();
-        for (std::size_t g = 0; g < sc.grids.size(); ++g)
-          if (sc.gridX[g] >= sp.x0 && sc.gridX[g] < sp.x1 && sc.gridY[g] >= sp.y0 && sc.gridY[g] < sp.y1)
-            bucket.Insert(sc.grids[g].View());
+        sc.InsertInto(bucket);
         for (int q = 0; q < 300; ++q) {
           const unsigned seed = unsigned(q * 131 + bx * 17 + by * 7 + samples);
           auto u = [&](unsigned k) { return hider::UnitFloat(hider::HashPixel(bx, by, seed, k)); };
