@@ -118,6 +118,13 @@
 // Dicing and shading thus run inside hide tasks; parallelism comes from the
 // buckets in flight: a bucket waits for the buckets before it whose pieces
 // reach it (the one to its left and those above), a wavefront across rows.
+// Within a bucket the ready pieces are diced and shaded in batches of
+// RenderSettings::shadeBatch (2), in parallel: a piece joins a batch when
+// the pieces before it in the batch miss its raster bound (their insertion
+// cannot change its occlusion test, so the same pieces are culled), or when
+// it is displaced (a widened bound is seldom culled; its shading is what
+// costs, and a displaced surface's large bounds make the wavefront narrow:
+// the displaced landscape ran 1.34x on 2 threads, 1.74x in batches).
 // The geometry step stays at most one row of buckets plus 2 * threads + 2
 // ahead of the oldest unfinished bucket: the row ahead lets the wavefront
 // run (with only a few buckets of one row in flight, each waiting for its
@@ -228,7 +235,13 @@ struct RenderSettings {
   /// bucket already holds is not diced or shaded for it. Off only to check
   /// that it changes nothing visible (tests); the image is the same either way.
   bool occlusionCulling = true;
+  /// Pieces a bucket's hide step dices and shades at once, in parallel (at
+  /// most kMaxShadeBatch); 1 takes them one at a time (tests compare the two).
+  int shadeBatch = 2;
 };
+
+/// The largest RenderSettings::shadeBatch.
+inline constexpr int kMaxShadeBatch = 4;
 
 /// Renders one world block. Problems (bad display, unknown filter, ...) go to
 /// `sink`; returns false when no image could be made. `stats` may be null.

@@ -25,11 +25,13 @@ namespace {
 
 using Image = pipelinetest::RenderedImage;
 
-Image Render(const std::string& rib, bool culling, int threads = 2, const std::string& shaderPath = "") {
+Image Render(const std::string& rib, bool culling, int threads = 2, const std::string& shaderPath = "",
+             int shadeBatch = 2) {
   pipelinetest::RenderOptions how;
   how.threads = threads;
   how.occlusionCulling = culling;
   how.shaderPath = shaderPath;
+  how.shadeBatch = shadeBatch;
   Image image = pipelinetest::Render(rib, how);
   EXPECT_EQ(image.errors, 0) << image.FirstLine();
   EXPECT_EQ(image.renders, 1);
@@ -160,13 +162,54 @@ TEST(Occlusion, DisplacementBoundKeepsASurfacePokingThroughAWall) {
   EXPECT_NEAR(on.depth[32 * 64 + 63], 6.0 / (1.0 + std::tan(20.0 * 3.14159265358979 / 180.0) / 4.0), 0.01);
 }
 
-TEST(Occlusion, OcclusionHeavySceneIsIdenticalForOneTwoAndEightThreads) {
-  std::string rib = Perspective(96) + "WorldBegin\n" + kWall;
+// A wall behind twelve overlapping spheres, a third of them transparent.
+std::string OcclusionHeavyScene(const std::string& attributes = "") {
+  std::string rib = Perspective(96) + "WorldBegin\n" + attributes + kWall;
   for (int i = 0; i < 12; ++i)
     rib += "AttributeBegin Opacity [" + std::string(i % 3 == 0 ? "0.5 0.5 0.5" : "1 1 1") + "] Translate " +
            std::to_string(-1.5 + 0.3 * i) + " " + std::to_string(0.2 * (i % 5) - 0.4) + " " +
            std::to_string(3.0 + 0.5 * (i % 7)) + " Sphere 0.7 -0.7 0.7 360 AttributeEnd\n";
   rib += "WorldEnd\n";
+  return rib;
+}
+
+TEST(Occlusion, ShadingInBatchesCullsWhatOneAtATimeCulls) {
+  // Undisplaced pieces join a batch only when the pieces before them in it
+  // cannot change their occlusion test: exactly the pieces one at a time
+  // culls are culled, and the rest shaded, in batches of two or four.
+  const std::string rib = OcclusionHeavyScene();
+  Image single = Render(rib, true, 2, "", 1);
+  EXPECT_GT(single.stats.occluded, 0u);
+  for (int batch : {2, 4}) {
+    Image batched = Render(rib, true, 2, "", batch);
+    EXPECT_TRUE(SamePixels(single, batched)) << batch;
+    EXPECT_EQ(single.stats.occluded, batched.stats.occluded) << batch;
+    EXPECT_EQ(single.stats.shadedPoints, batched.stats.shadedPoints) << batch;
+    EXPECT_EQ(single.stats.grids, batched.stats.grids) << batch;
+  }
+}
+
+TEST(Occlusion, DisplacedPiecesShadedInBatchesGiveTheSameImage) {
+  // Displaced pieces join a batch whatever they overlap, so a batch may
+  // shade one that one at a time would have culled (here 1006 culled
+  // against 1013); it lies behind what the bucket holds, and the image is
+  // the same. One and two threads agree.
+  const std::string dir = pipelinetest::ShaderDir(
+      "ripple", {{"ripple.sl", "displacement ripple() { P += 0.05 * sin(20 * s) * normalize(N); N = calculatenormal(P); }\n"}});
+  const std::string rib =
+      OcclusionHeavyScene("Attribute \"displacementbound\" \"float sphere\" [0.05]\nDisplacement \"ripple\"\n");
+  Image single = Render(rib, true, 2, dir, 1);
+  Image one = Render(rib, true, 1, dir, 2), two = Render(rib, true, 2, dir, 2);
+  EXPECT_GT(single.stats.occluded, 0u);
+  EXPECT_EQ(two.stats.displacementViolations, 0u);
+  EXPECT_TRUE(SamePixels(single, two));
+  EXPECT_TRUE(SamePixels(one, two));
+  EXPECT_EQ(one.stats.occluded, two.stats.occluded);
+  EXPECT_EQ(one.stats.shadedPoints, two.stats.shadedPoints);
+}
+
+TEST(Occlusion, OcclusionHeavySceneIsIdenticalForOneTwoAndEightThreads) {
+  const std::string rib = OcclusionHeavyScene();
   Image one = Render(rib, true, 1), two = Render(rib, true, 2), eight = Render(rib, true, 8);
   EXPECT_GT(one.stats.occluded, 0u);
   EXPECT_TRUE(SamePixels(one, two));

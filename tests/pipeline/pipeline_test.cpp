@@ -54,9 +54,10 @@ TEST(Pipeline, IdenticalPixelsForOneTwoAndEightThreads) {
   EXPECT_EQ(one.stats.grids, eight.stats.grids);
 }
 
-TEST(Pipeline, ASingleBucketHoldsOneGridAtATime) {
-  // One 16 x 16 bucket: its hide step dices each piece, samples it and lets
-  // it go (no later bucket needs it), so one grid at a time is held: at most
+TEST(Pipeline, ASingleBucketHoldsOneBatchOfGridsAtATime) {
+  // One 16 x 16 bucket: its hide step dices its pieces two at a time (a
+  // batch shaded in parallel), samples them and lets them go (no later
+  // bucket needs them), so two grids at a time are held: at most twice
   // "gridsize" (16) micropolygons, though 256 are diced in all.
   Image image = Render("Format 16 16 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
                        "Option \"limits\" \"gridsize\" [16]\nWorldBegin\nTranslate 0 0 5\n"
@@ -65,7 +66,7 @@ TEST(Pipeline, ASingleBucketHoldsOneGridAtATime) {
   EXPECT_GT(image.stats.grids, 4u);
   EXPECT_EQ(image.stats.micropolygons, 256u);  // 0.9 * 2 * 8 = 14.4 pixels a side: 16 x 16 micropolygons
   EXPECT_GT(image.stats.peakHeldMicropolygons, 0u);
-  EXPECT_LE(image.stats.peakHeldMicropolygons, 16u);
+  EXPECT_LE(image.stats.peakHeldMicropolygons, 2u * 16u);
 }
 
 TEST(Pipeline, MicropolygonsHeldFollowTheBucketsInFlightNotTheScene) {

@@ -54,6 +54,7 @@ RenderedImage Render(const std::string& rib, const RenderOptions& how) {
         settings.profile = how.profile;
         settings.onGrid = how.onGrid;
         settings.occlusionCulling = how.occlusionCulling;
+        settings.shadeBatch = how.shadeBatch;
         settings.onBlock = [&](const hider::PixelBlock& block) {
           for (int y = block.rect.y0; y < block.rect.y1; ++y)
             for (int x = block.rect.x0; x < block.rect.x1; ++x) {

@@ -42,6 +42,7 @@ struct RenderOptions {
   std::function<void(const reyes::Grid&)> onGrid;  ///< RenderSettings::onGrid
   bool writeDisplays = false;                      ///< also write the RIB's Displays (shadow passes)
   bool occlusionCulling = true;                    ///< RenderSettings::occlusionCulling
+  int shadeBatch = 2;                              ///< RenderSettings::shadeBatch
 };
 
 /// Renders every world block of `rib` (file name "test.rib") with the
