@@ -118,26 +118,6 @@ bool Matrix4::IsIdentity(double eps) const {
   return true;
 }
 
-Vec4 Matrix4::TransformHPoint(const Vec4& p) const {
-  Vec4 r;
-  for (int j = 0; j < 4; ++j)
-    r[j] = p.x * (*this)(0, j) + p.y * (*this)(1, j) + p.z * (*this)(2, j) + p.w * (*this)(3, j);
-  return r;
-}
-
-Vec3 Matrix4::TransformPoint(const Vec3& p) const {
-  Vec4 h = TransformHPoint(Vec4(p, 1.0));
-  if (h.w == 1.0 || h.w == 0.0) return Vec3(h);
-  return Vec3(h) / h.w;
-}
-
-Vec3 Matrix4::TransformVector(const Vec3& v) const {
-  Vec3 r;
-  for (int j = 0; j < 3; ++j)
-    r[j] = v.x * (*this)(0, j) + v.y * (*this)(1, j) + v.z * (*this)(2, j);
-  return r;
-}
-
 Vec3 Matrix4::TransformNormal(const Vec3& n) const {
   // n' = n · (M^-1)^T, i.e. n'_j = sum_i n_i · inv(j, i).
   Matrix4 inv = Inverse();

@@ -86,4 +86,26 @@ class Matrix4 {
   std::array<double, 16> m_;
 };
 
+// The transforms are inline: the geometry step and the projections call
+// them per vertex.
+inline Vec4 Matrix4::TransformHPoint(const Vec4& p) const {
+  Vec4 r;
+  for (int j = 0; j < 4; ++j)
+    r[j] = p.x * (*this)(0, j) + p.y * (*this)(1, j) + p.z * (*this)(2, j) + p.w * (*this)(3, j);
+  return r;
+}
+
+inline Vec3 Matrix4::TransformPoint(const Vec3& p) const {
+  Vec4 h = TransformHPoint(Vec4(p, 1.0));
+  if (h.w == 1.0 || h.w == 0.0) return Vec3(h);
+  return Vec3(h) / h.w;
+}
+
+inline Vec3 Matrix4::TransformVector(const Vec3& v) const {
+  Vec3 r;
+  for (int j = 0; j < 3; ++j)
+    r[j] = v.x * (*this)(0, j) + v.y * (*this)(1, j) + v.z * (*this)(2, j);
+  return r;
+}
+
 }  // namespace reyes
