@@ -42,11 +42,34 @@ template <int Form>
 void Noise(CallContext& c) {
     const ValueView& d = *c.dest;
     int comps = d.type.Components();
-    c.ForEach([&](int i) {
+    if (c.uniform) {
         float x[4];
-        int dims = Domain<Form>(c, i, x);
-        for (int k = 0; k < comps; ++k) Ref(d, i, k) = GradientNoise(x, dims, uint32_t(k) * 7919u + 17u);
+        int dims = Domain<Form>(c, 0, x);
+        for (int k = 0; k < comps; ++k) Ref(d, 0, k) = GradientNoise(x, dims, uint32_t(k) * 7919u + 17u);
+        return;
+    }
+    // Four points at a time (GradientNoise4: the same values as one by one).
+    int index[4];
+    float x[4][4];
+    int n = 0, dims = 1;
+    auto flush = [&] {
+        for (int lane = n; lane < 4; ++lane)
+            for (int k = 0; k < dims; ++k) x[k][lane] = x[k][0];
+        for (int k = 0; k < comps; ++k) {
+            float v[4];
+            GradientNoise4(x, dims, uint32_t(k) * 7919u + 17u, v);
+            for (int lane = 0; lane < n; ++lane) Ref(d, index[lane], k) = v[lane];
+        }
+        n = 0;
+    };
+    c.ForEach([&](int i) {
+        float p[4];
+        dims = Domain<Form>(c, i, p);
+        for (int k = 0; k < dims; ++k) x[k][n] = p[k];
+        index[n++] = i;
+        if (n == 4) flush();
     });
+    if (n > 0) flush();
 }
 
 template <int Form>

@@ -10,6 +10,9 @@ namespace slvm::vm {
 /// independent noise (one per result component). period[k] >= 1 makes
 /// dimension k periodic with that integer period (nullptr: none).
 float GradientNoise(const float* x, int dims, uint32_t seed, const int* period = nullptr);
+/// GradientNoise at four points at once, lane by lane the same arithmetic
+/// (the same bits): x[k][lane] is coordinate k of point `lane`; no period.
+void GradientNoise4(const float (*x)[4], int dims, uint32_t seed, float* out);
 /// The gradient term of a lattice corner with hash h at offset d from it
 /// (dims components): the dot product with a direction from a fixed set
 /// (components in {-1, 0, 1}, not all zero; in 1-D a slope of 1/8 to 1).

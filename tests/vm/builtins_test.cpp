@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <set>
 
 namespace slvm::vm::test {
@@ -603,6 +604,75 @@ TEST(Builtins, GradientNoiseIsThePlainCornerByCornerSum) {
                 ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << trial << " dims " << dims;
             }
     }
+}
+
+TEST(Builtins, FourLaneGradientNoiseIsTheOneByOneNoise) {
+    // Every lane of GradientNoise4 against GradientNoise at the same point,
+    // bit for bit: random points at several scales, lattice planes, zeros of
+    // both signs, values past 2^23 (their own floor), past the cell clamp
+    // (1e9), infinities, NaN and subnormals, mixed across lanes.
+    const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f, 8388607.5f, -8388607.5f, 8388608.0f,
+                             -8388609.0f, 3e9f, -3e9f, 1e20f, -1e38f, 1e-40f, -1e-40f, 1e9f, -1e9f,
+                             std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                             std::numeric_limits<float>::quiet_NaN(), 0.99999994f, -0.99999994f, 123456.789f};
+    const int nSpecial = int(sizeof special / sizeof special[0]);
+    uint32_t state = 777;
+    auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return state;
+    };
+    auto value = [&](int trial) {
+        const uint32_t r = next();
+        switch (r % 4) {
+        case 0: return special[next() % uint32_t(nSpecial)];
+        case 1: return float(int(next() % 41) - 20);  // a lattice plane
+        default: {
+            const float scale = trial % 3 == 0 ? 1000.0f : (trial % 3 == 1 ? 8.0f : 0.01f);
+            return (float(next() >> 8) / 16777216.0f - 0.5f) * scale;
+        }
+        }
+    };
+    int compared = 0;
+    for (int trial = 0; trial < 6000; ++trial) {
+        float x[4][4];
+        for (int k = 0; k < 4; ++k)
+            for (int lane = 0; lane < 4; ++lane) x[k][lane] = value(trial);
+        for (int dims = 1; dims <= 4; ++dims) {
+            const uint32_t seed = uint32_t(trial % 3) * 7919u + 17u;
+            float four[4];
+            GradientNoise4(x, dims, seed, four);
+            for (int lane = 0; lane < 4; ++lane) {
+                const float p[4] = {x[0][lane], x[1][lane], x[2][lane], x[3][lane]};
+                const float one = GradientNoise(p, dims, seed);
+                ASSERT_EQ(std::memcmp(&one, &four[lane], sizeof one), 0)
+                    << "trial " << trial << " dims " << dims << " lane " << lane << ": " << p[0] << " " << p[1]
+                    << " " << p[2] << " " << p[3] << " gives " << one << " one by one, " << four[lane];
+                ++compared;
+            }
+        }
+    }
+    EXPECT_EQ(compared, 6000 * 4 * 4);
+}
+
+TEST(Builtins, VaryingNoiseOverAGridIsTheNoiseOfEachPoint) {
+    // The noise built-in takes the active points four at a time: on a 13 x 2
+    // grid with the points at 0.3 <= u <= 0.6 inactive (runs of active points
+    // of 4 and 5, tails of 1), each active point gets its own point's noise
+    // and the inactive ones keep their value.
+    const int w = 13, h = 2;
+    Result r = Eval("color", "float x = u * 10 - 3;\nif (u < 0.3 || u > 0.6) r = color noise(point(x, v * 5, x * 0.5));", w, h);
+    ASSERT_EQ(r.n, w * h);
+    int active = 0;
+    for (int i = 0; i < r.n; ++i) {
+        const float u = U(i, w), v = V(i, w, h);
+        const float x = u * 10 - 3;
+        const float p[3] = {x, v * 5, x * 0.5f};
+        const bool on = u < 0.3f || u > 0.6f;
+        active += on;
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(r.At(i, k), on ? GradientNoise(p, 3, uint32_t(k) * 7919u + 17u) : 0.0f) << i << " " << k;
+    }
+    EXPECT_EQ(active, 2 * 9);
 }
 
 }  // namespace
