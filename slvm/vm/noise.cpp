@@ -7,7 +7,9 @@ namespace slvm::vm {
 
 namespace {
 
-uint32_t Mix(uint32_t h) {
+// A 32-bit hash (avalanching) of one lane, or of four in a vector.
+template <class Hash>
+Hash Mix(Hash h) {
     h ^= h >> 16;
     h *= 0x7feb352dU;
     h ^= h >> 15;
@@ -126,15 +128,6 @@ typedef float F4 __attribute__((vector_size(16)));
 typedef int32_t I4 __attribute__((vector_size(16)));
 typedef uint32_t U4 __attribute__((vector_size(16)));
 
-U4 Mix4(U4 h) {
-    h ^= h >> 16;
-    h *= 0x7feb352dU;
-    h ^= h >> 15;
-    h *= 0x846ca68bU;
-    h ^= h >> 16;
-    return h;
-}
-
 F4 Select(I4 mask, F4 a, F4 b) { return mask ? a : b; }
 
 // std::floor lane by lane (the same value, -0 kept) without SSE4.1: below
@@ -182,7 +175,7 @@ void GradientNoise4(const float (*x)[4], int dims, uint32_t seed, float* out) {
         for (int m = count - 1; m >= 0; --m) {
             const U4 h = hash[m];
             for (int bit = 1; bit >= 0; --bit)
-                hash[m + count * bit] = Mix4(h ^ (coord[k][bit] + 0x9e3779b9U + (h << 6) + (h >> 2)));
+                hash[m + count * bit] = Mix(h ^ (coord[k][bit] + 0x9e3779b9U + (h << 6) + (h >> 2)));
         }
     }
     F4 total = {0, 0, 0, 0};
