@@ -127,23 +127,33 @@ class MeshSurface final : public ParametricSurface {
     // column's patch and basis weights are found once, in the first row),
     // and each row one v (its weights found once per row).
     const size_t row = RowLength(v, n);
+    // A cubic column also keeps, for the row of patches last used, its
+    // control points blended along u (the inner sums below, which depend
+    // on the column and that row of patches only, not on v).
     struct Along {
       int patch = 0;
       double local = 0.0, w[4] = {}, dw[4] = {};
+      int blendedRow = -1;  ///< the patch row of blended and blendedU
+      Vec4 blended[4], blendedU[4];
     };
     thread_local std::vector<Along> columns;
+    thread_local std::vector<size_t> columnOf;  // the entry of columns vertex k uses
     columns.resize(n);
+    columnOf.resize(n);
     Along across;
     bool acrossSet = false;
     double acrossV = 0.0;
     for (size_t k = 0; k < n; ++k) {
-      Along& col = columns[k];
       if (k >= row && u[k] == u[k - row]) {
-        col = columns[k - row];
+        columnOf[k] = columnOf[k - row];
       } else {
-        Locate(u[k], m.uPatches, m.uPeriodic, &col.patch, &col.local);
-        if (m.cubic) BasisWeights(m.uBasis, col.local, col.w, col.dw);
+        columnOf[k] = k;
+        Along& fresh = columns[k];
+        Locate(u[k], m.uPatches, m.uPeriodic, &fresh.patch, &fresh.local);
+        if (m.cubic) BasisWeights(m.uBasis, fresh.local, fresh.w, fresh.dw);
+        fresh.blendedRow = -1;
       }
+      Along& col = columns[columnOf[k]];
       if (!acrossSet || !(v[k] == acrossV)) {
         Locate(v[k], m.vPatches, m.vPeriodic, &across.patch, &across.local);
         if (m.cubic) BasisWeights(m.vBasis, across.local, across.w, across.dw);
@@ -155,17 +165,24 @@ class MeshSurface final : public ParametricSurface {
       Vec4 h, hu, hv;
       if (m.cubic) {
         const double *wu = col.w, *dwu = col.dw, *wv = across.w, *dwv = across.dw;
+        if (col.blendedRow != pj) {
+          for (int b = 0; b < 4; ++b) {
+            Vec4 blend(0.0), blendU(0.0);
+            for (int a = 0; a < 4; ++a) {
+              const Vec4& c = Control(pi, pj, a, b);
+              blend += wu[a] * c;
+              blendU += dwu[a] * c;
+            }
+            col.blended[b] = blend;
+            col.blendedU[b] = blendU;
+          }
+          col.blendedRow = pj;
+        }
         h = hu = hv = Vec4(0.0);
         for (int b = 0; b < 4; ++b) {
-          Vec4 row(0.0), rowU(0.0);
-          for (int a = 0; a < 4; ++a) {
-            const Vec4& c = Control(pi, pj, a, b);
-            row += wu[a] * c;
-            rowU += dwu[a] * c;
-          }
-          h += wv[b] * row;
-          hu += wv[b] * rowU;
-          hv += dwv[b] * row;
+          h += wv[b] * col.blended[b];
+          hu += wv[b] * col.blendedU[b];
+          hv += dwv[b] * col.blended[b];
         }
       } else {
         const Vec4 &c00 = Control(pi, pj, 0, 0), &c10 = Control(pi, pj, 1, 0);
