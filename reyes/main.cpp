@@ -9,6 +9,9 @@
 #include <csignal>
 #include <cstdio>
 #include <map>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <memory>
 #include <string>
 #include <vector>
@@ -178,6 +181,15 @@ int Run(const CommandLine& cmd) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // Blocks of up to 32 MB come from the heap and freed memory stays there
+  // (up to 256 MB): the zlib state OpenEXR and libtiff allocate per
+  // compressed chunk (about 256 KB), and the grids and plans of a render,
+  // are otherwise mapped and unmapped again and again, each first touch a
+  // page fault (a third of a 640x480 teapot render's time).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
   CommandLine cmd;
   CLI::App app{"reyes: a RenderMan-compatible Reyes renderer. Reads RIB files (- for stdin)."};
   app.set_version_flag("--version", std::string("reyes ") + REYES_VERSION);
