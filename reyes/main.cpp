@@ -182,13 +182,14 @@ int Run(const CommandLine& cmd) {
 
 int main(int argc, char** argv) {
 #if defined(__GLIBC__)
-  // Blocks of up to 32 MB come from the heap and freed memory stays there
-  // (up to 256 MB): the zlib state OpenEXR and libtiff allocate per
-  // compressed chunk (about 256 KB), and the grids and plans of a render,
-  // are otherwise mapped and unmapped again and again, each first touch a
-  // page fault (a third of a 640x480 teapot render's time).
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // Blocks of up to 1 MB come from the heap, and up to 4 MB of freed memory
+  // stays there: the zlib state OpenEXR and libtiff allocate per compressed
+  // chunk (about 256 KB), and the grids and plans of a render, were mapped
+  // and unmapped again and again, each first touch a page fault (a third of
+  // a 640x480 teapot render's time). Larger retention held more memory at
+  // the peak (+1.2 MB on the 640x480 sphere) for no more speed.
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  mallopt(M_TRIM_THRESHOLD, 4 << 20);
 #endif
   CommandLine cmd;
   CLI::App app{"reyes: a RenderMan-compatible Reyes renderer. Reads RIB files (- for stdin)."};
