@@ -147,6 +147,9 @@ I4 Finite4(F4 x) { return (reinterpret_cast<I4>(x) & 0x7f800000) != 0x7f800000; 
 
 } // namespace
 
+// Built twice: for SSE4.1 (one instruction for a four-lane 32-bit multiply)
+// and plain x86-64; integer and IEEE float operations alike, the same bits.
+__attribute__((target_clones("sse4.1", "default")))
 void GradientNoise4(const float (*x)[4], int dims, uint32_t seed, float* out) {
     // GradientNoise's steps, each on four lanes (see there).
     I4 cell[4];
