@@ -90,7 +90,13 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
   // Original parameters of every vertex: exactly u0 at i = 0 and u1 at i = nu.
   const bool lattice = lattice_ && lattice_->u.size() == static_cast<size_t>(nu) + 1 &&
                        lattice_->v.size() == static_cast<size_t>(nv) + 1;
-  std::vector<double> us(n), vs(n);
+  // Per-vertex scratch, kept per thread: a render dices thousands of grids
+  // (and its plan thousands of test grids). Every element is written below
+  // before it is read.
+  thread_local std::vector<double> us, vs;
+  thread_local std::vector<Vec3> P, dPdu, dPdv, normal;
+  us.resize(n);
+  vs.resize(n);
   for (int j = 0; j <= nv; ++j) {
     double g = static_cast<double>(j) / nv;
     double v = lattice ? lattice_->v[static_cast<size_t>(j)] : (1.0 - g) * range_.v0 + g * range_.v1;
@@ -106,7 +112,9 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
   const bool wantNormal = wanted.Has(GridField::Ng) || (wanted.Has(GridField::N) && !userN);
   if (wantNormal || wanted.Has(GridField::P) || wanted.Has(GridField::dPdu) ||
       wanted.Has(GridField::dPdv)) {
-    std::vector<Vec3> P(n), dPdu(n), dPdv(n);
+    P.resize(n);
+    dPdu.resize(n);
+    dPdv.resize(n);
     EvaluateGeometry(us.data(), vs.data(), n, P.data(), dPdu.data(), dPdv.data());
     // Derivatives along the grid's u = param / DomainU().
     for (size_t k = 0; k < n; ++k) {
@@ -120,7 +128,7 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
       if (wanted.Has(GridField::dPdv)) Store(out, out.dPdv, i, dPdv[k]);
     }
     if (wantNormal) {
-      std::vector<Vec3> normal(n);
+      normal.resize(n);
       std::vector<size_t> degenerate;
       for (size_t k = 0; k < n; ++k) {
         normal[k] = glm::cross(dPdu[k], dPdv[k]);
