@@ -93,8 +93,21 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
   // Per-vertex scratch, kept per thread: a render dices thousands of grids
   // (and its plan thousands of test grids). Every element is written below
   // before it is read.
+  // A grid far larger than gridsize (a part spanning the eye plane) gives
+  // its arrays back when done.
   thread_local std::vector<double> us, vs;
   thread_local std::vector<Vec3> P, dPdu, dPdv, normal;
+  struct Release {
+    ~Release() {
+      if (us.capacity() <= 16384) return;
+      us = {};
+      vs = {};
+      P = {};
+      dPdu = {};
+      dPdv = {};
+      normal = {};
+    }
+  } release;
   us.resize(n);
   vs.resize(n);
   for (int j = 0; j <= nv; ++j) {
