@@ -380,13 +380,52 @@ class SubdivisionFace final : public ParametricSurface {
   double DomainU() const override { return mesh_->faces[face_].domain; }
   double DomainV() const override { return mesh_->faces[face_].domain; }
 
+  // Dice evaluates a grid's geometry, then (with primitive variables) its
+  // stencils at the same parameters: the basis weights and items the
+  // geometry's evaluation found are kept per thread for that, not evaluated
+  // again (the same numbers).
+  struct EvaluatedGrid {
+    std::weak_ptr<const MeshData> mesh;  ///< with face: whose grid this is (none: empty)
+    int face = -1;
+    std::vector<double> u, v;
+    std::vector<Canonical> canonical;
+    std::vector<int> count, items;
+    std::vector<double> weights;
+  };
+  static EvaluatedGrid& Evaluated() {
+    thread_local EvaluatedGrid grid;
+    return grid;
+  }
+  static constexpr size_t kEvaluatedMax = 16384;  ///< larger grids are evaluated twice
+
   void EvaluateGeometry(const double* u, const double* v, size_t n, Vec3* P, Vec3* dPdu,
                         Vec3* dPdv) const override {
     const MeshData& m = *mesh_;
+    EvaluatedGrid& e = Evaluated();
+    e.mesh.reset();
+    const bool keep = n <= kEvaluatedMax;
+    if (keep) {
+      e.u.assign(u, u + n);
+      e.v.assign(v, v + n);
+      e.canonical.resize(n);
+      e.count.resize(n);
+      e.items.resize(n * size_t(kMaxStencilItems));
+      e.weights.resize(n * size_t(kMaxStencilItems));
+    }
     for (size_t k = 0; k < n; ++k) {
       Canonical c = Canonicalize(m, face_, u[k], v[k]);
-      m.Evaluate(c.face, c.p, c.q, &P[k], &dPdu[k], &dPdv[k]);
+      if (keep) {
+        e.canonical[k] = c;
+        m.Evaluate(c.face, c.p, c.q, &P[k], &dPdu[k], &dPdv[k], &e.count[k], &e.items[k * size_t(kMaxStencilItems)],
+                   &e.weights[k * size_t(kMaxStencilItems)]);
+      } else {
+        m.Evaluate(c.face, c.p, c.q, &P[k], &dPdu[k], &dPdv[k]);
+      }
       ToOwnFrame(c, &dPdu[k], &dPdv[k]);
+    }
+    if (keep) {
+      e.mesh = mesh_;
+      e.face = face_;
     }
   }
 
@@ -394,12 +433,24 @@ class SubdivisionFace final : public ParametricSurface {
                      VertexStencil* out) const override {
     const MeshData& m = *mesh_;
     const PtexFace& own = m.faces[face_];
+    const EvaluatedGrid& e = Evaluated();
+    // The same mesh (its control block: never another mesh at a reused
+    // address) and face at the same parameters: the same weights.
+    const bool sameMesh = !e.mesh.expired() && !e.mesh.owner_before(mesh_) && !mesh_.owner_before(e.mesh);
+    const bool kept = sameMesh && e.face == face_ && e.u.size() == n && std::equal(u, u + n, e.u.begin()) &&
+                      std::equal(v, v + n, e.v.begin());
     for (size_t k = 0; k < n; ++k) {
       VertexStencil& st = out[k];
-      Canonical c = Canonicalize(m, face_, u[k], v[k]);
+      const Canonical c = kept ? e.canonical[k] : Canonicalize(m, face_, u[k], v[k]);
       const PtexFace& owner = m.faces[c.face];
-      Vec3 P, Dp, Dq;
-      m.Evaluate(c.face, c.p, c.q, &P, &Dp, &Dq, &st.vertexCount, st.vertexItems, st.vertexWeights);
+      if (kept) {
+        st.vertexCount = e.count[k];
+        std::copy_n(&e.items[k * size_t(kMaxStencilItems)], st.vertexCount, st.vertexItems);
+        std::copy_n(&e.weights[k * size_t(kMaxStencilItems)], st.vertexCount, st.vertexWeights);
+      } else {
+        Vec3 P, Dp, Dq;
+        m.Evaluate(c.face, c.p, c.q, &P, &Dp, &Dq, &st.vertexCount, st.vertexItems, st.vertexWeights);
+      }
       for (int i = 0; i < 4; ++i) st.varying[i] = owner.varying[i];
       st.s = m.triangles ? c.p : c.p / owner.domain;
       st.t = m.triangles ? c.q : c.q / owner.domain;
