@@ -1,6 +1,7 @@
 #include "reyes/options.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace reyes {
 
@@ -19,8 +20,11 @@ Window Options::EffectiveScreenWindow() const {
 }
 
 std::array<int, 2> Options::BucketSize() const {
-  std::vector<float> v = user.Floats("limits", "bucketsize", {16.0f, 16.0f});
-  if (v.size() < 2 || !(v[0] >= 1.0f) || !(v[1] >= 1.0f)) return {16, 16};
+  const double samples = double(std::max(1.0f, std::round(xSamples))) * double(std::max(1.0f, std::round(ySamples)));
+  const int side = samples <= 16.0 ? 32 : 16;
+  const float fallback = float(side);
+  std::vector<float> v = user.Floats("limits", "bucketsize", {fallback, fallback});
+  if (v.size() < 2 || !(v[0] >= 1.0f) || !(v[1] >= 1.0f)) return {side, side};
   return {std::min(ClampToInt(v[0]), kMaxBucketSize), std::min(ClampToInt(v[1]), kMaxBucketSize)};
 }
 

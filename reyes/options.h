@@ -132,7 +132,10 @@ struct Options {
   double FrameAspect() const;
   /// ScreenWindow if given, else [-a a -1 1] for aspect a >= 1, [-1 1 -1/a 1/a] below.
   Window EffectiveScreenWindow() const;
-  /// Option "limits" "bucketsize" (default 16 16).
+  /// Option "limits" "bucketsize". Unset: 32 x 32 pixels at up to 16
+  /// PixelSamples a pixel, else 16 x 16 (about 16,384 samples a bucket or
+  /// fewer; the image is the same for any bucket size, and a larger bucket
+  /// spends less on the grids that reach several).
   std::array<int, 2> BucketSize() const;
   /// Option "limits" "gridsize" (default 256 micropolygons).
   int GridSize() const;

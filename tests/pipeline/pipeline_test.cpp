@@ -77,6 +77,7 @@ TEST(Pipeline, MicropolygonsHeldFollowTheBucketsInFlightNotTheScene) {
   // last bucket it overlaps is hidden), so at any time only the spheres of
   // about 4 bucket rows are held: at most 4 of the 32, an eighth of the scene.
   std::string rib = "Format 32 1024 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                    "Option \"limits\" \"bucketsize\" [16 16]\n"
                     "ScreenWindow -1 1 -32 32\nShadingRate 0.25\nWorldBegin\nTranslate 0 0 5\n";
   for (int i = 0; i < 32; ++i)
     rib += "AttributeBegin Translate 0 " + std::to_string(31 - 2 * i) + " 0 Sphere 0.9 -0.9 0.9 360 AttributeEnd\n";

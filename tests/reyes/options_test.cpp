@@ -45,8 +45,25 @@ TEST(Options, DefaultsFollowRiSpec) {
   EXPECT_EQ(o.quantize.at("z").one, 0);
   EXPECT_EQ(o.cropWindow.xMin, 0.0f);
   EXPECT_EQ(o.cropWindow.xMax, 1.0f);
-  EXPECT_EQ((o.BucketSize()), (std::array<int, 2>{16, 16}));
+  EXPECT_EQ((o.BucketSize()), (std::array<int, 2>{32, 32}));  // 2 x 2 PixelSamples
   EXPECT_TRUE(o.displays.empty());
+}
+
+TEST(Options, DefaultBucketHoldsAbout16kSamples) {
+  // Unset, a bucket is 32 x 32 pixels up to 16 samples a pixel and 16 x 16
+  // above (the image does not depend on it); a bucketsize given is kept.
+  Options o;
+  for (float s : {1.0f, 2.0f, 3.0f, 4.0f}) {
+    o.xSamples = o.ySamples = s;
+    EXPECT_EQ((o.BucketSize()), (std::array<int, 2>{32, 32})) << s;
+  }
+  o.xSamples = 4.0f;
+  o.ySamples = 5.0f;
+  EXPECT_EQ((o.BucketSize()), (std::array<int, 2>{16, 16}));
+  o.xSamples = o.ySamples = 8.0f;
+  EXPECT_EQ((o.BucketSize()), (std::array<int, 2>{16, 16}));
+  o.user.Set("limits", testing::FloatParam("bucketsize", {24.0f, 24.0f}));
+  EXPECT_EQ((o.BucketSize()), (std::array<int, 2>{24, 24}));
 }
 
 TEST(Options, DefaultScreenWindowFollowsTheFrameAspect) {
