@@ -977,19 +977,20 @@ void Renderer::Hide(int k) {
   std::sort(ready.begin(), ready.end(), [](const ReadyPiece& a, const ReadyPiece& b) {
     return a.zmin < b.zmin || (a.zmin == b.zmin && a.id < b.id);
   });
-  // Up to RenderSettings::shadeBatch pieces at a time, diced and shaded in parallel, then
-  // inserted and handed on in order. A piece joins a batch when the pieces
-  // before it in the batch cannot change its occlusion test (their raster
-  // bounds miss its own, or it is never culled): the same pieces are culled
-  // as one at a time. A displaced piece joins whatever it overlaps: its
-  // bound, widened by the displacement bound, is seldom culled, and its
-  // shading is the expensive part (a displaced landscape is shaded 1.3x
-  // faster on 2 threads). Batches depend on the pieces alone, never on the
-  // threads: the same pieces are culled, the same image made with any
-  // number of threads.
+  // Up to RenderSettings::shadeBatch pieces at a time, diced and shaded in
+  // parallel, then inserted and handed on in order. A piece joins a batch
+  // when the pieces before it in the batch cannot change its occlusion test
+  // (their raster bounds miss its own, or it is never culled): the same
+  // pieces are culled as one at a time. A displaced piece joins whatever it
+  // overlaps: its bound, widened by the displacement bound, is seldom
+  // culled, and its shading is the expensive part (the displaced landscape
+  // renders 1.3x faster on 2 threads). Batches depend on the pieces alone,
+  // never on the threads: the same pieces are culled, the same image made
+  // with any number of threads.
   const bool culling = bucket && settings_.occlusionCulling;
   auto occluded = [&](const ReadyPiece& r) {
-    return culling && r.occludable && !failed_.load() && bucket->Occluded(r.x0, r.y0, r.x1, r.y1, r.zmin);
+    return bucket && culling && r.occludable && !failed_.load() &&
+           bucket->Occluded(r.x0, r.y0, r.x1, r.y1, r.zmin);
   };
   auto independent = [&](const ReadyPiece& r, ReadyPiece* const* before, size_t n) {
     if (!culling || !r.occludable || r.piece.info->displacementRadius > 0.0) return true;
