@@ -824,12 +824,70 @@ void Bucket::Resolve(PixelBlock& block) {
   reach(spanX, mx, xs_, hx, reachX_);
   reach(spanY, my, ys_, hy, reachY_);
   const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
+  // The footprint from this bucket's samples: a strata column (row) at
+  // either end of an offset's range is dropped when, in every pixel that
+  // reads it with that offset, its samples all fail the support test. That
+  // test compares the float difference position - centre, which never
+  // decreases with the position, so the column's least and greatest sample
+  // decide it; a dropped sample has weight 0, and leaving it out leaves
+  // every sum the same bits (see add below).
+  strataBound_.resize(2 * std::size_t(strataW_) + 2 * std::size_t(strataH_));
+  float* colLo = strataBound_.data();
+  float* colHi = colLo + strataW_;
+  float* rowLo = colHi + strataW_;
+  float* rowHi = rowLo + strataH_;
+  std::fill(colLo, colLo + strataW_, kInfinity);
+  std::fill(colHi, colHi + strataW_, -kInfinity);
+  for (int r = 0; r < strataH_; ++r) {
+    const float* xr = sampleX + std::size_t(r) * std::size_t(strataW_);
+    const float* yr = sampleY + std::size_t(r) * std::size_t(strataW_);
+    float lo = kInfinity, hi = -kInfinity;
+    for (int c = 0; c < strataW_; ++c) {
+      colLo[c] = std::min(colLo[c], xr[c]);
+      colHi[c] = std::max(colHi[c], xr[c]);
+      lo = std::min(lo, yr[c]);
+      hi = std::max(hi, yr[c]);
+    }
+    rowLo[r] = lo;
+    rowHi[r] = hi;
+  }
+  // Offset k along one axis: output pixels [out0, out1) read sample pixel
+  // q = p + k - sample0 (of count), whose stratum i is lo/hi[q * strata + i].
+  auto tighten = [](int span, int margin, int strata, float half, int out0, int out1, int sample0, int count,
+                    const float* lo, const float* hi, std::vector<int>& range) {
+    for (int kk = 0; kk < span; ++kk) {
+      const int k = kk - margin;
+      const int q0 = std::max(0, out0 + k - sample0), q1 = std::min(count, out1 + k - sample0);
+      auto dead = [&](int i) {
+        for (int q = q0; q < q1; ++q) {
+          const float centre = float(sample0 + q - k) + 0.5f;
+          const std::size_t s = std::size_t(q) * std::size_t(strata) + std::size_t(i);
+          if (!(hi[s] - centre < -half || lo[s] - centre >= half)) return false;
+        }
+        return true;
+      };
+      int& i0 = range[std::size_t(2 * kk)];
+      int& i1 = range[std::size_t(2 * kk + 1)];
+      while (i0 <= i1 && dead(i0)) ++i0;
+      while (i1 >= i0 && dead(i1)) --i1;
+    }
+  };
+  tighten(spanX, mx, xs_, hx, pixels_.x0, pixels_.x1, samplePixels_.x0, sampleW, colLo, colHi, reachX_);
+  tighten(spanY, my, ys_, hy, pixels_.y0, pixels_.y1, samplePixels_.y0, sampleH, rowLo, rowHi, reachY_);
   if (separable) {
     // Four weights at a time (WeightX4 / WeightY4: the same arithmetic per
     // lane); a run's last group may write up to three weights past the run,
     // into places a later run (or row) writes again or nothing reads, and
     // the tables hold kSamplePad floats past their end for the last one.
     // Reads stay inside the sample arrays' padding.
+    // Strata rows read: offset k's pixel rows py + k, strata rows j0..j1.
+    int rowFirst = strataH_, rowLast = -1;
+    for (int ky = 0; ky < spanY; ++ky) {
+      const int k = ky - my, j0 = reachY_[std::size_t(2 * ky)], j1 = reachY_[std::size_t(2 * ky + 1)];
+      if (j0 > j1) continue;
+      rowFirst = std::min(rowFirst, (pixels_.y0 + k - samplePixels_.y0) * ys_ + j0);
+      rowLast = std::max(rowLast, (pixels_.y1 - 1 + k - samplePixels_.y0) * ys_ + j1);
+    }
     weightX_.resize(n * std::size_t(spanX) + kSamplePad);
     weightY_.resize(n * std::size_t(spanY) + kSamplePad);
     for (int kx = 0; kx < spanX; ++kx) {
@@ -837,12 +895,11 @@ void Bucket::Resolve(PixelBlock& block) {
       if (i0 > i1) continue;
       float* w = &weightX_[std::size_t(kx) * n];
       // Read only for the sample pixels qx = px + k of output pixels px, in
-      // the strata rows some output pixel's footprint reaches: the top
-      // margin row's from reachY_'s first offset, the bottom one's to its last.
+      // the strata rows [rowFirst, rowLast] some output pixel's footprint reaches.
       const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
       const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
-      const int rLo = std::max(0, reachY_[0]);
-      const int rHi = std::min(strataH_ - 1, (sampleH - 1) * ys_ + reachY_[std::size_t(2 * spanY - 1)]);
+      const int rLo = std::max(0, rowFirst);
+      const int rHi = std::min(strataH_ - 1, rowLast);
       for (int r = rLo; r <= rHi; ++r)
         for (int q = q0; q < q1; ++q) {
           // Pixel qx - k has its centre at qx - k + 0.5.

@@ -197,6 +197,19 @@ TEST(ResolveExact, EveryFilterMatchesThePlainSumBitForBit) {
         }
 }
 
+// The footprint narrowed from each bucket's samples (strata columns and rows
+// whose samples all fail the support test are left out) at more samples per
+// pixel, where whole strata columns lie just outside integer half widths.
+TEST(ResolveExact, FootprintFromTheSamplesMatchesThePlainSum) {
+  const Scene sc = MakeScene(21, 17, 3u);
+  for (const char* kind : {"gaussian", "box", "catmull-rom", "disk"})
+    for (float width : {1.0f, 2.0f, 3.0f})
+      for (int samples : {5, 8}) {
+        SCOPED_TRACE(std::string(kind) + " width " + std::to_string(width) + " samples " + std::to_string(samples));
+        ExpectResolveIsThePlainSum(sc, kind, width, samples, 6);
+        if (HasFatalFailure()) return;
+      }
+}
 
 // Occluded against its definition: every sample of the bucket inside the
 // rectangle holds an opaque point strictly nearer than zmin. Depths per
