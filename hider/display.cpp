@@ -180,7 +180,9 @@ class ExrDisplay final : public Display {
 // Buffers the image and writes it as a TIFF (libtiff) or a PNG (libpng),
 // image_file.h. A TIFF is written strip by strip as each strip's pixels are
 // all in (the compression overlaps the render instead of following it), a
-// PNG at Close.
+// PNG at Close. A TIFF holds only the strips some bucket has reached and
+// that are not yet written, each in a buffer reused from a written one (no
+// whole-image buffer to clear and fault in); pixels no bucket wrote are 0.
 class BufferedDisplay final : public Display {
  public:
   enum class Format { Tiff, Png };
@@ -198,7 +200,8 @@ class BufferedDisplay final : public Display {
     xRes_ = frame.Options().xResolution;
     yRes_ = frame.Options().yResolution;
     if (crop_.Empty()) throw std::runtime_error("display " + spec_.name + ": empty crop window");
-    image_.assign(std::size_t(crop_.Width()) * std::size_t(crop_.Height()) * channels_.size(), 0.0f);
+    if (format_ == Format::Png)
+      image_.assign(std::size_t(crop_.Width()) * std::size_t(crop_.Height()) * channels_.size(), 0.0f);
     bool onlyDepth = true;
     for (const OutputChannel& ch : channels_) onlyDepth = onlyDepth && ch.depth;
     quantize_ = onlyDepth ? spec_.depthQuantize : spec_.colorQuantize;
@@ -214,6 +217,8 @@ class BufferedDisplay final : public Display {
       written_.assign(std::size_t(crop_.Width()) * std::size_t(crop_.Height()), 0);
       stripFilled_.assign(std::size_t(tiff_->Strips()), 0);
       stripDone_.assign(std::size_t(tiff_->Strips()), 0);
+      strips_.clear();
+      strips_.resize(std::size_t(tiff_->Strips()));
     }
     open_ = true;
   }
@@ -223,15 +228,20 @@ class BufferedDisplay final : public Display {
     const std::size_t nc = channels_.size();
     const int y0 = std::max(block.rect.y0, crop_.y0), y1 = std::min(block.rect.y1, crop_.y1);
     const int x0 = std::max(block.rect.x0, crop_.x0), x1 = std::min(block.rect.x1, crop_.x1);
-    for (int y = y0; y < y1; ++y)
+    const std::size_t w = std::size_t(crop_.Width());
+    for (int y = y0; y < y1; ++y) {
+      // The row's floats: in the image (PNG) or in its strip's buffer (TIFF).
+      float* row = tiff_ ? StripRow(y - crop_.y0) : image_.data() + std::size_t(y - crop_.y0) * w * nc;
       for (int x = x0; x < x1; ++x) {
-        const std::size_t pixel = std::size_t(y - crop_.y0) * std::size_t(crop_.Width()) + std::size_t(x - crop_.x0);
-        for (std::size_t c = 0; c < nc; ++c) image_[pixel * nc + c] = block.At(x, y, channels_[c].source);
+        const std::size_t pixel = std::size_t(y - crop_.y0) * w + std::size_t(x - crop_.x0);
+        float* dst = row + std::size_t(x - crop_.x0) * nc;
+        for (std::size_t c = 0; c < nc; ++c) dst[c] = block.At(x, y, channels_[c].source);
         if (tiff_ && !written_[pixel]) {
           written_[pixel] = 1;
           ++stripFilled_[std::size_t((y - crop_.y0) / TiffWriter::kRowsPerStrip)];
         }
       }
+    }
     if (!tiff_ || y0 >= y1 || x0 >= x1) return;
     for (int s = (y0 - crop_.y0) / TiffWriter::kRowsPerStrip; s <= (y1 - 1 - crop_.y0) / TiffWriter::kRowsPerStrip; ++s)
       if (!stripDone_[std::size_t(s)] &&
@@ -257,7 +267,7 @@ class BufferedDisplay final : public Display {
     } else {
       Codes codes;
       ImageFile image = Header();
-      image.pixels = Pixels(0, crop_.Height(), codes);
+      image.pixels = Pixels(image_.data(), 0, crop_.Height(), codes);
       const std::string temp = TemporaryPathFor(path_);
       if (!WritePng(temp, image, &error)) {
         RemoveQuietly(temp);
@@ -271,6 +281,8 @@ class BufferedDisplay final : public Display {
   void Abort() override {
     open_ = false;
     image_.clear();
+    strips_.clear();
+    freeStrips_.clear();
     if (tiff_) {
       tiff_.reset();  // closes the file unfinished
       RemoveQuietly(temp_);
@@ -302,17 +314,16 @@ class BufferedDisplay final : public Display {
     return image;
   }
 
-  // Rows [r0, r1) of the image as the file stores them: the floats
-  // themselves, or their integer codes (Quantize, dithered per pixel)
-  // written into codes.
+  // Rows [r0, r1) of the image, whose floats are at rows, as the file
+  // stores them: the floats themselves, or their integer codes (Quantize,
+  // dithered per pixel) written into codes.
   struct Codes {
     std::vector<unsigned char> bytes;
     std::vector<unsigned short> shorts;
   };
-  const void* Pixels(int r0, int r1, Codes& codes) const {
+  const void* Pixels(const float* rows, int r0, int r1, Codes& codes) const {
     const int nc = int(channels_.size()), w = crop_.Width();
-    const std::size_t first = std::size_t(r0) * std::size_t(w) * std::size_t(nc);
-    if (quantize_.IsFloat()) return image_.data() + first;
+    if (quantize_.IsFloat()) return rows;
     const std::size_t count = std::size_t(r1 - r0) * std::size_t(w) * std::size_t(nc);
     // Per pixel its hash once, then each channel's code.
     auto quantize = [&](auto* out, int top) {
@@ -325,7 +336,7 @@ class BufferedDisplay final : public Display {
           for (int c = 0; c < nc; ++c, ++i) {
             const float dither = nc <= 4 ? dither4[c] : DitherOffsetOf(pixelHash, c, quantize_.ditherAmplitude);
             out[i] = static_cast<std::remove_pointer_t<decltype(out)>>(
-                std::clamp(QuantizeValue(image_[first + i], quantize_, dither), 0, top));
+                std::clamp(QuantizeValue(rows[i], quantize_, dither), 0, top));
           }
         }
     };
@@ -339,12 +350,38 @@ class BufferedDisplay final : public Display {
     return codes.shorts.data();
   }
 
+  // Row r of the crop (TIFF): in its strip's buffer, taken when the strip
+  // is first reached.
+  float* StripRow(int r) {
+    const int s = r / TiffWriter::kRowsPerStrip;
+    std::vector<float>& strip = strips_[std::size_t(s)];
+    const std::size_t rowFloats = std::size_t(crop_.Width()) * channels_.size();
+    if (strip.empty()) {
+      if (!freeStrips_.empty()) {
+        strip.swap(freeStrips_.back());
+        freeStrips_.pop_back();
+      } else {
+        strip.assign(rowFloats * std::size_t(TiffWriter::kRowsPerStrip), 0.0f);
+      }
+    }
+    return strip.data() + std::size_t(r - s * TiffWriter::kRowsPerStrip) * rowFloats;
+  }
+
   void EncodeStrip(int s) {
     const int r0 = s * TiffWriter::kRowsPerStrip, r1 = r0 + tiff_->RowsOf(s);
+    const std::size_t w = std::size_t(crop_.Width()), nc = channels_.size();
+    float* rows = StripRow(r0);
+    // A reused buffer holds an earlier strip's pixels: those no bucket
+    // wrote here (none, in a finished render) are cleared.
+    if (stripFilled_[std::size_t(s)] != std::size_t(r1 - r0) * w)
+      for (std::size_t p = std::size_t(r0) * w; p < std::size_t(r1) * w; ++p)
+        if (!written_[p]) std::fill_n(rows + (p - std::size_t(r0) * w) * nc, nc, 0.0f);
     std::string error;
-    if (!tiff_->WriteStrip(s, Pixels(r0, r1, stripCodes_), &error))
+    if (!tiff_->WriteStrip(s, Pixels(rows, r0, r1, stripCodes_), &error))
       throw std::runtime_error("display " + path_ + ": " + error);
     stripDone_[std::size_t(s)] = 1;
+    freeStrips_.push_back(std::move(strips_[std::size_t(s)]));
+    strips_[std::size_t(s)] = std::vector<float>();
   }
 
   DisplaySpec spec_;
@@ -357,13 +394,15 @@ class BufferedDisplay final : public Display {
   PixelRect crop_;
   int xRes_ = 0, yRes_ = 0;
   QuantizeSpec quantize_;
-  std::vector<float> image_;
+  std::vector<float> image_;  // PNG: the whole crop
   // TIFF: the file being written, and per pixel / per strip what is in.
   std::string temp_;
   std::unique_ptr<TiffWriter> tiff_;
   std::vector<std::uint8_t> written_;
   std::vector<std::size_t> stripFilled_;
   std::vector<std::uint8_t> stripDone_;
+  std::vector<std::vector<float>> strips_;      // per strip its rows' floats, while reached and not written
+  std::vector<std::vector<float>> freeStrips_;  // buffers of written strips, for reuse
   Codes stripCodes_;
 };
 
