@@ -558,7 +558,9 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
               for (int q = 0; q < stride_; ++q) dst[q] = 0.0f;
             } else {
               if (constant) {
-                for (int q = 0; q < stride_; ++q) dst[q] = val[q];
+                // Ci Oi without AOVs: a copy of a known size.
+                if (stride_ == 6) std::memcpy(dst, val, 6 * sizeof(float));
+                else std::memcpy(dst, val, std::size_t(stride_) * sizeof(float));
               } else {
                 shade(dst, hit->vert, bary);
               }
