@@ -88,9 +88,24 @@ inline void SetupTriangle(const float* x, const float* y, int v0, int v1, int v2
   t.invArea = 1.0 / area;
 }
 
-// Barycentric coordinates from the triangle's edge values.
-inline void Barycentrics(const Triangle& t, const double* e, double* bary) {
-  for (int k = 0; k < 3; ++k) bary[k] = t.travSign[k] * e[k] * t.invArea;
+// Per triangle of a micropolygon, what its depth at a sample needs:
+// barycentric k = e_k * scale[k] with scale[k] = travSign[k] * invArea (the
+// sign flip is exact, so this is travSign * e_k * invArea, the same bits), the vertex depths in double, and which of the micropolygon's
+// five edge values are its e_0, e_1, e_2.
+struct TriangleDepth {
+  double scale[3];
+  double z[3];
+  int edge[3];
+};
+
+inline void SetupTriangleDepth(const Triangle& t, const float* z, int e0, int e1, int e2, TriangleDepth& d) {
+  for (int k = 0; k < 3; ++k) {
+    d.scale[k] = t.travSign[k] * t.invArea;
+    d.z[k] = double(z[t.vert[k]]);
+  }
+  d.edge[0] = e0;
+  d.edge[1] = e1;
+  d.edge[2] = e2;
 }
 
 // Samples per chunk of a micropolygon's strata range (a bit each in a mask).
@@ -399,6 +414,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
   std::uint32_t chunkSample[kChunk];  // (a chunk ends when fewer than four places are left)
   float chunkX[kChunk], chunkY[kChunk];
   double chunkEdge[5][kChunk];
+  TriangleDepth triDepth[2];
   std::uint64_t rejected = 0;
   // The five edges of a micropolygon: 0 = v00->v10, 1 = v10->v11,
   // 2 = v11->v01, 3 = v01->v00, 4 = the diagonal v00->v11.
@@ -490,6 +506,9 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           // (v00, v11, v01): v11->v01, v01->v00, v00->v11.
           SetupTriangle(x, y, k00, k11, k01, edge[2].swapped, edge[3].swapped, edge[4], edge[4].swapped, tri[1]);
           if (!tri[0].valid && !tri[1].valid) break;  // covers nothing
+          // Triangle 0 reads edges 1, 4, 0 (opposite its vertices), triangle 1 edges 2, 3, 4.
+          SetupTriangleDepth(tri[0], z, 1, 4, 0, triDepth[0]);
+          SetupTriangleDepth(tri[1], z, 2, 3, 4, triDepth[1]);
           const float zq[4] = {z[k00], z[k10], z[k11], z[k01]};
           rejectable = depthReject_ && DepthRejectable(tri, xmax - xmin, ymax - ymin, zq, &zReject);
           const int corners[4] = {k00, k10, k11, k01};
@@ -521,20 +540,12 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           const std::size_t s = chunkSample[k];
           // The first triangle when it holds the sample, else the second;
           // their edge values as Inside reads them.
-          const bool first = (firstMask >> k) & 1;
-          const Triangle* hit = first ? &tri[0] : &tri[1];
-          double e[3];
-          if (first) {
-            e[0] = chunkEdge[1][k];
-            e[1] = chunkEdge[4][k];
-            e[2] = chunkEdge[0][k];
-          } else {
-            e[0] = chunkEdge[2][k];
-            e[1] = chunkEdge[3][k];
-            e[2] = chunkEdge[4][k];
-          }
+          const int t = int((firstMask >> k) & 1) ^ 1;
+          const Triangle* hit = &tri[t];
+          const TriangleDepth& td = triDepth[t];
+          const double e[3] = {chunkEdge[td.edge[0]][k], chunkEdge[td.edge[1]][k], chunkEdge[td.edge[2]][k]};
           double bary[3];
-          Barycentrics(*hit, e, bary);
+          for (int q = 0; q < 3; ++q) bary[q] = e[q] * td.scale[q];
           if constexpr (kMasked) {
             // Trimmed surface: (u, v) at the sample, like depth; a removed
             // point is not covered.
@@ -546,8 +557,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
             if (!grid.mask->Keeps(su, sv)) continue;
           }
           ++hits;
-          const float sz = float(bary[0] * double(z[hit->vert[0]]) + bary[1] * double(z[hit->vert[1]]) +
-                                 bary[2] * double(z[hit->vert[2]]));
+          const float sz = float(bary[0] * td.z[0] + bary[1] * td.z[1] + bary[2] * td.z[2]);
           if (!(sz >= nearClip && sz <= farClip)) continue;
           if (!(sz < opaqueZ[s])) continue;
           if (opaque) {
