@@ -912,6 +912,26 @@ void Bucket::Resolve(PixelBlock& block) {
       const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
       const int rLo = std::max(0, rowFirst);
       const int rHi = std::min(strataH_ - 1, rowLast);
+      if (q0 >= q1) continue;
+      // Per pixel its run i0..i1 four at a time, or, when that takes more
+      // groups of four (few strata per pixel), the row's strata of pixels
+      // q0..q1-1 in one run with each lane's own centre: the same weights
+      // where they are read.
+      const int runGroups = (q1 - q0) * ((i1 - i0 + 4) / 4);
+      const int denseGroups = ((q1 - q0) * xs_ + 3) / 4;
+      if (denseGroups < runGroups) {
+        const int c0 = q0 * xs_, c1 = q1 * xs_;
+        weightCentre_.resize(std::size_t(c1 - c0) + kSamplePad);
+        for (int c = c0; c < c1; ++c)
+          weightCentre_[std::size_t(c - c0)] = float(samplePixels_.x0 + c / xs_ - k) + 0.5f;
+        for (int c = c1; c < c1 + int(kSamplePad); ++c) weightCentre_[std::size_t(c - c0)] = 0.0f;
+        for (int r = rLo; r <= rHi; ++r) {
+          const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
+          for (int c = 0; c < c1 - c0; c += 4)
+            filter.WeightX4(sampleX + s0 + std::size_t(c), &weightCentre_[std::size_t(c)], w + s0 + std::size_t(c));
+        }
+        continue;
+      }
       for (int r = rLo; r <= rHi; ++r)
         for (int q = q0; q < q1; ++q) {
           // Pixel qx - k has its centre at qx - k + 0.5.

@@ -163,6 +163,7 @@ class Bucket {
   std::vector<float> weightX_, weightY_;  // separable filter weights per sample and reach
   std::vector<int> reachX_, reachY_;      // per pixel offset: first and last strata column (row) in the support
   std::vector<std::uint8_t> occupied_;   // per sample pixel: a sample holds a point (Resolve)
+  std::vector<float> weightCentre_;       // Resolve scratch: per strata column of a run, its pixel's centre
   std::vector<float> strataBound_;        // Resolve scratch: per strata column least, greatest x; per row y
   bool depthReject_ = true;
   std::vector<int> aovMap_;
