@@ -52,7 +52,7 @@ struct PixelJitter {
     UnitFloats(HashStream(pixelHash, 0), n, jx);
     UnitFloats(HashStream(pixelHash, 1), n, jy);
     const float invXs = 1.0f / float(xs);
-    for (int i = 0; i < xs; ++i) xBelow[i] = std::nextafter(float(px) + float(i + 1) * invXs, -1e30f);
+    for (int i = 0; i < xs; ++i) xBelow[i] = NextBelow(float(px) + float(i + 1) * invXs);
   }
   PixelJitter(const PixelJitter&) = delete;
   PixelJitter& operator=(const PixelJitter&) = delete;
@@ -65,7 +65,7 @@ void PixelSampler::GeneratePositions(int px, int py, PixelSample* out) const {
   const PixelJitter jitter(px, py, xs_, ys_);
   const float *jx = jitter.jx, *jy = jitter.jy, *xBelow = jitter.xBelow;
   for (int j = 0; j < ys_; ++j) {
-    const float yBelow = std::nextafter(float(py) + float(j + 1) * invYs, -1e30f);
+    const float yBelow = NextBelow(float(py) + float(j + 1) * invYs);
     for (int i = 0; i < xs_; ++i) {
       const int k = j * xs_ + i;
       const float sx = float(px) + (float(i) + jx[k]) * invXs;
@@ -83,7 +83,7 @@ void PixelSampler::GeneratePositionsPlanar(int px, int py, float* x, float* y, s
   const float *jx = jitter.jx, *jy = jitter.jy, *xBelow = jitter.xBelow;
   const F32x4 fpx = F32x4{0, 0, 0, 0} + float(px), vInvXs = F32x4{0, 0, 0, 0} + invXs;
   for (int j = 0; j < ys_; ++j) {
-    const float yBelow = std::nextafter(float(py) + float(j + 1) * invYs, -1e30f);
+    const float yBelow = NextBelow(float(py) + float(j + 1) * invYs);
     float* xr = x + std::size_t(j) * rowStride;
     float* yr = y + std::size_t(j) * rowStride;
     const float* jxr = jx + j * xs_;

@@ -8,8 +8,10 @@
 // or thread computes them (pixels outside the image included: the filter
 // margin reads them).
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace hider {
 
@@ -45,6 +47,19 @@ inline std::uint32_t HashIndex(std::uint32_t streamHash, std::uint32_t index) {
 /// Hash of a pixel, a stream number and an index.
 inline std::uint32_t HashPixel(int px, int py, std::uint32_t stream, std::uint32_t index) {
   return HashIndex(HashStream(HashPixelBase(px, py), stream), index);
+}
+
+/// The float just below v: std::nextafter(v, -1e30f), bit for bit, without
+/// the library call for the finite v above -1e30 that stratum edges are.
+inline float NextBelow(float v) {
+  if (!(v > -1e30f && v <= 3.40282347e38f)) return std::nextafter(v, -1e30f);
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  // Positive: one step toward zero; zero (either sign): the negative
+  // denormal nearest zero; negative: one step away from zero.
+  bits = v > 0.0f ? bits - 1u : v == 0.0f ? 0x80000001u : bits + 1u;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
 }
 
 /// A uniform float in [0, 1) from a hash (24 bits).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace {
@@ -110,6 +111,41 @@ TEST(PixelSampler, PositionsFollowTheHashRuleAndGeneratePositionsAgrees) {
         }
       }
     }
+  }
+}
+
+// NextBelow against std::nextafter toward -1e30: around zero (both signs,
+// denormals), powers of two (where the step changes), stratum edges of
+// pixels far from the origin, the extremes, infinities and NaN.
+TEST(PixelSampler, NextBelowIsNextafterBitForBit) {
+  std::vector<float> vs = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -0.5f, 2.0f, -2.0f, 1e-45f, -1e-45f,
+                           1.17549435e-38f, -1.17549435e-38f, 3.40282347e38f, -3.40282347e38f,
+                           -1e30f, -1.0000001e30f, -9.999999e29f, std::numeric_limits<float>::infinity(),
+                           -std::numeric_limits<float>::infinity()};
+  for (int e = -149; e < 128; ++e) {
+    const float p = std::ldexp(1.0f, e);
+    for (float v : {p, -p, std::nextafter(p, 0.0f), std::nextafter(p, 1e38f)}) {
+      vs.push_back(v);
+      vs.push_back(-v);
+    }
+  }
+  for (int px : {-100000, -641, -1, 0, 1, 639, 4095, 1 << 20})
+    for (int xs : {1, 2, 3, 5, 8, 16})
+      for (int i = 0; i < xs; ++i) vs.push_back(float(px) + float(i + 1) * (1.0f / float(xs)));
+  std::uint32_t h = 1;
+  for (int k = 0; k < 100000; ++k) {
+    h = hider::HashU32(h + 0x9e3779b9U);
+    float v;
+    std::memcpy(&v, &h, sizeof v);
+    vs.push_back(v);  // every bit pattern class, NaNs included
+  }
+  for (float v : vs) {
+    const float want = std::nextafter(v, -1e30f), got = hider::NextBelow(v);
+    if (std::isnan(want)) {
+      EXPECT_TRUE(std::isnan(got)) << v;
+      continue;
+    }
+    ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << v << ": " << got << " vs " << want;
   }
 }
 
