@@ -12,8 +12,10 @@
 //                     Data window = crop window, display window = the image.
 //                     Close writes any tile never delivered (an interrupted
 //                     render) as zeros, so the file is complete and valid.
-//   "tiff", "file"    TIFF through libtiff, buffered, written at Close
-//                     (image_file.h says what the file holds).
+//   "tiff", "file"    TIFF through libtiff, each 32-row strip written once
+//                     all its pixels are in, the rest at Close; only the
+//                     strips in flight are buffered (image_file.h says what
+//                     the file holds).
 //   "png"             PNG through libpng, buffered, written at Close.
 //   "framebuffer"     a PNG at NAME.png (NAME if it ends in .png), and prints
 //                     where it went.
