@@ -19,13 +19,17 @@ typedef float F32x4 __attribute__((vector_size(16)));
 // UnitFloat(HashIndex(streamHash, k)) for k < n, four at a time; out has
 // room for n rounded up to four.
 inline void UnitFloats(std::uint32_t streamHash, int n, float* out) {
-  U32x4 k = {0, 1, 2, 3};
+  // HashIndex's k * 0xc2b2ae35 + 0x27d4eb2f for k, k + 1, k + 2, k + 3,
+  // stepped by an addition (the same value modulo 2^32: no lane multiply,
+  // which SSE2 has not).
+  U32x4 index = U32x4{0, 1, 2, 3} * 0xc2b2ae35U + 0x27d4eb2fU;
+  const std::uint32_t step = 4u * 0xc2b2ae35U;
   for (int i = 0; i < n; i += 4) {
-    const U32x4 h = HashU32x4(streamHash ^ (k * 0xc2b2ae35U + 0x27d4eb2fU)) >> 8;
+    const U32x4 h = HashU32x4(streamHash ^ index) >> 8;
     // h < 2^24: exact as a signed integer and as a float.
     const F32x4 f = __builtin_convertvector(I32x4(h), F32x4) * (1.0f / 16777216.0f);
     std::memcpy(out + i, &f, sizeof f);
-    k += 4;
+    index += step;
   }
 }
 
