@@ -850,11 +850,29 @@ void Bucket::Resolve(PixelBlock& block) {
   float* rowHi = rowLo + strataH_;
   std::fill(colLo, colLo + strataW_, kInfinity);
   std::fill(colHi, colHi + strataW_, -kInfinity);
+  // Four lanes at a time, then the row's tail (no position is NaN, so the
+  // order of the minima and maxima does not matter).
   for (int r = 0; r < strataH_; ++r) {
     const float* xr = sampleX + std::size_t(r) * std::size_t(strataW_);
     const float* yr = sampleY + std::size_t(r) * std::size_t(strataW_);
-    float lo = kInfinity, hi = -kInfinity;
-    for (int c = 0; c < strataW_; ++c) {
+    Float4 lo4 = {kInfinity, kInfinity, kInfinity, kInfinity}, hi4 = -lo4;
+    int c = 0;
+    for (; c + 4 <= strataW_; c += 4) {
+      Float4 x4, y4, cl, ch;
+      std::memcpy(&x4, xr + c, sizeof x4);
+      std::memcpy(&y4, yr + c, sizeof y4);
+      std::memcpy(&cl, colLo + c, sizeof cl);
+      std::memcpy(&ch, colHi + c, sizeof ch);
+      cl = x4 < cl ? x4 : cl;
+      ch = x4 > ch ? x4 : ch;
+      std::memcpy(colLo + c, &cl, sizeof cl);
+      std::memcpy(colHi + c, &ch, sizeof ch);
+      lo4 = y4 < lo4 ? y4 : lo4;
+      hi4 = y4 > hi4 ? y4 : hi4;
+    }
+    float lo = std::min(std::min(lo4[0], lo4[1]), std::min(lo4[2], lo4[3]));
+    float hi = std::max(std::max(hi4[0], hi4[1]), std::max(hi4[2], hi4[3]));
+    for (; c < strataW_; ++c) {
       colLo[c] = std::min(colLo[c], xr[c]);
       colHi[c] = std::max(colHi[c], xr[c]);
       lo = std::min(lo, yr[c]);
