@@ -88,9 +88,24 @@ inline void SetupTriangle(const float* x, const float* y, int v0, int v1, int v2
   t.invArea = 1.0 / area;
 }
 
-// Barycentric coordinates from the triangle's edge values.
-inline void Barycentrics(const Triangle& t, const double* e, double* bary) {
-  for (int k = 0; k < 3; ++k) bary[k] = t.travSign[k] * e[k] * t.invArea;
+// Per triangle of a micropolygon, what its depth at a sample needs:
+// barycentric k = e_k * scale[k] with scale[k] = travSign[k] * invArea (the
+// sign flip is exact, so this is travSign * e_k * invArea, the same bits), the vertex depths in double, and which of the micropolygon's
+// five edge values are its e_0, e_1, e_2.
+struct TriangleDepth {
+  double scale[3];
+  double z[3];
+  int edge[3];
+};
+
+inline void SetupTriangleDepth(const Triangle& t, const float* z, int e0, int e1, int e2, TriangleDepth& d) {
+  for (int k = 0; k < 3; ++k) {
+    d.scale[k] = t.travSign[k] * t.invArea;
+    d.z[k] = double(z[t.vert[k]]);
+  }
+  d.edge[0] = e0;
+  d.edge[1] = e1;
+  d.edge[2] = e2;
 }
 
 // Samples per chunk of a micropolygon's strata range (a bit each in a mask).
@@ -399,6 +414,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
   std::uint32_t chunkSample[kChunk];  // (a chunk ends when fewer than four places are left)
   float chunkX[kChunk], chunkY[kChunk];
   double chunkEdge[5][kChunk];
+  TriangleDepth triDepth[2];
   std::uint64_t rejected = 0;
   // The five edges of a micropolygon: 0 = v00->v10, 1 = v10->v11,
   // 2 = v11->v01, 3 = v01->v00, 4 = the diagonal v00->v11.
@@ -490,6 +506,9 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           // (v00, v11, v01): v11->v01, v01->v00, v00->v11.
           SetupTriangle(x, y, k00, k11, k01, edge[2].swapped, edge[3].swapped, edge[4], edge[4].swapped, tri[1]);
           if (!tri[0].valid && !tri[1].valid) break;  // covers nothing
+          // Triangle 0 reads edges 1, 4, 0 (opposite its vertices), triangle 1 edges 2, 3, 4.
+          SetupTriangleDepth(tri[0], z, 1, 4, 0, triDepth[0]);
+          SetupTriangleDepth(tri[1], z, 2, 3, 4, triDepth[1]);
           const float zq[4] = {z[k00], z[k10], z[k11], z[k01]};
           rejectable = depthReject_ && DepthRejectable(tri, xmax - xmin, ymax - ymin, zq, &zReject);
           const int corners[4] = {k00, k10, k11, k01};
@@ -521,20 +540,12 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           const std::size_t s = chunkSample[k];
           // The first triangle when it holds the sample, else the second;
           // their edge values as Inside reads them.
-          const bool first = (firstMask >> k) & 1;
-          const Triangle* hit = first ? &tri[0] : &tri[1];
-          double e[3];
-          if (first) {
-            e[0] = chunkEdge[1][k];
-            e[1] = chunkEdge[4][k];
-            e[2] = chunkEdge[0][k];
-          } else {
-            e[0] = chunkEdge[2][k];
-            e[1] = chunkEdge[3][k];
-            e[2] = chunkEdge[4][k];
-          }
+          const int t = int((firstMask >> k) & 1) ^ 1;
+          const Triangle* hit = &tri[t];
+          const TriangleDepth& td = triDepth[t];
+          const double e[3] = {chunkEdge[td.edge[0]][k], chunkEdge[td.edge[1]][k], chunkEdge[td.edge[2]][k]};
           double bary[3];
-          Barycentrics(*hit, e, bary);
+          for (int q = 0; q < 3; ++q) bary[q] = e[q] * td.scale[q];
           if constexpr (kMasked) {
             // Trimmed surface: (u, v) at the sample, like depth; a removed
             // point is not covered.
@@ -546,8 +557,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
             if (!grid.mask->Keeps(su, sv)) continue;
           }
           ++hits;
-          const float sz = float(bary[0] * double(z[hit->vert[0]]) + bary[1] * double(z[hit->vert[1]]) +
-                                 bary[2] * double(z[hit->vert[2]]));
+          const float sz = float(bary[0] * td.z[0] + bary[1] * td.z[1] + bary[2] * td.z[2]);
           if (!(sz >= nearClip && sz <= farClip)) continue;
           if (!(sz < opaqueZ[s])) continue;
           if (opaque) {
@@ -558,7 +568,9 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
               for (int q = 0; q < stride_; ++q) dst[q] = 0.0f;
             } else {
               if (constant) {
-                for (int q = 0; q < stride_; ++q) dst[q] = val[q];
+                // Ci Oi without AOVs: a copy of a known size.
+                if (stride_ == 6) std::memcpy(dst, val, 6 * sizeof(float));
+                else std::memcpy(dst, val, std::size_t(stride_) * sizeof(float));
               } else {
                 shade(dst, hit->vert, bary);
               }
@@ -824,12 +836,88 @@ void Bucket::Resolve(PixelBlock& block) {
   reach(spanX, mx, xs_, hx, reachX_);
   reach(spanY, my, ys_, hy, reachY_);
   const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
+  // The footprint from this bucket's samples: a strata column (row) at
+  // either end of an offset's range is dropped when, in every pixel that
+  // reads it with that offset, its samples all fail the support test. That
+  // test compares the float difference position - centre, which never
+  // decreases with the position, so the column's least and greatest sample
+  // decide it; a dropped sample has weight 0, and leaving it out leaves
+  // every sum the same bits (see add below).
+  strataBound_.resize(2 * std::size_t(strataW_) + 2 * std::size_t(strataH_));
+  float* colLo = strataBound_.data();
+  float* colHi = colLo + strataW_;
+  float* rowLo = colHi + strataW_;
+  float* rowHi = rowLo + strataH_;
+  std::fill(colLo, colLo + strataW_, kInfinity);
+  std::fill(colHi, colHi + strataW_, -kInfinity);
+  // Four lanes at a time, then the row's tail (no position is NaN, so the
+  // order of the minima and maxima does not matter).
+  for (int r = 0; r < strataH_; ++r) {
+    const float* xr = sampleX + std::size_t(r) * std::size_t(strataW_);
+    const float* yr = sampleY + std::size_t(r) * std::size_t(strataW_);
+    Float4 lo4 = {kInfinity, kInfinity, kInfinity, kInfinity}, hi4 = -lo4;
+    int c = 0;
+    for (; c + 4 <= strataW_; c += 4) {
+      Float4 x4, y4, cl, ch;
+      std::memcpy(&x4, xr + c, sizeof x4);
+      std::memcpy(&y4, yr + c, sizeof y4);
+      std::memcpy(&cl, colLo + c, sizeof cl);
+      std::memcpy(&ch, colHi + c, sizeof ch);
+      cl = x4 < cl ? x4 : cl;
+      ch = x4 > ch ? x4 : ch;
+      std::memcpy(colLo + c, &cl, sizeof cl);
+      std::memcpy(colHi + c, &ch, sizeof ch);
+      lo4 = y4 < lo4 ? y4 : lo4;
+      hi4 = y4 > hi4 ? y4 : hi4;
+    }
+    float lo = std::min(std::min(lo4[0], lo4[1]), std::min(lo4[2], lo4[3]));
+    float hi = std::max(std::max(hi4[0], hi4[1]), std::max(hi4[2], hi4[3]));
+    for (; c < strataW_; ++c) {
+      colLo[c] = std::min(colLo[c], xr[c]);
+      colHi[c] = std::max(colHi[c], xr[c]);
+      lo = std::min(lo, yr[c]);
+      hi = std::max(hi, yr[c]);
+    }
+    rowLo[r] = lo;
+    rowHi[r] = hi;
+  }
+  // Offset k along one axis: output pixels [out0, out1) read sample pixel
+  // q = p + k - sample0 (of count), whose stratum i is lo/hi[q * strata + i].
+  auto tighten = [](int span, int margin, int strata, float half, int out0, int out1, int sample0, int count,
+                    const float* lo, const float* hi, std::vector<int>& range) {
+    for (int kk = 0; kk < span; ++kk) {
+      const int k = kk - margin;
+      const int q0 = std::max(0, out0 + k - sample0), q1 = std::min(count, out1 + k - sample0);
+      auto dead = [&](int i) {
+        for (int q = q0; q < q1; ++q) {
+          const float centre = float(sample0 + q - k) + 0.5f;
+          const std::size_t s = std::size_t(q) * std::size_t(strata) + std::size_t(i);
+          if (!(hi[s] - centre < -half || lo[s] - centre >= half)) return false;
+        }
+        return true;
+      };
+      int& i0 = range[std::size_t(2 * kk)];
+      int& i1 = range[std::size_t(2 * kk + 1)];
+      while (i0 <= i1 && dead(i0)) ++i0;
+      while (i1 >= i0 && dead(i1)) --i1;
+    }
+  };
+  tighten(spanX, mx, xs_, hx, pixels_.x0, pixels_.x1, samplePixels_.x0, sampleW, colLo, colHi, reachX_);
+  tighten(spanY, my, ys_, hy, pixels_.y0, pixels_.y1, samplePixels_.y0, sampleH, rowLo, rowHi, reachY_);
   if (separable) {
     // Four weights at a time (WeightX4 / WeightY4: the same arithmetic per
     // lane); a run's last group may write up to three weights past the run,
     // into places a later run (or row) writes again or nothing reads, and
     // the tables hold kSamplePad floats past their end for the last one.
     // Reads stay inside the sample arrays' padding.
+    // Strata rows read: offset k's pixel rows py + k, strata rows j0..j1.
+    int rowFirst = strataH_, rowLast = -1;
+    for (int ky = 0; ky < spanY; ++ky) {
+      const int k = ky - my, j0 = reachY_[std::size_t(2 * ky)], j1 = reachY_[std::size_t(2 * ky + 1)];
+      if (j0 > j1) continue;
+      rowFirst = std::min(rowFirst, (pixels_.y0 + k - samplePixels_.y0) * ys_ + j0);
+      rowLast = std::max(rowLast, (pixels_.y1 - 1 + k - samplePixels_.y0) * ys_ + j1);
+    }
     weightX_.resize(n * std::size_t(spanX) + kSamplePad);
     weightY_.resize(n * std::size_t(spanY) + kSamplePad);
     for (int kx = 0; kx < spanX; ++kx) {
@@ -837,12 +925,31 @@ void Bucket::Resolve(PixelBlock& block) {
       if (i0 > i1) continue;
       float* w = &weightX_[std::size_t(kx) * n];
       // Read only for the sample pixels qx = px + k of output pixels px, in
-      // the strata rows some output pixel's footprint reaches: the top
-      // margin row's from reachY_'s first offset, the bottom one's to its last.
+      // the strata rows [rowFirst, rowLast] some output pixel's footprint reaches.
       const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
       const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
-      const int rLo = std::max(0, reachY_[0]);
-      const int rHi = std::min(strataH_ - 1, (sampleH - 1) * ys_ + reachY_[std::size_t(2 * spanY - 1)]);
+      const int rLo = std::max(0, rowFirst);
+      const int rHi = std::min(strataH_ - 1, rowLast);
+      if (q0 >= q1) continue;
+      // Per pixel its run i0..i1 four at a time, or, when that takes more
+      // groups of four (few strata per pixel), the row's strata of pixels
+      // q0..q1-1 in one run with each lane's own centre: the same weights
+      // where they are read.
+      const int runGroups = (q1 - q0) * ((i1 - i0 + 4) / 4);
+      const int denseGroups = ((q1 - q0) * xs_ + 3) / 4;
+      if (denseGroups < runGroups) {
+        const int c0 = q0 * xs_, c1 = q1 * xs_;
+        weightCentre_.resize(std::size_t(c1 - c0) + kSamplePad);
+        for (int c = c0; c < c1; ++c)
+          weightCentre_[std::size_t(c - c0)] = float(samplePixels_.x0 + c / xs_ - k) + 0.5f;
+        for (int c = c1; c < c1 + int(kSamplePad); ++c) weightCentre_[std::size_t(c - c0)] = 0.0f;
+        for (int r = rLo; r <= rHi; ++r) {
+          const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
+          for (int c = 0; c < c1 - c0; c += 4)
+            filter.WeightX4(sampleX + s0 + std::size_t(c), &weightCentre_[std::size_t(c)], w + s0 + std::size_t(c));
+        }
+        continue;
+      }
       for (int r = rLo; r <= rHi; ++r)
         for (int q = q0; q < q1; ++q) {
           // Pixel qx - k has its centre at qx - k + 0.5.
