@@ -92,9 +92,8 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
                        lattice_->v.size() == static_cast<size_t>(nv) + 1;
   // Per-vertex scratch, kept per thread: a render dices thousands of grids
   // (and its plan thousands of test grids). Every element is written below
-  // before it is read.
-  // A grid far larger than gridsize (a part spanning the eye plane) gives
-  // its arrays back when done.
+  // before it is read. A grid far larger than gridsize (a part spanning the
+  // eye plane) gives its arrays back when done.
   thread_local std::vector<double> us, vs;
   thread_local std::vector<Vec3> P, dPdu, dPdv, normal;
   struct Release {

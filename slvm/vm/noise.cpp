@@ -18,7 +18,24 @@ Hash Mix(Hash h) {
     return h;
 }
 
-float Fade(float t) { return t * t * t * (t * (t * 6 - 15) + 10); }
+// The start of a lattice hash chain for a seed.
+uint32_t HashChainRoot(uint32_t seed) { return Mix(seed * 0x9e3779b9U + 0x632be5abU); }
+
+// One link of a lattice hash chain: h extended by the coordinate c (as
+// uint32_t), for one lane or four.
+template <class Hash>
+Hash HashStep(Hash h, Hash c) {
+    return Mix(h ^ (c + 0x9e3779b9U + (h << 6) + (h >> 2)));
+}
+
+// The quintic fade, for one lane or four.
+template <class Real>
+Real Fade(Real t) {
+    return t * t * t * (t * (t * 6 - 15) + 10);
+}
+
+// Scales gradient noise's typical range to about [-1, 1], by dimension.
+const float kNoiseScale[5] = {0, 2.0f, 1.0f, 1.0f, 0.75f};
 
 // The 3-D gradient directions (NoiseGradient).
 const float kGradient3[16][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1},
@@ -59,8 +76,8 @@ float NoiseGradient(uint32_t h, const float* d, int dims) {
 
 
 uint32_t HashInts(const int32_t* v, int count, uint32_t seed) {
-    uint32_t h = Mix(seed * 0x9e3779b9U + 0x632be5abU);
-    for (int k = 0; k < count; ++k) h = Mix(h ^ (uint32_t(v[k]) + 0x9e3779b9U + (h << 6) + (h >> 2)));
+    uint32_t h = HashChainRoot(seed);
+    for (int k = 0; k < count; ++k) h = HashStep(h, uint32_t(v[k]));
     return h;
 }
 
@@ -94,14 +111,14 @@ float GradientNoise(const float* x, int dims, uint32_t seed, const int* period) 
         }
     }
     uint32_t hash[16];
-    hash[0] = Mix(seed * 0x9e3779b9U + 0x632be5abU);
+    hash[0] = HashChainRoot(seed);
     for (int k = 0, count = 1; k < dims; ++k, count *= 2) {
         // Corners 0 .. 2 count - 1 over the first k + 1 dimensions: corner
         // m + count * bit extends corner m (its first k bits) by bit.
         for (int m = count - 1; m >= 0; --m) {
             const uint32_t h = hash[m];
             for (int bit = 1; bit >= 0; --bit)
-                hash[m + count * bit] = Mix(h ^ (uint32_t(coord[k][bit]) + 0x9e3779b9U + (h << 6) + (h >> 2)));
+                hash[m + count * bit] = HashStep(h, uint32_t(coord[k][bit]));
         }
     }
     float total = 0;
@@ -117,8 +134,7 @@ float GradientNoise(const float* x, int dims, uint32_t seed, const int* period) 
         total += w * NoiseGradient(hash[corner], d, dims);
     }
     // Scale the typical range to about [-1, 1], then map to [0, 1].
-    static const float kScale[5] = {0, 2.0f, 1.0f, 1.0f, 0.75f};
-    float v = 0.5f + 0.5f * total * kScale[dims];
+    float v = 0.5f + 0.5f * total * kNoiseScale[dims];
     return v < 0 ? 0.0f : (v > 1 ? 1.0f : v);
 }
 
@@ -164,21 +180,20 @@ void GradientNoise4(const float (*x)[4], int dims, uint32_t seed, float* out) {
         f = Select(f > -1e9f, f, F4{-1e9f, -1e9f, -1e9f, -1e9f});
         cell[k] = __builtin_convertvector(f, I4);
         frac[k] = Select(Finite4(xk), xk - f, F4{0, 0, 0, 0});
-        const F4 t = frac[k];
-        const F4 fade = t * t * t * (t * (t * 6 - 15) + 10);
+        const F4 fade = Fade(frac[k]);
         weight[k][0] = 1 - fade;
         weight[k][1] = fade;
         coord[k][0] = reinterpret_cast<U4>(cell[k]);
         coord[k][1] = reinterpret_cast<U4>(cell[k] + 1);
     }
     U4 hash[16];
-    const uint32_t h0 = Mix(seed * 0x9e3779b9U + 0x632be5abU);
+    const uint32_t h0 = HashChainRoot(seed);
     hash[0] = U4{h0, h0, h0, h0};
     for (int k = 0, count = 1; k < dims; ++k, count *= 2) {
         for (int m = count - 1; m >= 0; --m) {
             const U4 h = hash[m];
             for (int bit = 1; bit >= 0; --bit)
-                hash[m + count * bit] = Mix(h ^ (coord[k][bit] + 0x9e3779b9U + (h << 6) + (h >> 2)));
+                hash[m + count * bit] = HashStep(h, coord[k][bit]);
         }
     }
     F4 total = {0, 0, 0, 0};
@@ -212,8 +227,7 @@ void GradientNoise4(const float (*x)[4], int dims, uint32_t seed, float* out) {
         // sum leaves every later value, and the result, as they are.
         total += w * g;
     }
-    static const float kScale[5] = {0, 2.0f, 1.0f, 1.0f, 0.75f};
-    F4 v = 0.5f + 0.5f * total * kScale[dims];
+    F4 v = 0.5f + 0.5f * total * kNoiseScale[dims];
     v = Select(v < 0, F4{0, 0, 0, 0}, Select(v > 1, F4{1, 1, 1, 1}, v));
     std::memcpy(out, &v, sizeof v);
 }
