@@ -39,10 +39,13 @@ struct SurfaceShared {
   void Init(const PrimitiveSetup& s, PrimVarSet v);
 };
 
-/// The vertices EvaluateGeometry gets from a grid come row by row, one v
-/// per row: the length of the first row (n when every v is the same). An
-/// evaluator may take what depends on u alone from vertex k - RowLength
-/// when u[k] equals u there, and what depends on v alone once per row.
+/// The vertices EvaluateGeometry gets from a grid come row by row, mostly
+/// one v per row: the length of the first row (n when every v is the same).
+/// An evaluator may take what depends on u alone from vertex k - RowLength
+/// when u[k] equals u there, and what depends on v alone from the vertex
+/// before when v[k] equals v there (a seam moves a row's first and last
+/// vertex to v of their own, and a first or last row's vertices to u of
+/// their own: Lattice::edgeU, edgeV).
 inline size_t RowLength(const double* v, size_t n) {
   for (size_t k = 1; k < n; ++k)
     if (v[k] != v[0]) return k;
@@ -62,6 +65,13 @@ class ParametricSurface : public Primitive {
   /// The shaders' du, dv stay the mean steps. Not kept by Split.
   struct Lattice {
     std::vector<double> u, v;
+    /// Where a seam moves a boundary line's vertices off the columns (rows):
+    /// the u of each vertex of the first row (edgeU[0], at v.front()) and
+    /// the last (edgeU[1], at v.back()), the v of each vertex of the first
+    /// column (edgeV[0], at u.front()) and the last (edgeV[1]); empty when
+    /// the line keeps the columns' (rows') parameters. Same sizes as u (v),
+    /// the same ends.
+    std::vector<double> edgeU[2], edgeV[2];
   };
   void SetLattice(std::shared_ptr<const Lattice> lattice) { lattice_ = std::move(lattice); }
   /// The parameter rectangle of this piece (in the surface's own parameters).

@@ -14,10 +14,10 @@
 // which is exactly u0 at i = 0 and exactly u1 at i = nu; the surface is then
 // evaluated from that original parameter alone. Two neighbours therefore
 // compute bit-identical vertices at the same parameters of their shared
-// edge: with the same number of micropolygons along it, or at the points of
-// one lattice of the edge that both dice (ParametricSurface::Lattice; the
-// pipeline's dicing plan, reyes/pipeline/dicing.h, gives neighbours
-// different counts and snaps the vertices between lattice points).
+// edge: with the same number of micropolygons along it, or at the vertices
+// of the coarser side, which the finer dices too (ParametricSurface::Lattice
+// and its boundary lines; the pipeline's dicing plan, reyes/pipeline/
+// dicing.h, gives neighbours different counts and snaps the vertices between).
 // Polygons become bilinear patches whose edges are evaluated as
 // (1-t)*a + t*b, which is symmetric in (a, b) when t and 1-t are exact, so
 // pieces sharing an edge (even traversed in opposite directions) agree there

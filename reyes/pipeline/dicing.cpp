@@ -1,6 +1,7 @@
 #include "reyes/pipeline/dicing.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -28,20 +29,18 @@ constexpr size_t kPlanPieces = 1 << 16;
 constexpr double kMinUnevenSplit = 64.0;
 constexpr double kUnevenGain = 0.2;
 /// How far (pixels) a micropolygon's chord may stray from the surface seen
-/// side on, whatever the shading rate (a sphere's rim).
-constexpr double kFlatness = 0.05;
+/// side on, whatever the shading rate (a sphere's rim): an inscribed chord
+/// always lies inside, so a silhouette shrinks by up to this much.
+constexpr double kFlatness = 0.01;
+/// On a displaced surface an interval needs at least this share of its
+/// length seen side on, in micropolygon sides, however foreshortened:
+/// displacement along a normal nearly across the view moves its vertices
+/// across the screen by their full height (a displaced sphere's rim).
+constexpr double kDisplacedGrazing = 0.5;
 /// A level of a plan with at least this many pieces is measured in parallel.
 constexpr size_t kParallelMeasure = 32;
 /// Test grid of a part of a planned root (the root itself uses kTestRate).
 constexpr int kPieceTestRate = 4;
-/// The lattice two planned leaves share along an edge steps at most this
-/// many micropolygons of the coarser one, and more than half as many.
-constexpr double kLatticeSpacing = 4.0;
-/// ... and at most this many of the micropolygons its flatness needs
-/// (kFlatness), so that a seam across a silhouette does not notch it.
-constexpr double kFlatLatticeSpacing = 2.0;
-/// ... and at most this many on a displaced surface.
-constexpr double kDisplacedLatticeSpacing = 1.0;
 /// The most micropolygons a plan's leaves still spanning the eye plane (a
 /// surface through the eye point, diced whole and clipped) dice in all.
 constexpr double kMaxSpanningMicropolygons = 65536.0;
@@ -269,22 +268,6 @@ class Spacing {
   std::vector<double> step_, cum_;
 };
 
-/// The most micropolygons per unit parameter a measured piece over `range`
-/// needs along u (or v) anywhere in [lo, hi] (RootDensity::lengthU).
-double PeakNeed(const RootDensity& d, const primitives::ParamRange& range, bool alongU, bool flat, double lo,
-                double hi) {
-  const std::vector<double>& need = flat ? (alongU ? d.flatU : d.flatV) : (alongU ? d.lengthU : d.lengthV);
-  const double a = alongU ? range.u0 : range.v0, b = alongU ? range.u1 : range.v1;
-  if (need.empty() || !(b > a)) return 0.0;
-  const double m = double(need.size()), width = (b - a) / m;
-  double most = 0.0;
-  for (size_t k = 0; k < need.size(); ++k) {
-    const double k0 = a + width * double(k), k1 = a + width * double(k + 1);
-    if (k1 >= lo && k0 <= hi) most = std::max(most, need[k] / width);
-  }
-  return most;
-}
-
 /// Every pair of parts that share a stretch of edge: per line, the sides
 /// ending there and the sides starting there, each sorted, swept together
 /// (the parts tile their surface, so this is linear in their number).
@@ -324,6 +307,81 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dic
     }
   }
   return out;
+}
+
+}  // namespace
+
+namespace {
+
+/// One leaf's side of a shared edge: its lattice, its plan, and which
+/// boundary line (the first or last row when alongU, else column).
+struct SeamSide {
+  primitives::ParametricSurface::Lattice* lattice;
+  LeafPlan* plan;
+  bool alongU, last;
+
+  /// The columns (rows): the line's parameters outside what seams moved.
+  const std::vector<double>& Along() const { return alongU ? lattice->u : lattice->v; }
+  /// The line's own parameters, from the columns (rows) the first time.
+  std::vector<double>& Line() {
+    std::vector<double>& edge = alongU ? lattice->edgeU[last] : lattice->edgeV[last];
+    if (edge.empty()) edge = Along();
+    return edge;
+  }
+  /// The grid index of the line's vertex k.
+  int Index(size_t k) const {
+    const int nu = static_cast<int>(lattice->u.size()) - 1, nv = static_cast<int>(lattice->v.size()) - 1;
+    return alongU ? (last ? nv : 0) * (nu + 1) + static_cast<int>(k) : static_cast<int>(k) * (nu + 1) + (last ? nu : 0);
+  }
+};
+
+/// Makes two leaves' lines meet over [lo, hi] (both have vertices at lo and
+/// hi): the side with fewer micropolygons there keeps its vertices; each of
+/// them moves the other side's vertex nearest it (in order) to its
+/// parameter, the other side's vertices between two of them go evenly
+/// between, and are snapped, once displaced, onto the segment joining them.
+void Seam(SeamSide a, SeamSide b, double lo, double hi) {
+  auto span = [&](const SeamSide& side, size_t* first, size_t* last) {
+    const std::vector<double>& t = side.Along();
+    const auto f = std::lower_bound(t.begin(), t.end(), lo), l = std::lower_bound(t.begin(), t.end(), hi);
+    if (f == t.end() || l == t.end() || *f != lo || *l != hi) return false;
+    *first = size_t(f - t.begin());
+    *last = size_t(l - t.begin());
+    return *last > *first;
+  };
+  size_t a0, a1, b0, b1;
+  if (!span(a, &a0, &a1) || !span(b, &b0, &b1)) return;
+  const bool aCoarser = a1 - a0 <= b1 - b0;
+  SeamSide& fine = aCoarser ? b : a;
+  const std::vector<double>& coarse = aCoarser ? a.Along() : b.Along();
+  const size_t c0 = aCoarser ? a0 : b0, count = aCoarser ? a1 - a0 : b1 - b0;
+  const size_t f0 = aCoarser ? b0 : a0, f1 = aCoarser ? b1 : a1;
+  const std::vector<double>& own = fine.Along();
+  // at[k]: the fine side's vertex that takes the coarse side's vertex k,
+  // the nearest, after the one before and leaving one for each after.
+  std::vector<size_t> at(count + 1);
+  at[0] = f0;
+  at[count] = f1;
+  size_t j = f0;
+  for (size_t k = 1; k < count; ++k) {
+    const double t = coarse[c0 + k];
+    while (j + 1 < f1 && own[j + 1] <= t) ++j;
+    const size_t nearest = own[j + 1] - t < t - own[j] ? j + 1 : j;
+    at[k] = std::clamp(nearest, at[k - 1] + 1, f1 - (count - k));
+  }
+  std::vector<double>* line = nullptr;
+  for (size_t k = 0; k < count; ++k) {
+    const size_t p = at[k], q = at[k + 1];
+    const double t0 = coarse[c0 + k], t1 = coarse[c0 + k + 1];
+    for (size_t s = p; s < q; ++s) {
+      const double w = double(s - p) / double(q - p);
+      const double t = s == p ? t0 : (1.0 - w) * t0 + w * t1;
+      if (s > p) fine.plan->seams.push_back({fine.Index(s), fine.Index(p), fine.Index(q), static_cast<float>(w)});
+      if (t == own[s]) continue;
+      if (!line) line = &fine.Line();
+      (*line)[s] = t;
+    }
+  }
 }
 
 }  // namespace
@@ -540,6 +598,7 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       if (!(l0 > 0.0) || !(l1 > 0.0) || !std::isfinite(l0 + l1)) return 0.0;
       return std::acos(std::clamp(glm::dot(e0, e1) / (l0 * l1), -1.0, 1.0));
     };
+    const bool displaced = piece.info->displacementRadius > 0.0;
     // Along a line of the test grid, vertex t of `count` + 1 at index at(t).
     std::vector<double>& turnAt = scratch.turnAt;  // the turn at each inner vertex of the line, once
     auto line = [&](auto at, int count, std::vector<double>& need, std::vector<double>& flatNeed) {
@@ -554,7 +613,8 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
         const double chord = glm::length(P[b] - P[a]) * 0.5 * (scale[a] + scale[b]);
         double flat = std::sqrt(std::max(0.0, chord * turn) / (8.0 * kFlatness));
         if (!std::isfinite(flat)) flat = 0.0;
-        need[size_t(t)] = std::max({need[size_t(t)], len(a, b) / side, std::min(flat, s_.maxEdge)});
+        const double grazing = displaced ? std::min(kDisplacedGrazing * chord, s_.maxEdge) / side : 0.0;
+        need[size_t(t)] = std::max({need[size_t(t)], len(a, b) / side, std::min(flat, s_.maxEdge), grazing});
         flatNeed[size_t(t)] = std::max(flatNeed[size_t(t)], std::min(flat, s_.maxEdge));
       }
     };
@@ -756,7 +816,6 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     }
   }
   const bool binary = root.info->binaryDice;
-  const bool displaced = root.info->displacementRadius > 0.0;
   auto count = [binary](double raw) {
     const double c = std::max(1.0, std::ceil(raw - 1e-9));
     return binary ? PowerOfTwoAtLeast(c) : c;
@@ -856,14 +915,15 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     }
     ++count_.overBudget;
   }
-  // Where two leaves share an edge both dice, among their vertices along it,
-  // one lattice of that edge: a power-of-two step at least kLatticeSpacing
-  // micropolygons of the coarser of the two, dividing the shared stretch.
-  // Each fills the gaps between lattice points at its own rate and, once
-  // displaced, moves the vertices in between onto the straight line between
-  // the lattice vertices on either side (SnapToLattice): the lattice
-  // vertices are the same parameters, so the same points on both sides, and
-  // the two edges become one polyline whatever each leaf's count.
+  // Where two leaves share an edge, the one with fewer micropolygons along
+  // the shared stretch keeps its vertices there; the other puts a vertex on
+  // each of them, spreads the rest of its own evenly between, and once
+  // displaced moves those onto the straight segments between (Seam,
+  // SnapToLattice): the same parameters are the same points displaced
+  // alike, so the two edges become one polyline. Each leaf dices the ends
+  // of every stretch it shares (a neighbour's corner) and nothing else of
+  // its neighbours: a tensor grid's column runs through every row, and a
+  // neighbour's vertices on one edge would be columns across the whole grid.
   // The leaves still spanning the eye plane are diced whole (their
   // projection has no bound): at most kMaxSpanningMicropolygons of them in all.
   double spanningTotal = 0.0;
@@ -872,35 +932,23 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   const double spanningScale =
       spanningTotal > kMaxSpanningMicropolygons ? std::sqrt(kMaxSpanningMicropolygons / spanningTotal) : 1.0;
   const std::vector<SharedEdge> edges = SharedEdges(dice, closure);
-  std::vector<std::vector<LatticeSnap>> snapsOf(leaves.size());
-  for (const SharedEdge& e : edges) {
-    // As fine as either side needs along the shared stretch (a seam across
-    // a silhouette keeps the silhouette's flatness).
-    {
-      const double lo = e.lo, hi = e.hi;
-      auto peak = [&](bool flat) {  // scaled as the counts are (the budget)
-        const double f = spanning[e.a] || spanning[e.b] ? planScale * spanningScale : planScale;
-        return f * std::max(PeakNeed(*measured[e.a], dice[e.a].surface->Range(), e.alongU, flat, lo, hi),
-                                    PeakNeed(*measured[e.b], dice[e.b].surface->Range(), e.alongU, flat, lo, hi));
-      };
-      // A displaced surface is not flat between lattice points whatever its
-      // test grid says: its seams keep every micropolygon of the coarser side.
-      const double spacing = displaced ? kDisplacedLatticeSpacing : kLatticeSpacing;
-      const double wanted =
-          std::min(spacing / std::max(peak(false), 1e-300), kFlatLatticeSpacing / std::max(peak(true), 1e-300));
-      // Exactly divides the stretch, whose ends are on the lattice.
-      const double step = LatticeStep(PowerOfTwoBelow(wanted), lo, hi - lo);
-      if (!(step > 0.0)) continue;
-      snapsOf[e.a].push_back({e.alongU, e.lineA, lo, hi, step});
-      snapsOf[e.b].push_back({e.alongU, e.lineB, lo, hi, step});
+  std::vector<std::array<std::vector<double>, 2>> endsOf(leaves.size());  // [0] along u, [1] along v
+  for (const SharedEdge& e : edges)
+    for (const size_t leaf : {e.a, e.b}) {
+      std::vector<double>& ends = endsOf[leaf][e.alongU ? 0 : 1];
+      ends.push_back(e.lo);
+      ends.push_back(e.hi);
     }
-  }
+  std::vector<std::vector<LatticeSnap>> snapsOf(leaves.size());
   for (size_t i = 0; i < leaves.size(); ++i)
     if (dice[i].surface) sides.AddSnaps(dice[i].surface->Range(), snapsOf[i]);
   total = 0.0;
   for (const LeafDice& l : dice) total += l.Micropolygons();
-  // Each leaf's lattice from its own measure and snaps (in parallel: they
-  // are independent), then the leaves onto the stack in order.
+  // Each leaf's lattice from its own measure, the stretch ends and its
+  // mesh face's side lattices (in parallel: they are independent), then the
+  // seams, then the leaves onto the stack in order.
+  std::vector<std::shared_ptr<primitives::ParametricSurface::Lattice>> lattices(leaves.size());
+  std::vector<std::shared_ptr<LeafPlan>> plans(leaves.size());
   auto finish = [&](size_t i) {
     Piece& leaf = leaves[i];
     const double scale = spanning[i] ? planScale * spanningScale : planScale;
@@ -916,6 +964,8 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     auto lattice = std::make_shared<primitives::ParametricSurface::Lattice>();
     for (const bool alongU : {true, false}) {
       std::vector<double> points{alongU ? r.u0 : r.v0, alongU ? r.u1 : r.v1};
+      for (const double t : endsOf[i][alongU ? 0 : 1])
+        if (t > points[0] && t < points[1]) points.push_back(t);
       for (const LatticeSnap& s : snapsOf[i]) {
         if (s.alongU != alongU) continue;
         const double m = std::round((s.hi - s.lo) / s.step);
@@ -985,10 +1035,8 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
         plan->snaps.clear();
       }
     }
-    auto* surface = dynamic_cast<primitives::ParametricSurface*>(leaf.prim.get());
-    surface->SetLattice(lattice);
-    plan->lattice = std::move(lattice);
-    leaf.plan = std::move(plan);
+    lattices[i] = std::move(lattice);
+    plans[i] = std::move(plan);
   };
   if (leaves.size() >= kParallelMeasure) {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
@@ -996,6 +1044,17 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     });
   } else {
     for (size_t i = 0; i < leaves.size(); ++i) finish(i);
+  }
+  for (const SharedEdge& e : edges)
+    if (!spanning[e.a] && !spanning[e.b] && lattices[e.a] && lattices[e.b])
+      Seam({lattices[e.a].get(), plans[e.a].get(), e.alongU, true}, {lattices[e.b].get(), plans[e.b].get(), e.alongU, false},
+           e.lo, e.hi);
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    if (!lattices[i]) continue;
+    auto* surface = dynamic_cast<primitives::ParametricSurface*>(leaves[i].prim.get());
+    surface->SetLattice(lattices[i]);
+    plans[i]->lattice = std::move(lattices[i]);
+    leaves[i].plan = std::move(plans[i]);
   }
   for (size_t i = leaves.size(); i-- > 0;) stack.push_back(std::move(leaves[i]));
 }
@@ -1120,6 +1179,12 @@ void SnapToLattice(Grid& grid, const LeafPlan& plan) {
       const size_t at = index(k), a = index(k0), b = index(k1);
       for (size_t c = 0; c < 3; ++c) grid.P[c * n + at] = (1.0f - w) * grid.P[c * n + a] + w * grid.P[c * n + b];
     }
+  }
+  for (const SeamSnap& seam : plan.seams) {
+    const size_t at = size_t(seam.at), a = size_t(seam.a), b = size_t(seam.b);
+    if (at >= n || a >= n || b >= n) continue;
+    for (size_t c = 0; c < 3; ++c)
+      grid.P[c * n + at] = (1.0f - seam.w) * grid.P[c * n + a] + seam.w * grid.P[c * n + b];
   }
 }
 

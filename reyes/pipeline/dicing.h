@@ -10,22 +10,26 @@
 // shading rate asks (--stats prints the ratio). Within a leaf the rows and
 // columns are spaced by what each stretch of it needs: its length on screen
 // over the micropolygon side, and enough micropolygons that a chord strays
-// at most kFlatness (1/20) pixel from the surface seen side on, so that a
+// at most kFlatness (1/100) pixel from the surface seen side on, so that a
 // silhouette stays round where the rows are foreshortened. A piece whose
 // need varies so much across it that halving saves a fifth is halved too.
 //
-// Seams. Two leaves that share an edge dice different counts along it. Both
-// put, among their vertices there, one power-of-two lattice of the edge
-// (LatticeSnap: a step of at most 4 micropolygons of what either needs
-// there, and at most 2 of what its flatness needs), filling the gaps at their own rate
-// (ParametricSurface::Lattice); after displacement SnapToLattice moves the
-// vertices between two lattice points onto the straight line between the
-// lattice vertices. The lattice vertices are the same parameters, so the
-// same points displaced alike, and the two edges become one polyline. A
-// mesh face's own sides get a lattice per unit stretch chosen from that
-// stretch alone (RootSides), so the face across it, planned separately,
-// chooses the same one. Closed directions (a 360-degree sweep) pair their
-// seam edges instead.
+// Seams. Two leaves that share an edge dice different counts along it. The
+// one with fewer micropolygons along the shared stretch keeps its vertices;
+// the other puts a vertex of its boundary line at each of them (the same
+// parameters: the same points, displaced alike), spreads its others evenly
+// between and, once displaced, moves those onto the straight segments
+// between (LeafPlan::seams, SnapToLattice): the two edges become one
+// polyline, at the coarser side's own rate. Only the boundary line moves
+// (ParametricSurface::Lattice::edgeU, edgeV), so neither grid takes the
+// other's columns: a tensor grid's column runs through every row, and
+// sharing them cost up to twice the micropolygons each way. Both dice the
+// stretch's ends (a T-junction's corner). A mesh face's own sides, which
+// the face across (planned separately) must agree on, get a power-of-two
+// lattice per unit stretch chosen from that stretch alone (RootSides,
+// LatticeSnap): both dice its points and snap the vertices between onto
+// the straight line between them. Closed directions (a 360-degree sweep)
+// pair their seam edges like any other two leaves.
 //
 // What is not parametric or dices at a rate of its own (curves, points)
 // keeps one measured density per root, halved exactly (Dicer::Rates).
@@ -143,9 +147,10 @@ class Dicer {
   tbb::enumerable_thread_specific<Grid> testGrids_;  // Plan's parallel measures
 };
 
-/// Moves the vertices of a planned leaf's shared edges that lie between two
-/// lattice points onto the straight line between the vertices at those
-/// points (see the file comment); call after displacement.
+/// Moves the vertices of a planned leaf's seams onto the coarser
+/// neighbour's segments, and those of its mesh face's sides that lie
+/// between two lattice points onto the straight line between the vertices
+/// at those points (see the file comment); call after displacement.
 void SnapToLattice(Grid& grid, const LeafPlan& plan);
 
 /// The raster area of a projected grid's micropolygons (each quad's, by the

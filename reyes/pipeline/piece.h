@@ -46,7 +46,8 @@ struct RootDensity {
   double turnsU = 0.0, turnsV = 0.0;
 };
 
-/// Where a planned leaf shares an edge with another leaf: along u at
+/// Where a planned leaf lies on a side of its mesh face (the face across is
+/// planned on its own): along u at
 /// v = line (or along v at u = line) over [lo, hi], both dice the lattice
 /// lo + k * step among their vertices there and move the vertices in
 /// between onto the straight line between the lattice vertices either side.
@@ -55,11 +56,20 @@ struct LatticeSnap {
   double line = 0.0, lo = 0.0, hi = 0.0, step = 1.0;
 };
 
+/// A boundary vertex of a planned leaf (its grid index `at`) that a seam
+/// moves, once displaced, onto the straight segment between vertices a and
+/// b, at w along it: those are the coarser neighbour's vertices there.
+struct SeamSnap {
+  int at = 0, a = 0, b = 0;
+  float w = 0.0f;
+};
+
 /// A leaf of Dicer::Plan: the parameters it dices at (also set on its
-/// surface) and its shared edges.
+/// surface), its mesh face's side lattices and its seams.
 struct LeafPlan {
   std::shared_ptr<const primitives::ParametricSurface::Lattice> lattice;
   std::vector<LatticeSnap> snaps;
+  std::vector<SeamSnap> seams;
 };
 
 /// A primitive or a piece of one, waiting to be split or diced.

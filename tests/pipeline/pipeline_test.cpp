@@ -501,6 +501,29 @@ TEST(Seams, SphereGridsShareEdgesExactlyWithAndWithoutDisplacement) {
   }
 }
 
+TEST(Seams, ADisplacedSphereDicesNoMoreThanItsSurfaceAsks) {
+  // Orthographic (no edge longer on screen than on the surface), a sphere
+  // of radius 32 px at ShadingRate 1, displaced a little, every grid diced
+  // (occlusion culling off): micropolygons 1 px square on the surface,
+  // 4 pi r^2 of them, are enough, and a displaced interval counts at most
+  // its length seen side on; rounding each grid's counts stays within 1.5
+  // times that. Grids that took their finer neighbours' vertices along
+  // every seam (rounded to a power of two) diced about twice as many.
+  const std::string dir = NoiseDisplacementDir();
+  const std::string rib =
+      "Format 128 128 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\nShadingRate 1\n"
+      "Option \"limits\" \"gridsize\" [64]\nWorldBegin\nSurface \"constant\"\n"
+      "Attribute \"displacementbound\" \"sphere\" [0.02]\nDisplacement \"bumps\" \"amount\" [0.02]\n"
+      "Translate 0 0 5\nRotate 30 1 1 0\nSphere 0.5 -0.5 0.5 360\nWorldEnd\n";
+  DicedGrids d = RenderGrids(rib, dir);
+  const double radiusPx = 32.0;
+  EXPECT_GT(d.grids.size(), 40u);
+  EXPECT_LE(double(d.image.stats.micropolygons), 1.5 * 4.0 * kPi * radiusPx * radiusPx);
+  int checked = 0;
+  EXPECT_EQ(CrackVertices(d, kNoOutline, &checked, 1e9), 0);
+  EXPECT_GT(checked, 200);
+}
+
 TEST(Seams, TorusAndPatchMeshGridsShareEdgesExactly) {
   const std::string dir = NoiseDisplacementDir();
   std::string points;
