@@ -119,14 +119,14 @@ void ParametricSurface::Dice(int nu, int nv, const GridFields& wanted, Grid& out
       vs[k] = v;
     }
   }
-  if (lattice) {
-    // Boundary lines a seam moved (Lattice::edgeU, edgeV): a row keeps its
-    // v, a column its u; every evaluator below takes each vertex's own pair.
+  if (lattice && lattice_->edges) {
+    // Boundary lines a seam moved (Lattice::edges): a row keeps its v, a
+    // column its u; every evaluator below takes each vertex's own pair.
     for (int e = 0; e < 2; ++e) {
-      const std::vector<double>& row = lattice_->edgeU[e];
+      const std::vector<double>& row = lattice_->edges->u[e];
       if (row.size() == static_cast<size_t>(nu) + 1)
         for (int i = 1; i < nu; ++i) us[static_cast<size_t>(out.Index(i, e ? nv : 0))] = row[static_cast<size_t>(i)];
-      const std::vector<double>& column = lattice_->edgeV[e];
+      const std::vector<double>& column = lattice_->edges->v[e];
       if (column.size() == static_cast<size_t>(nv) + 1)
         for (int j = 1; j < nv; ++j)
           vs[static_cast<size_t>(out.Index(e ? nu : 0, j))] = column[static_cast<size_t>(j)];

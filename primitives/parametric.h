@@ -45,7 +45,7 @@ struct SurfaceShared {
 /// when u[k] equals u there, and what depends on v alone from the vertex
 /// before when v[k] equals v there (a seam moves a row's first and last
 /// vertex to v of their own, and a first or last row's vertices to u of
-/// their own: Lattice::edgeU, edgeV).
+/// their own: Lattice::edges).
 inline size_t RowLength(const double* v, size_t n) {
   for (size_t k = 1; k < n; ++k)
     if (v[k] != v[0]) return k;
@@ -66,12 +66,14 @@ class ParametricSurface : public Primitive {
   struct Lattice {
     std::vector<double> u, v;
     /// Where a seam moves a boundary line's vertices off the columns (rows):
-    /// the u of each vertex of the first row (edgeU[0], at v.front()) and
-    /// the last (edgeU[1], at v.back()), the v of each vertex of the first
-    /// column (edgeV[0], at u.front()) and the last (edgeV[1]); empty when
-    /// the line keeps the columns' (rows') parameters. Same sizes as u (v),
-    /// the same ends.
-    std::vector<double> edgeU[2], edgeV[2];
+    /// the u of each vertex of the first row (u[0], at v.front()) and the
+    /// last (u[1], at v.back()), the v of each vertex of the first column
+    /// (v[0], at u.front()) and the last (v[1]); empty when the line keeps
+    /// the columns' (rows') parameters. Same sizes as u (v), the same ends.
+    struct Edges {
+      std::vector<double> u[2], v[2];
+    };
+    std::unique_ptr<Edges> edges;  ///< null when no line moved (most leaves: kept small)
   };
   void SetLattice(std::shared_ptr<const Lattice> lattice) { lattice_ = std::move(lattice); }
   /// The parameter rectangle of this piece (in the surface's own parameters).

@@ -324,7 +324,8 @@ struct SeamSide {
   const std::vector<double>& Along() const { return alongU ? lattice->u : lattice->v; }
   /// The line's own parameters, from the columns (rows) the first time.
   std::vector<double>& Line() {
-    std::vector<double>& edge = alongU ? lattice->edgeU[last] : lattice->edgeV[last];
+    if (!lattice->edges) lattice->edges = std::make_unique<primitives::ParametricSurface::Lattice::Edges>();
+    std::vector<double>& edge = alongU ? lattice->edges->u[last] : lattice->edges->v[last];
     if (edge.empty()) edge = Along();
     return edge;
   }

@@ -21,7 +21,7 @@
 // between and, once displaced, moves those onto the straight segments
 // between (LeafPlan::seams, SnapToLattice): the two edges become one
 // polyline, at the coarser side's own rate. Only the boundary line moves
-// (ParametricSurface::Lattice::edgeU, edgeV), so neither grid takes the
+// (ParametricSurface::Lattice::edges), so neither grid takes the
 // other's columns: a tensor grid's column runs through every row, and
 // sharing them cost up to twice the micropolygons each way. Both dice the
 // stretch's ends (a T-junction's corner). A mesh face's own sides, which
