@@ -60,6 +60,7 @@ constexpr double kUnderDiceSlack = 4.0;
 constexpr int kCheckRate = 4;
 /// Test grid used to measure a root in raster space.
 constexpr int kTestRate = 8;
+static_assert(size_t(kTestRate) <= IntervalValues::kMax, "a measure keeps a value per test interval in place");
 /// Largest angle (radians) a root's surface may turn across one micropolygon,
 /// however small it is on screen: a full circle takes at least 16.
 constexpr double kMaxTurnPerMicropolygon = 3.14159265358979323846 / 8.0;
@@ -240,34 +241,36 @@ namespace {
 /// so that the inverse is defined everywhere.
 class Spacing {
  public:
-  Spacing(const std::vector<double>& lengths, double lo, double hi) : lo_(lo), hi_(hi) {
+  Spacing(const IntervalValues& lengths, double lo, double hi) : lo_(lo), hi_(hi) {
     double most = 0.0;
     for (double l : lengths) most = std::max(most, l);
     if (!(most > 0.0) || !std::isfinite(most) || !(hi > lo)) return;
-    cum_.push_back(0.0);
+    cum_[0] = 0.0;
     for (double l : lengths) {
-      step_.push_back(std::max(l, 1e-3 * most));
-      cum_.push_back(cum_.back() + step_.back());
+      step_[n_] = std::max(l, 1e-3 * most);
+      cum_[n_ + 1] = cum_[n_] + step_[n_];
+      ++n_;
     }
   }
-  bool Usable() const { return !step_.empty(); }
+  bool Usable() const { return n_ > 0; }
   double At(double t) const {
-    const double x = (t - lo_) / (hi_ - lo_) * double(step_.size());
-    const size_t m = std::min(step_.size() - 1, static_cast<size_t>(std::max(0.0, std::floor(x))));
+    const double x = (t - lo_) / (hi_ - lo_) * double(n_);
+    const size_t m = std::min(n_ - 1, static_cast<size_t>(std::max(0.0, std::floor(x))));
     return cum_[m] + step_[m] * (x - double(m));
   }
   double Inverse(double y) const {
-    const size_t m = std::min(step_.size() - 1,
-                              static_cast<size_t>(std::upper_bound(cum_.begin(), cum_.end(), y) - cum_.begin()) - 1);
+    const size_t m =
+        std::min(n_ - 1, static_cast<size_t>(std::upper_bound(cum_.begin(), cum_.begin() + n_ + 1, y) - cum_.begin()) - 1);
     const double x = double(m) + (y - cum_[m]) / step_[m];
-    return lo_ + (hi_ - lo_) * x / double(step_.size());
+    return lo_ + (hi_ - lo_) * x / double(n_);
   }
 
  private:
   double lo_, hi_;
-  std::vector<double> step_, cum_;
+  std::array<double, IntervalValues::kMax> step_{};
+  std::array<double, IntervalValues::kMax + 1> cum_{};
+  size_t n_ = 0;
 };
-
 /// Every pair of parts that share a stretch of edge: per line, the sides
 /// ending there and the sides starting there, each sorted, swept together
 /// (the parts tile their surface, so this is linear in their number).
@@ -602,7 +605,7 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
     const bool displaced = piece.info->displacementRadius > 0.0;
     // Along a line of the test grid, vertex t of `count` + 1 at index at(t).
     std::vector<double>& turnAt = scratch.turnAt;  // the turn at each inner vertex of the line, once
-    auto line = [&](auto at, int count, std::vector<double>& need, std::vector<double>& flatNeed) {
+    auto line = [&](auto at, int count, IntervalValues& need, IntervalValues& flatNeed) {
       turnAt.assign(size_t(count) + 1, 0.0);
       for (int t = 1; t < count; ++t) turnAt[size_t(t)] = angle(at(t - 1), at(t), at(t + 1));
       for (int t = 0; t < count; ++t) {

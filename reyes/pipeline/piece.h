@@ -3,6 +3,8 @@
 // piece of a primitive on its way to be split or diced, and the dicing plan
 // of a leaf (reyes/pipeline/dicing.h).
 
+#include <algorithm>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -31,6 +33,28 @@ struct RecordInfo {
   bool runShaders = false;   ///< some shader of the primitive runs
 };
 
+/// A value per test interval of a measure (at most kMax of them), held in
+/// place: a plan measures thousands of pieces.
+struct IntervalValues {
+  static constexpr size_t kMax = 8;
+  void assign(size_t count, double value) {
+    n_ = std::min(count, kMax);
+    std::fill(v_.begin(), v_.begin() + n_, value);
+  }
+  size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  double& operator[](size_t k) { return v_[k]; }
+  double operator[](size_t k) const { return v_[k]; }
+  double* begin() { return v_.data(); }
+  double* end() { return v_.data() + n_; }
+  const double* begin() const { return v_.data(); }
+  const double* end() const { return v_.data() + n_; }
+
+ private:
+  std::array<double, kMax> v_{};
+  size_t n_ = 0;
+};
+
 /// The dice density of a root, per unit of its own parameters.
 struct RootDensity {
   double u = 1.0, v = 1.0;
@@ -40,9 +64,9 @@ struct RootDensity {
   double gainU = 0.0, gainV = 0.0;
   /// Along u (v): the longest raster length of each test interval, in
   /// micropolygon sides, and the count per unit parameter the curvature asks.
-  std::vector<double> lengthU, lengthV;
+  IntervalValues lengthU, lengthV;
   /// Of those, what the flatness alone asks (kFlatness in dicing.cpp).
-  std::vector<double> flatU, flatV;
+  IntervalValues flatU, flatV;
   double turnsU = 0.0, turnsV = 0.0;
 };
 
