@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -276,37 +275,50 @@ class Spacing {
 /// (the parts tile their surface, so this is linear in their number).
 std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dicer::Closure& closure) {
   std::vector<SharedEdge> out;
+  struct Side {
+    double key;   // the line it is sorted by (a seam's end side is keyed at its start)
+    int starts;   // 0: the side ending at the line, 1: the side starting there
+    double lo, hi;
+    size_t leaf;
+    double line;  // the side's own line
+  };
+  std::vector<Side> sides;
+  sides.reserve(2 * dice.size());
   for (const bool alongU : {true, false}) {
-    struct Side {
-      double lo, hi;
-      size_t leaf;
-      double line;  // the side's own line (a seam's end side is keyed at its start)
-    };
     // Across a closed direction the sides ending at its end meet those
     // starting at its start.
     const bool closed = alongU ? closure.v : closure.u;
     const double first = alongU ? closure.range.v0 : closure.range.u0, last = alongU ? closure.range.v1 : closure.range.u1;
-    std::map<double, std::pair<std::vector<Side>, std::vector<Side>>> lines;  // line: (ending, starting)
+    sides.clear();
     for (size_t i = 0; i < dice.size(); ++i) {
       if (!dice[i].surface) continue;
       const primitives::ParamRange& r = dice[i].surface->Range();
       const double lo = alongU ? r.u0 : r.v0, hi = alongU ? r.u1 : r.v1;
-      const double end = alongU ? r.v1 : r.u1;
-      lines[closed && end == last ? first : end].first.push_back({lo, hi, i, end});
-      lines[alongU ? r.v0 : r.u0].second.push_back({lo, hi, i, alongU ? r.v0 : r.u0});
+      const double end = alongU ? r.v1 : r.u1, start = alongU ? r.v0 : r.u0;
+      sides.push_back({closed && end == last ? first : end, 0, lo, hi, i, end});
+      sides.push_back({start, 1, lo, hi, i, start});
     }
-    for (auto& [line, sides] : lines) {
-      auto byLo = [](const Side& x, const Side& y) { return x.lo < y.lo || (x.lo == y.lo && x.leaf < y.leaf); };
-      std::sort(sides.first.begin(), sides.first.end(), byLo);
-      std::sort(sides.second.begin(), sides.second.end(), byLo);
-      size_t i = 0, j = 0;
-      while (i < sides.first.size() && j < sides.second.size()) {
-        const Side &x = sides.first[i], &y = sides.second[j];
+    // Per line, the sides ending there then those starting there, each by
+    // lo: the two runs are swept together.
+    std::sort(sides.begin(), sides.end(), [](const Side& x, const Side& y) {
+      if (x.key != y.key) return x.key < y.key;
+      if (x.starts != y.starts) return x.starts < y.starts;
+      return x.lo < y.lo || (x.lo == y.lo && x.leaf < y.leaf);
+    });
+    for (size_t at = 0; at < sides.size();) {
+      size_t mid = at;
+      while (mid < sides.size() && sides[mid].key == sides[at].key && sides[mid].starts == 0) ++mid;
+      size_t end = mid;
+      while (end < sides.size() && sides[end].key == sides[at].key) ++end;
+      size_t i = at, j = mid;
+      while (i < mid && j < end) {
+        const Side &x = sides[i], &y = sides[j];
         const double lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
         if (hi > lo && x.leaf != y.leaf) out.push_back({x.leaf, y.leaf, alongU, x.line, y.line, lo, hi});
         if (x.hi < y.hi) ++i;
         else ++j;
       }
+      at = end;
     }
   }
   return out;
