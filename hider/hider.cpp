@@ -31,17 +31,56 @@ void Hider::Open() {
 void Hider::Deliver(Bucket& bucket) {
   PixelBlock block;
   bucket.Resolve(block);
-  DeliverBlock(block);
+  frame_.Expose(block);
+  Write(std::move(block));
 }
 
 void Hider::DeliverBlock(PixelBlock& block) {
   frame_.Expose(block);
-  std::lock_guard<std::mutex> lock(mutex_);
-  for (auto& d : displays_) d->WriteBucket(block);
+  PixelBlock copy = block;
+  Write(std::move(copy));
+}
+
+void Hider::Write(PixelBlock&& block) {
+  {
+    std::lock_guard<std::mutex> lock(queueMutex_);
+    queue_.push_back(std::move(block));
+  }
+  Drain();
+}
+
+void Hider::WriteQueued() {
+  for (;;) {
+    PixelBlock next;
+    {
+      std::lock_guard<std::mutex> lock(queueMutex_);
+      if (queue_.empty()) return;
+      next = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    for (auto& d : displays_) d->WriteBucket(next);
+  }
+}
+
+void Hider::Drain() {
+  for (;;) {
+    std::unique_lock<std::mutex> writing(mutex_, std::try_to_lock);
+    if (!writing.owns_lock()) return;  // the thread writing takes what is queued
+    WriteQueued();
+    writing.unlock();
+    // A block queued after the last look and before the unlock: look again.
+    std::lock_guard<std::mutex> lock(queueMutex_);
+    if (queue_.empty()) return;
+  }
 }
 
 void Hider::Close() {
   if (!open_) return;
+  {
+    // Whatever is still queued (no thread writes any more).
+    std::lock_guard<std::mutex> writing(mutex_);
+    WriteQueued();
+  }
   open_ = false;
   std::exception_ptr first;
   for (auto& d : displays_) {
@@ -56,6 +95,10 @@ void Hider::Close() {
 
 void Hider::Abort() {
   open_ = false;
+  {
+    std::lock_guard<std::mutex> lock(queueMutex_);
+    queue_.clear();
+  }
   for (auto& d : displays_) d->Abort();
 }
 

@@ -13,6 +13,7 @@
 // Render() does the loop itself over TBB with a cancel flag.
 
 #include <atomic>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -37,8 +38,14 @@ class Hider {
   /// Resolves a filled bucket, applies exposure and hands it to every
   /// display. Thread-safe; the resolve runs outside the lock.
   void Deliver(Bucket& bucket);
-  /// Same for an already resolved block (exposure is applied here).
+  /// Same for an already resolved block (exposure is applied here; the
+  /// block is left exposed).
   void DeliverBlock(PixelBlock& block);
+  /// Hands an exposed block to every display, taking it. Thread-safe, and
+  /// never waits for another thread's writing (a display compresses as it
+  /// writes): a block that arrives while one is written is queued, and the
+  /// thread writing takes it next (or Close does).
+  void Write(PixelBlock&& block);
   /// Finishes every display and renames its file into place.
   void Close();
   /// Abandons every display; no file appears under a final name.
@@ -51,9 +58,16 @@ class Hider {
   int Render(const std::function<void(Bucket&)>& fill, const std::atomic<bool>* cancel = nullptr);
 
  private:
+  /// Writes the queued blocks while no other thread does.
+  void Drain();
+  /// Writes the queued blocks until none is left (mutex_ held).
+  void WriteQueued();
+
   Frame frame_;
   std::vector<std::unique_ptr<Display>> displays_;
-  std::mutex mutex_;
+  std::mutex mutex_;       // held while a thread writes to the displays
+  std::mutex queueMutex_;  // guards queue_
+  std::deque<PixelBlock> queue_;  // blocks delivered while another was written
   bool open_ = false;
 };
 

@@ -1053,11 +1053,12 @@ void Renderer::Hide(int k) {
     try {
       hider::PixelBlock block;
       bucket->Resolve(block);
-      hider_.DeliverBlock(block);
+      hider_.GetFrame().Expose(block);
       if (settings_.onBlock) {
         std::lock_guard<std::mutex> lock(blockMutex_);
         settings_.onBlock(block);
       }
+      hider_.Write(std::move(block));
       ++delivered_;
     } catch (...) {
       Fail();

@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <thread>
 
 #include "hider/hider.h"
 #include "tests/hider/image_files.h"
@@ -62,6 +63,21 @@ hider::FrameOptions AovOptions() {
   return o;
 }
 
+
+/// Bucket k of the frame as a resolved block: channel c < 4 of pixel
+/// (x, y) is value(x, y, c), the rest 0.
+template <class Value>
+hider::PixelBlock BlockOf(const hider::Frame& frame, int k, Value value) {
+  hider::PixelBlock block;
+  block.rect = frame.BucketPixels(k % frame.BucketsX(), k / frame.BucketsX());
+  block.channels = frame.ChannelCount();
+  block.data.assign(std::size_t(block.rect.Width()) * std::size_t(block.rect.Height()) * std::size_t(block.channels),
+                    0.0f);
+  for (int y = block.rect.y0; y < block.rect.y1; ++y)
+    for (int x = block.rect.x0; x < block.rect.x1; ++x)
+      for (int c = 0; c < 4; ++c) block.At(x, y, c) = value(x, y, c);
+  return block;
+}
 
 TEST(ExrDisplay, ChannelsAovsHalfAndFloat) {
   const ScopedDir scoped("exr_channels");
@@ -217,6 +233,52 @@ TEST(ExrDisplay, InterruptedRenderLeavesAValidFileWithFinishedBuckets) {
     }
   }
   EXPECT_EQ(finished, delivered);
+}
+
+TEST(Display, BlocksDeliveredFromSeveralThreadsAllReachEveryFile) {
+  // Four threads hand over the 40 buckets of a 64 x 40 frame at once, each
+  // bucket a value of its own: a block that arrives while another thread
+  // writes is queued for it, and none is lost or written twice.
+  const ScopedDir scoped("threads");
+  const fs::path& dir = scoped.path;
+  hider::FrameOptions opt = AovOptions();
+  opt.aovs.clear();
+  opt.xResolution = 64;
+  opt.yResolution = 40;
+  opt.bucketSize = 8;
+  std::vector<hider::DisplaySpec> displays(3);
+  displays[0] = {(dir / "out.exr").string(), "openexr", "rgba", true};
+  displays[1] = {(dir / "out.tif").string(), "tiff", "rgba"};
+  displays[2] = {(dir / "out.png").string(), "png", "rgba"};
+  hider::Hider h(opt, displays);
+  h.Open();
+  const hider::Frame& frame = h.GetFrame();
+  const int buckets = frame.BucketsX() * frame.BucketsY();
+  ASSERT_EQ(buckets, 40);
+  // Four 8-bit codes apart; the 8-bit files are dithered by up to one code.
+  auto value = [](int bucket) { return float(bucket + 1) / 64.0f; };
+  std::atomic<int> nextBucket{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&] {
+      for (int b = nextBucket++; b < buckets; b = nextBucket++)
+        h.Write(BlockOf(frame, b, [&](int, int, int c) {
+          return c == hider::kChanR ? value(b) : c == hider::kChanA ? 1.0f : 0.0f;
+        }));
+    });
+  for (std::thread& t : threads) t.join();
+  h.Close();
+  for (const hider::DisplaySpec& d : displays) {
+    const ReadImage img = Read(d.name);
+    ASSERT_EQ(img.spec.width, 64) << d.name;
+    ASSERT_EQ(img.spec.height, 40) << d.name;
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const int bucket = (y / 8) * frame.BucketsX() + x / 8;
+        ASSERT_NEAR(img.At(x, y, "R"), value(bucket), 1.01f / 255.0f) << d.name << " at " << x << "," << y;
+        ASSERT_EQ(img.At(x, y, "A"), 1.0f) << d.name << " at " << x << "," << y;
+      }
+  }
 }
 
 TEST(Display, AbandonedWriteLeavesNoFileUnderTheFinalName) {
@@ -498,15 +560,7 @@ TEST(Display, TiffStripsAreWrittenAsTheyFillInAnyBucketOrder) {
     const int missing = leaveOneOut ? 0 : -1;  // bucket 0: the first strip's
     for (int k = count - 1; k >= 0; --k) {
       if (k == missing) continue;
-      hider::PixelBlock block;
-      block.rect = frame.BucketPixels(k % frame.BucketsX(), k / frame.BucketsX());
-      block.channels = frame.ChannelCount();
-      block.data.assign(std::size_t(block.rect.Width()) * std::size_t(block.rect.Height()) *
-                            std::size_t(block.channels),
-                        0.0f);
-      for (int y = block.rect.y0; y < block.rect.y1; ++y)
-        for (int x = block.rect.x0; x < block.rect.x1; ++x)
-          for (int c = 0; c < 4; ++c) block.At(x, y, c) = value(x, y, c);
+      const hider::PixelBlock block = BlockOf(frame, k, value);
       floatDisplay->WriteBucket(block);
       shortDisplay->WriteBucket(block);
     }
