@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "primitives/parametric.h"
 
@@ -274,7 +275,6 @@ class Spacing {
 /// ending there and the sides starting there, each sorted, swept together
 /// (the parts tile their surface, so this is linear in their number).
 std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dicer::Closure& closure) {
-  std::vector<SharedEdge> out;
   struct Side {
     double key;   // the line it is sorted by (a seam's end side is keyed at its start)
     int starts;   // 0: the side ending at the line, 1: the side starting there
@@ -282,14 +282,16 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dic
     size_t leaf;
     double line;  // the side's own line
   };
-  std::vector<Side> sides;
-  sides.reserve(2 * dice.size());
-  for (const bool alongU : {true, false}) {
+  // The edges along u, and along v (the two directions at once when there
+  // are many parts).
+  auto along = [&](const bool alongU, std::vector<SharedEdge>& out) {
     // Across a closed direction the sides ending at its end meet those
     // starting at its start.
     const bool closed = alongU ? closure.v : closure.u;
     const double first = alongU ? closure.range.v0 : closure.range.u0, last = alongU ? closure.range.v1 : closure.range.u1;
-    sides.clear();
+    std::vector<Side> sides;
+    sides.reserve(2 * dice.size());
+    out.reserve(dice.size());
     for (size_t i = 0; i < dice.size(); ++i) {
       if (!dice[i].surface) continue;
       const primitives::ParamRange& r = dice[i].surface->Range();
@@ -320,7 +322,15 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dic
       }
       at = end;
     }
+  };
+  std::vector<SharedEdge> out, alongV;
+  if (dice.size() >= kParallelMeasure) {
+    tbb::parallel_invoke([&] { along(true, out); }, [&] { along(false, alongV); });
+  } else {
+    along(true, out);
+    along(false, alongV);
   }
+  out.insert(out.end(), alongV.begin(), alongV.end());
   return out;
 }
 
@@ -351,31 +361,41 @@ struct SeamSide {
   }
 };
 
-/// Makes two leaves' lines meet over [lo, hi] (both have vertices at lo and
-/// hi): the side with fewer micropolygons there keeps its vertices; each of
-/// them moves the other side's vertex nearest it (in order) to its
-/// parameter, the other side's vertices between two of them go evenly
-/// between, and are snapped, once displaced, onto the segment joining them.
-void Seam(SeamSide a, SeamSide b, double lo, double hi) {
-  auto span = [&](const SeamSide& side, size_t* first, size_t* last) {
-    const std::vector<double>& t = side.Along();
-    const auto f = std::lower_bound(t.begin(), t.end(), lo), l = std::lower_bound(t.begin(), t.end(), hi);
-    if (f == t.end() || l == t.end() || *f != lo || *l != hi) return false;
-    *first = size_t(f - t.begin());
-    *last = size_t(l - t.begin());
-    return *last > *first;
-  };
+/// The vertices of a side's line at lo and hi, the ends of a shared
+/// stretch; false when it has none there.
+bool SeamSpan(const SeamSide& side, double lo, double hi, size_t* first, size_t* last) {
+  const std::vector<double>& t = side.Along();
+  const auto f = std::lower_bound(t.begin(), t.end(), lo), l = std::lower_bound(t.begin(), t.end(), hi);
+  if (f == t.end() || l == t.end() || *f != lo || *l != hi) return false;
+  *first = size_t(f - t.begin());
+  *last = size_t(l - t.begin());
+  return *last > *first;
+}
+
+/// Of two leaves' lines that meet over [lo, hi], the one with more
+/// micropolygons there, which moves onto the other's vertices (0: a, 1: b,
+/// either when they have as many: b); -1 when a line has no vertex at an end.
+int FinerSide(const SeamSide& a, const SeamSide& b, double lo, double hi) {
   size_t a0, a1, b0, b1;
-  if (!span(a, &a0, &a1) || !span(b, &b0, &b1)) return;
-  const bool aCoarser = a1 - a0 <= b1 - b0;
-  SeamSide& fine = aCoarser ? b : a;
-  const std::vector<double>& coarse = aCoarser ? a.Along() : b.Along();
-  const size_t c0 = aCoarser ? a0 : b0, count = aCoarser ? a1 - a0 : b1 - b0;
-  const size_t f0 = aCoarser ? b0 : a0, f1 = aCoarser ? b1 : a1;
+  if (!SeamSpan(a, lo, hi, &a0, &a1) || !SeamSpan(b, lo, hi, &b0, &b1)) return -1;
+  return a1 - a0 <= b1 - b0 ? 1 : 0;
+}
+
+/// Makes the finer line meet the coarser over [lo, hi]: each of the coarse
+/// side's vertices moves the fine side's vertex nearest it (in order) to
+/// its parameter, the fine side's vertices between two of them go evenly
+/// between, and are snapped, once displaced, onto the segment joining them.
+/// Writes the fine side's lattice and plan only.
+void Seam(const SeamSide& coarseSide, SeamSide fine, double lo, double hi) {
+  size_t c0, c1, f0, f1;
+  if (!SeamSpan(coarseSide, lo, hi, &c0, &c1) || !SeamSpan(fine, lo, hi, &f0, &f1)) return;
+  const std::vector<double>& coarse = coarseSide.Along();
   const std::vector<double>& own = fine.Along();
+  const size_t count = c1 - c0;
   // at[k]: the fine side's vertex that takes the coarse side's vertex k,
   // the nearest, after the one before and leaving one for each after.
-  std::vector<size_t> at(count + 1);
+  thread_local std::vector<size_t> at;  // per thread: a plan makes thousands of seams
+  at.resize(count + 1);
   at[0] = f0;
   at[count] = f1;
   size_t j = f0;
@@ -666,10 +686,15 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
 }
 
 void Dicer::SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
-                         std::vector<Piece>& out) {
+                      std::vector<Piece>& out) {
+  ++count_.splits;
+  SplitParts(piece, direction, keepRoot, eyeSplits, out);
+}
+
+void Dicer::SplitParts(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
+                       std::vector<Piece>& out) const {
   std::vector<std::unique_ptr<primitives::Primitive>> parts;
   piece.prim->Split(direction, parts);
-  ++count_.splits;
   for (size_t i = parts.size(); i-- > 0;) {
     if (!parts[i]) continue;
     Piece child;
@@ -839,7 +864,8 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   level.push_back(std::move(root));
   int splitsLeft = kEyeSplitBudget;
   std::vector<std::shared_ptr<const RootDensity>> measures;
-  std::vector<uint8_t> culledAt, spansAt;
+  std::vector<uint8_t> culledAt, spansAt, halve, allowed;
+  std::vector<std::vector<Piece>> halves;
   for (int depth = 0; !level.empty(); ++depth) {
     // The pieces of a level are bounded and measured in parallel (each
     // measure is of its piece alone), then decided on in order, so the
@@ -848,11 +874,34 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     measures.assign(level.size(), nullptr);
     culledAt.assign(level.size(), 0);
     spansAt.assign(level.size(), 0);
+    halve.assign(level.size(), 0);
+    allowed.assign(level.size(), 0);
+    halves.resize(level.size());
+    // Each piece's measure and, in front of the eye, whether it asks to be
+    // halved (its halves made here too, in parallel).
     auto measure = [&](size_t i) {
       const Bound3 b = WidenedBound(level[i]);
       culledAt[i] = Culled(b);
       spansAt[i] = !culledAt[i] && SpansEye(b);
-      if (!culledAt[i] && !spansAt[i]) measures[i] = MeasureRoot(level[i], false, rate, testGrids_.local());
+      halves[i].clear();
+      if (culledAt[i] || spansAt[i]) return;
+      const RootDensity& d = *(measures[i] = MeasureRoot(level[i], false, rate, testGrids_.local()));
+      const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(level[i].prim.get());
+      if (!surface) return;
+      const primitives::ParamRange& r = surface->Range();
+      const double nu = count(d.rawU * (r.u1 - r.u0)), nv = count(d.rawV * (r.v1 - r.v0));
+      // Halved while it asks for more than a grid, or while its rate
+      // varies so much across it that halving saves a good share.
+      const bool uneven = nu * nv >= kMinUnevenSplit && std::max(d.gainU, d.gainV) > kUnevenGain;
+      if ((nu * nv > s_.gridSize && std::max(nu, nv) >= 2.0) || uneven) {
+        const bool alongU = nu * nv > s_.gridSize ? nu >= nv : d.gainU >= d.gainV;
+        halve[i] = 1;
+        SplitParts(level[i], alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
+                   level[i].eyeSplits, halves[i]);
+        // A cut off its sides' lattices would leave a neighbour's vertex
+        // out: the piece then stays whole, larger than a grid.
+        allowed[i] = sides.Allow(halves[i], 0);
+      }
     };
     if (level.size() >= kParallelMeasure) {
       tbb::parallel_for(tbb::blocked_range<size_t>(0, level.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
@@ -861,6 +910,10 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     } else {
       for (size_t i = 0; i < level.size(); ++i) measure(i);
     }
+    next.reserve(2 * level.size());
+    leaves.reserve(leaves.size() + level.size());
+    spanning.reserve(leaves.capacity());
+    measured.reserve(leaves.capacity());
     for (size_t at = 0; at < level.size(); ++at) {
       Piece& p = level[at];
       if (culledAt[at]) {
@@ -877,22 +930,11 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       std::shared_ptr<const RootDensity> d = std::move(measures[at]);
       if (spans) d = MeasureRoot(p, true, kTestRate, testGrid_);
       if (!d) d = MeasureRoot(p, false, rate, testGrid_);
-      const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(p.prim.get());
-      if (!spans && surface && leaves.size() + level.size() + next.size() < kPlanPieces) {
-        const primitives::ParamRange& r = surface->Range();
-        const double nu = count(d->rawU * (r.u1 - r.u0)), nv = count(d->rawV * (r.v1 - r.v0));
-        // Halved while it asks for more than a grid, or while its rate
-        // varies so much across it that halving saves a good share.
-        const bool uneven = nu * nv >= kMinUnevenSplit && std::max(d->gainU, d->gainV) > kUnevenGain;
-        if ((nu * nv > s_.gridSize && std::max(nu, nv) >= 2.0) || uneven) {
-          const size_t first = next.size();
-          const bool alongU = nu * nv > s_.gridSize ? nu >= nv : d->gainU >= d->gainV;
-          SplitInto(p, alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
-                    p.eyeSplits, next);
-          if (sides.Allow(next, first)) continue;
-          // A cut off its sides' lattices would leave a neighbour's vertex
-          // out: the piece stays whole, larger than a grid.
-          next.resize(first);
+      if (halve[at] && leaves.size() + level.size() + next.size() < kPlanPieces) {
+        ++count_.splits;
+        if (allowed[at]) {
+          for (Piece& half : halves[at]) next.push_back(std::move(half));
+          continue;
         }
       }
       if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
@@ -1061,10 +1103,43 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   } else {
     for (size_t i = 0; i < leaves.size(); ++i) finish(i);
   }
-  for (const SharedEdge& e : edges)
+  // The seams: which side of each edge moves (reading the columns and rows
+  // alone), then, in parallel, each leaf's own in the order of its edges
+  // (a seam writes only its finer side).
+  auto sideA = [&](const SharedEdge& e) { return SeamSide{lattices[e.a].get(), plans[e.a].get(), e.alongU, true}; };
+  auto sideB = [&](const SharedEdge& e) { return SeamSide{lattices[e.b].get(), plans[e.b].get(), e.alongU, false}; };
+  std::vector<int8_t> finer(edges.size(), -1);
+  auto decide = [&](size_t k) {
+    const SharedEdge& e = edges[k];
     if (!spanning[e.a] && !spanning[e.b] && lattices[e.a] && lattices[e.b])
-      Seam({lattices[e.a].get(), plans[e.a].get(), e.alongU, true}, {lattices[e.b].get(), plans[e.b].get(), e.alongU, false},
-           e.lo, e.hi);
+      finer[k] = static_cast<int8_t>(FinerSide(sideA(e), sideB(e), e.lo, e.hi));
+  };
+  std::vector<size_t> firstSeam(leaves.size() + 1, 0), seamEdges;  // per leaf its edges as the finer side
+  for (size_t k = 0; k < edges.size(); ++k) {
+    decide(k);
+    if (finer[k] >= 0) ++firstSeam[(finer[k] ? edges[k].b : edges[k].a) + 1];
+  }
+  for (size_t i = 0; i < leaves.size(); ++i) firstSeam[i + 1] += firstSeam[i];
+  seamEdges.resize(firstSeam.back());
+  {
+    std::vector<size_t> fill(firstSeam.begin(), firstSeam.end() - 1);
+    for (size_t k = 0; k < edges.size(); ++k)
+      if (finer[k] >= 0) seamEdges[fill[finer[k] ? edges[k].b : edges[k].a]++] = k;
+  }
+  auto seamsOf = [&](size_t i) {
+    for (size_t s = firstSeam[i]; s < firstSeam[i + 1]; ++s) {
+      const SharedEdge& e = edges[seamEdges[s]];
+      if (finer[seamEdges[s]]) Seam(sideA(e), sideB(e), e.lo, e.hi);
+      else Seam(sideB(e), sideA(e), e.lo, e.hi);
+    }
+  };
+  if (leaves.size() >= kParallelMeasure) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t i = r.begin(); i != r.end(); ++i) seamsOf(i);
+    });
+  } else {
+    for (size_t i = 0; i < leaves.size(); ++i) seamsOf(i);
+  }
   for (size_t i = 0; i < leaves.size(); ++i) {
     if (!lattices[i]) continue;
     auto* surface = dynamic_cast<primitives::ParametricSurface*>(leaves[i].prim.get());
@@ -1072,6 +1147,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     plans[i]->lattice = std::move(lattices[i]);
     leaves[i].plan = std::move(plans[i]);
   }
+  stack.reserve(stack.size() + leaves.size());
   for (size_t i = leaves.size(); i-- > 0;) stack.push_back(std::move(leaves[i]));
 }
 

@@ -118,6 +118,9 @@ class Dicer {
   /// keep its dice density when `keepRoot`.
   void SplitInto(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
                  std::vector<Piece>& out);
+  /// The same without counting the split (thread-safe).
+  void SplitParts(const Piece& piece, primitives::SplitDirection direction, bool keepRoot, int eyeSplits,
+                  std::vector<Piece>& out) const;
   /// The dice density of a piece from a testRate x testRate test grid of it
   /// in raster space; `onScreenOnly`: from edges with both ends on (or near)
   /// the screen only, null when there is none.
