@@ -9,7 +9,6 @@
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 
 #include "primitives/parametric.h"
 
@@ -282,16 +281,17 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dic
     size_t leaf;
     double line;  // the side's own line
   };
-  // The edges along u, and along v (the two directions at once when there
-  // are many parts).
-  auto along = [&](const bool alongU, std::vector<SharedEdge>& out) {
+  std::vector<SharedEdge> out;
+  out.reserve(2 * dice.size());
+  std::vector<Side> sides;
+  sides.reserve(2 * dice.size());
+  // The edges along u, then those along v.
+  for (const bool alongU : {true, false}) {
     // Across a closed direction the sides ending at its end meet those
     // starting at its start.
     const bool closed = alongU ? closure.v : closure.u;
     const double first = alongU ? closure.range.v0 : closure.range.u0, last = alongU ? closure.range.v1 : closure.range.u1;
-    std::vector<Side> sides;
-    sides.reserve(2 * dice.size());
-    out.reserve(dice.size());
+    sides.clear();
     for (size_t i = 0; i < dice.size(); ++i) {
       if (!dice[i].surface) continue;
       const primitives::ParamRange& r = dice[i].surface->Range();
@@ -322,15 +322,7 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dic
       }
       at = end;
     }
-  };
-  std::vector<SharedEdge> out, alongV;
-  if (dice.size() >= kParallelMeasure) {
-    tbb::parallel_invoke([&] { along(true, out); }, [&] { along(false, alongV); });
-  } else {
-    along(true, out);
-    along(false, alongV);
   }
-  out.insert(out.end(), alongV.begin(), alongV.end());
   return out;
 }
 
@@ -910,8 +902,15 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     } else {
       for (size_t i = 0; i < level.size(); ++i) measure(i);
     }
-    next.reserve(2 * level.size());
-    leaves.reserve(leaves.size() + level.size());
+    {
+      size_t halfCount = 0, leafCount = 0;
+      for (size_t i = 0; i < level.size(); ++i) {
+        halfCount += halves[i].size();
+        leafCount += halve[i] ? 0 : 1;
+      }
+      next.reserve(halfCount);
+      leaves.reserve(leaves.size() + leafCount);
+    }
     spanning.reserve(leaves.capacity());
     measured.reserve(leaves.capacity());
     for (size_t at = 0; at < level.size(); ++at) {
@@ -946,6 +945,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     level.swap(next);
     next.clear();
   }
+  std::vector<std::vector<Piece>>().swap(halves);  // the last level's buffers, before the lattices are made
   // Each leaf dices at the counts its own measure asks: the parts near the
   // eye are far larger on screen than those far away, and one density for
   // all would be too coarse near or enormous far.
