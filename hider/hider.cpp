@@ -35,12 +35,6 @@ void Hider::Deliver(Bucket& bucket) {
   Write(std::move(block));
 }
 
-void Hider::DeliverBlock(PixelBlock& block) {
-  frame_.Expose(block);
-  PixelBlock copy = block;
-  Write(std::move(copy));
-}
-
 void Hider::Write(PixelBlock&& block) {
   {
     std::lock_guard<std::mutex> lock(queueMutex_);

@@ -38,9 +38,6 @@ class Hider {
   /// Resolves a filled bucket, applies exposure and hands it to every
   /// display. Thread-safe; the resolve runs outside the lock.
   void Deliver(Bucket& bucket);
-  /// Same for an already resolved block (exposure is applied here; the
-  /// block is left exposed).
-  void DeliverBlock(PixelBlock& block);
   /// Hands an exposed block to every display, taking it. Thread-safe, and
   /// never waits for another thread's writing (a display compresses as it
   /// writes): a block that arrives while one is written is queued, and the
