@@ -91,6 +91,19 @@ double TestGridTurning(const Grid& grid, bool alongU) {
   return rate > 1 ? most * rate / (rate - 1) : most;
 }
 
+/// Calls f(i) for every i < n: in parallel when there are at least
+/// kParallelMeasure (each call independent of the others), else in order.
+template <class F>
+void ForEachPart(size_t n, F f) {
+  if (n < kParallelMeasure) {
+    for (size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) f(i);
+  });
+}
+
 /// The smallest power of two >= x (x >= 1).
 double PowerOfTwoAtLeast(double x) {
   double p = 1.0;
@@ -895,13 +908,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
         allowed[i] = sides.Allow(halves[i], 0);
       }
     };
-    if (level.size() >= kParallelMeasure) {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, level.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t i = r.begin(); i != r.end(); ++i) measure(i);
-      });
-    } else {
-      for (size_t i = 0; i < level.size(); ++i) measure(i);
-    }
+    ForEachPart(level.size(), measure);
     {
       size_t halfCount = 0, leafCount = 0;
       for (size_t i = 0; i < level.size(); ++i) {
@@ -1096,28 +1103,19 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     lattices[i] = std::move(lattice);
     plans[i] = std::move(plan);
   };
-  if (leaves.size() >= kParallelMeasure) {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i != r.end(); ++i) finish(i);
-    });
-  } else {
-    for (size_t i = 0; i < leaves.size(); ++i) finish(i);
-  }
+  ForEachPart(leaves.size(), finish);
   // The seams: which side of each edge moves (reading the columns and rows
   // alone), then, in parallel, each leaf's own in the order of its edges
   // (a seam writes only its finer side).
   auto sideA = [&](const SharedEdge& e) { return SeamSide{lattices[e.a].get(), plans[e.a].get(), e.alongU, true}; };
   auto sideB = [&](const SharedEdge& e) { return SeamSide{lattices[e.b].get(), plans[e.b].get(), e.alongU, false}; };
   std::vector<int8_t> finer(edges.size(), -1);
-  auto decide = [&](size_t k) {
-    const SharedEdge& e = edges[k];
-    if (!spanning[e.a] && !spanning[e.b] && lattices[e.a] && lattices[e.b])
-      finer[k] = static_cast<int8_t>(FinerSide(sideA(e), sideB(e), e.lo, e.hi));
-  };
   std::vector<size_t> firstSeam(leaves.size() + 1, 0), seamEdges;  // per leaf its edges as the finer side
   for (size_t k = 0; k < edges.size(); ++k) {
-    decide(k);
-    if (finer[k] >= 0) ++firstSeam[(finer[k] ? edges[k].b : edges[k].a) + 1];
+    const SharedEdge& e = edges[k];
+    if (spanning[e.a] || spanning[e.b] || !lattices[e.a] || !lattices[e.b]) continue;
+    finer[k] = static_cast<int8_t>(FinerSide(sideA(e), sideB(e), e.lo, e.hi));
+    if (finer[k] >= 0) ++firstSeam[(finer[k] ? e.b : e.a) + 1];
   }
   for (size_t i = 0; i < leaves.size(); ++i) firstSeam[i + 1] += firstSeam[i];
   seamEdges.resize(firstSeam.back());
@@ -1133,13 +1131,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       else Seam(sideB(e), sideA(e), e.lo, e.hi);
     }
   };
-  if (leaves.size() >= kParallelMeasure) {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t i = r.begin(); i != r.end(); ++i) seamsOf(i);
-    });
-  } else {
-    for (size_t i = 0; i < leaves.size(); ++i) seamsOf(i);
-  }
+  ForEachPart(leaves.size(), seamsOf);
   for (size_t i = 0; i < leaves.size(); ++i) {
     if (!lattices[i]) continue;
     auto* surface = dynamic_cast<primitives::ParametricSurface*>(leaves[i].prim.get());
