@@ -849,7 +849,10 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
         out.actual = RangeOf(x0, y0, x1, y1);
         if (!piece.spansEye) {
           measuredMicropolygons_ += static_cast<uint64_t>(nu) * static_cast<uint64_t>(nv);
-          calledFor1024_ += static_cast<uint64_t>(1024.0 * RasterArea(*storage) / piece.info->shadingRate);
+          // (A grid stretched to huge raster areas counts at most 2^62: the
+          // conversion of a larger double is undefined.)
+          const double calledFor = 1024.0 * RasterArea(*storage) / piece.info->shadingRate;
+          calledFor1024_ += calledFor >= 0.0 ? static_cast<uint64_t>(std::min(calledFor, 0x1p62)) : 0;
         }
         DroppedMicropolygons dropped;
         if (piece.info->oneSided) DropBackfacing(grid, perspective_, dropped);
