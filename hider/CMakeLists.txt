@@ -1,6 +1,7 @@
 # The stochastic hider: sampling, visibility, pixel filters, displays.
 add_library(hider
   bucket.cpp
+  bucket_blur.cpp
   display.cpp
   filter.cpp
   frame.cpp
@@ -24,5 +25,5 @@ endif()
 # (inlining and unrolling there: the hider's sampling benchmarks 7-15%
 # faster); FP semantics as at -O2 (no -ffast-math, no -march), so images
 # are bit-identical.
-set_source_files_properties(bucket.cpp PROPERTIES
+set_source_files_properties(bucket.cpp bucket_blur.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O3>")

@@ -46,6 +46,20 @@
 // them, and ties keep the first inserted. Stats().samplesTested and
 // samplesHit count only the samples of chunks not skipped.
 //
+// Motion blur and depth of field. A sample also has a time (stratified over
+// the pixel's samples, shuffled against position) and a lens position
+// (stratified over the unit square, shuffled against both, mapped to the
+// unit disk by the concentric map); PixelSampler::Generate makes them,
+// and a bucket computes them only when a grid moves (ShadedGrid::Moving)
+// or the frame has depth of field (FrameOptions::DepthOfField). Such a
+// grid takes InsertBlurred: a micropolygon's bound is the union of its
+// vertices over the motion keys, grown by their largest circle of
+// confusion; each sample inside it sees the four vertices interpolated to
+// its time and moved by its lens offset, and then the same exact test as
+// above (canonical edges, the same tie rule, depth by barycentrics), set
+// up per sample. A grid that stands still in a frame without depth of
+// field never reaches that path: static images keep their bits.
+//
 // Filtering. Resolve visits, for each pixel, only the strata of its
 // neighbour pixels that hold a sample inside the filter's support somewhere
 // in the bucket (the other samples' weights are exactly 0, so the sums come
@@ -141,6 +155,18 @@ class Bucket {
   /// Insert's body; kMasked: the grid has a trim mask, tested per covered sample.
   template <bool kMasked>
   void InsertGrid(const ShadedGrid& grid);
+  /// Insert for a grid that moves or a frame with depth of field (see
+  /// "Motion blur and depth of field" above); points grids included.
+  void InsertBlurred(const ShadedGrid& grid);
+  void InsertBlurredPoints(const ShadedGrid& grid);
+  /// The strata columns [*c0, *c1] and rows [*r0, *r1] whose samples may
+  /// lie in the raster bound [xmin, xmax] x [ymin, ymax] (which meets the
+  /// sample region).
+  void StrataRange(float xmin, float xmax, float ymin, float ymax, int* c0, int* c1, int* r0, int* r1) const;
+  /// Computes the samples' times and lens positions, once per Reset.
+  void MaterializeBlur();
+  /// Records a covered sample s at depth z with values val (stride_ floats).
+  void Store(std::size_t s, float z, const float* val, bool opaque, bool matte);
   const Frame& frame_;
   int bx_ = 0, by_ = 0;
   PixelRect pixels_, samplePixels_;
@@ -157,6 +183,8 @@ class Bucket {
   std::vector<float> listData_;
   std::uint32_t seq_ = 0;
   bool materialized_ = false;
+  bool blurMaterialized_ = false;
+  std::vector<float> sampleTime_, sampleLensU_, sampleLensV_;  // MaterializeBlur: per sample
   bool anyTransparent_ = false;
   // Resolve scratch: per-sample r g b a aovs, and nearest depth.
   std::vector<float> sampleOut_, sampleDepth_;

@@ -43,6 +43,16 @@ struct FrameOptions {
   std::vector<AovChannel> aovs;    ///< AOVs carried to the displays
   float gain = 1.0f;               ///< Exposure
   float gamma = 1.0f;
+  /// DepthOfField as a thin lens at the eye: seen through lens position
+  /// (lu, lv) in the unit disk, a point at camera depth z moves in raster
+  /// space by (lu * lensX, lv * lensY) * (1/z - 1/focalDistance), so its
+  /// circle of confusion has raster radius |lensX * (1/z - 1/focalDistance)|
+  /// (lensX = lens radius times raster pixels per unit of x/z). Zero lensX
+  /// and lensY: a pinhole (no depth of field).
+  float lensX = 0.0f, lensY = 0.0f;
+  float invFocalDistance = 0.0f;
+  /// True when the frame has depth of field.
+  bool DepthOfField() const { return lensX != 0.0f || lensY != 0.0f; }
 };
 
 /// The pixels a bucket resolved: `channels` floats per pixel, interleaved,

@@ -14,6 +14,10 @@ void ShadedGridStorage::Resize(int nuIn, int nvIn) {
     oi[c].assign(n, 1.0f);
   }
   radius.clear();
+  keyTimes.clear();
+  keyX.clear();
+  keyY.clear();
+  keyZ.clear();
   for (auto& aov : aovData) aov.second.assign(n * std::size_t(aovComponents[&aov - aovData.data()]), 0.0f);
 }
 
@@ -56,6 +60,15 @@ ShadedGrid ShadedGridStorage::View() const {
     g.mask = mask.get();
     g.maskU = maskU.data();
     g.maskV = maskV.data();
+  }
+  const std::size_t keys = keyTimes.size();
+  if (keys >= 2 && keyX.size() == keys * g.VertexCount() && keyY.size() == keyX.size() &&
+      keyZ.size() == keyX.size()) {
+    g.motionKeys = int(keys);
+    g.keyTimes = keyTimes.data();
+    g.keyX = keyX.data();
+    g.keyY = keyY.data();
+    g.keyZ = keyZ.data();
   }
   return g;
 }

@@ -52,7 +52,20 @@ struct ShadedGrid {
   const reyes::SampleMask* mask = nullptr;
   const float* maskU = nullptr;  ///< surface u per vertex (with mask)
   const float* maskV = nullptr;  ///< surface v per vertex (with mask)
+  /// Motion blur. 0: the grid stands still at x, y, z. Else (>= 2) the
+  /// raster position and depth of every vertex at each of motionKeys times
+  /// keyTimes[0] = 0 < ... < keyTimes[motionKeys - 1] = 1 across the
+  /// shutter: key q of vertex k at keyX[q * VertexCount() + k] (likewise
+  /// keyY, keyZ; key 0 is x, y, z). A sample at time t sees every vertex
+  /// interpolated linearly between the keys either side of t.
+  int motionKeys = 0;
+  const float* keyTimes = nullptr;
+  const float* keyX = nullptr;
+  const float* keyY = nullptr;
+  const float* keyZ = nullptr;
 
+  /// True when the grid moves during the shutter.
+  bool Moving() const { return motionKeys >= 2 && keyTimes && keyX && keyY && keyZ; }
   /// Number of vertices, (nu+1)*(nv+1).
   std::size_t VertexCount() const { return std::size_t(nu + 1) * std::size_t(nv + 1); }
 };
@@ -71,6 +84,9 @@ struct ShadedGridStorage {
   std::vector<float> radius;
   std::shared_ptr<const reyes::SampleMask> mask;  ///< null, or the trim test (see ShadedGrid)
   std::vector<float> maskU, maskV;                ///< with mask: surface u, v per vertex
+  /// Motion blur (see ShadedGrid::motionKeys): empty when the grid stands
+  /// still; else the key times and keyTimes.size() planes of x, y, z each.
+  std::vector<float> keyTimes, keyX, keyY, keyZ;
 
   /// Sizes every plane for nu x nv micropolygons (colour 0, opacity 1);
   /// empties radius.

@@ -1,4 +1,5 @@
 add_executable(hider_test
+  blur_test.cpp
   composite_test.cpp
   coverage_test.cpp
   display_test.cpp
