@@ -148,13 +148,18 @@ struct Motion {
     return true;
   }
 
-  // Vertices v[0, count) at shutter time t seen through lens offset
-  // (lu, lv) in the unit disk: raster X, Y and depth Z.
-  void At(const int* v, int count, float t, float lu, float lv, float* X, float* Y, float* Z) const {
+  // Where shutter time t lies between the keys: the key before it and the
+  // weight of the key after (0 and 0 when the grid stands still).
+  void Segment(float t, int* q, float* w) const {
+    *q = 0;
+    *w = 0.0f;
+    if (keys > 1) KeySegment(times, keys, t, q, w);
+  }
+
+  // Vertices v[0, count) at segment (q, w) (Segment) seen through lens
+  // offset (lu, lv) in the unit disk: raster X, Y and depth Z.
+  void At(const int* v, int count, int q, float w, float lu, float lv, float* X, float* Y, float* Z) const {
     if (keys > 1) {
-      int q;
-      float w;
-      KeySegment(times, keys, t, &q, &w);
       const std::size_t a = std::size_t(q) * n, b = a + n;
       for (int i = 0; i < count; ++i) {
         const std::size_t k = std::size_t(v[i]);
@@ -177,6 +182,64 @@ struct Motion {
         Y[i] += ov * f;
       }
     }
+  }
+
+  // A cheap, conservative first test of a sample against vertices v[0,
+  // count): their bound at each key (and the range of 1/fd - 1/z over the
+  // keys), from which the bound at a sample's time through its lens
+  // follows without moving a vertex.
+  struct Reach {
+    static constexpr int kInlineKeys = 8;
+    float inlineBounds[4 * kInlineKeys];
+    std::vector<float> heapBounds;
+    float* bounds = inlineBounds;  // per key: x0 x1 y0 y1
+    float fmin = 0.0f, fmax = 0.0f;
+  };
+  void SetReach(const int* v, int count, Reach& r) const {
+    if (keys > Reach::kInlineKeys) {
+      r.heapBounds.resize(std::size_t(4 * keys));
+      r.bounds = r.heapBounds.data();
+    }
+    r.fmin = kInfinity;
+    r.fmax = -kInfinity;
+    for (int q = 0; q < keys; ++q) {
+      float* b = r.bounds + 4 * q;
+      b[0] = b[2] = kInfinity;
+      b[1] = b[3] = -kInfinity;
+      for (int i = 0; i < count; ++i) {
+        const std::size_t at = std::size_t(q) * n + std::size_t(v[i]);
+        b[0] = std::min(b[0], x[at]);
+        b[1] = std::max(b[1], x[at]);
+        b[2] = std::min(b[2], y[at]);
+        b[3] = std::max(b[3], y[at]);
+        const float f = invFocus - 1.0f / z[at];
+        r.fmin = std::min(r.fmin, f);
+        r.fmax = std::max(r.fmax, f);
+      }
+    }
+  }
+  // False when the vertices cannot reach (sx, sy) at segment (q, w)
+  // through lens (lu, lv), grown by `grow`: their bound at that time (the
+  // keys' bounds interpolated: each vertex moves linearly between them)
+  // shifted by every lens offset their depths allow.
+  bool MayReach(const Reach& r, int q, float w, float lu, float lv, float grow, float sx, float sy) const {
+    const float* a = r.bounds + 4 * q;
+    float b[4] = {a[0], a[1], a[2], a[3]};
+    if (keys > 1) {
+      const float* c = a + 4;
+      for (int k = 0; k < 4; ++k) b[k] += w * (c[k] - a[k]);
+    }
+    if (dof) {
+      const float ou = lu * lensX, ov = lv * lensY;
+      b[0] += std::min(ou * r.fmin, ou * r.fmax);
+      b[1] += std::max(ou * r.fmin, ou * r.fmax);
+      b[2] += std::min(ov * r.fmin, ov * r.fmax);
+      b[3] += std::max(ov * r.fmin, ov * r.fmax);
+    }
+    // A margin for the rounding of the interpolations and offsets.
+    const float mx = grow + 1e-3f + 1e-5f * (std::abs(b[0]) + std::abs(b[1]));
+    const float my = grow + 1e-3f + 1e-5f * (std::abs(b[2]) + std::abs(b[3]));
+    return sx >= b[0] - mx && sx <= b[1] + mx && sy >= b[2] - my && sy <= b[3] + my;
   }
 };
 
@@ -244,6 +307,7 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
   // Triangle 0 reads edges 1, 4, 0 (opposite its vertices), triangle 1 edges 2, 3, 4.
   static constexpr int kTriEdges[2][3] = {{1, 4, 0}, {2, 3, 4}};
   double ev[5][kChunk];
+  Motion::Reach reach;
   for (int j = 0; j < grid.nv; ++j) {
     for (int i = 0; i < grid.nu; ++i) {
       const int k00 = j * rowStride + i;
@@ -270,14 +334,20 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
             if (!(grid.oi[ch][corner[v]] >= thr[ch])) opaque = false;
       }
       bool any = false;
+      motion.SetReach(corner, 4, reach);
       for (int r = r0; r <= r1; ++r) {
         for (int c = c0; c <= c1; ++c) {
           const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
           const float sx = sampleX_[s], sy = sampleY_[s];
           if (sx < xmin || sx > xmax || sy < ymin || sy > ymax) continue;
+          int q;
+          float w;
+          motion.Segment(sampleTime_[s], &q, &w);
+          const float lu = sampleLensU_[s], lv = sampleLensV_[s];
+          if (!motion.MayReach(reach, q, w, lu, lv, 0.0f, sx, sy)) continue;
           // The four vertices at the sample's time, through its lens.
           float X[4], Y[4], Z[4];
-          motion.At(corner, 4, sampleTime_[s], sampleLensU_[s], sampleLensV_[s], X, Y, Z);
+          motion.At(corner, 4, q, w, lu, lv, X, Y, Z);
           if (sx < std::min(std::min(X[0], X[1]), std::min(X[2], X[3])) ||
               sx > std::max(std::max(X[0], X[1]), std::max(X[2], X[3])) ||
               sy < std::min(std::min(Y[0], Y[1]), std::min(Y[2], Y[3])) ||
@@ -340,6 +410,7 @@ void Bucket::InsertBlurredPoints(const ShadedGrid& grid) {
   const float* thr = opt.opacityThreshold;
   std::vector<float> val(static_cast<std::size_t>(stride_));
   std::uint64_t tested = 0, hits = 0, disks = 0;
+  Motion::Reach reach;
   for (std::size_t k = 0; k < n; ++k) {
     const float radius = grid.radius[k];
     if (!(radius > 0.0f) || !std::isfinite(radius)) continue;
@@ -357,11 +428,17 @@ void Bucket::InsertBlurredPoints(const ShadedGrid& grid) {
       if (!(val[std::size_t(3 + ch)] >= thr[ch])) opaque = false;
     const double rr = double(radius) * double(radius);
     bool any = false;
+    motion.SetReach(&vertex, 1, reach);
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
         const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
+        int q;
+        float w;
+        motion.Segment(sampleTime_[s], &q, &w);
+        const float lu = sampleLensU_[s], lv = sampleLensV_[s];
+        if (!motion.MayReach(reach, q, w, lu, lv, radius, sampleX_[s], sampleY_[s])) continue;
         float cx, cy, cz;
-        motion.At(&vertex, 1, sampleTime_[s], sampleLensU_[s], sampleLensV_[s], &cx, &cy, &cz);
+        motion.At(&vertex, 1, q, w, lu, lv, &cx, &cy, &cz);
         ++tested;
         const double dx = double(sampleX_[s]) - double(cx), dy = double(sampleY_[s]) - double(cy);
         if (!(dx * dx + dy * dy < rr)) continue;

@@ -260,13 +260,16 @@ class Context::Impl {
   /// parses but does not render (nothing when IsRendered(id)).
   void CountIfNotRendered(RequestId id, const rib::Location& loc,
                           const std::string& rendered = "") {
-    if (IsRendered(id)) return;
+    if (!IsRendered(id)) CountNotRendered(Name(id), loc, rendered);
+  }
+  /// Counts a request the next render parses but does not render, under `what`.
+  void CountNotRendered(const std::string& what, const rib::Location& loc, const std::string& rendered = "") {
     for (NotRendered& n : skipped_)
-      if (n.what == rib::RequestName(id)) {
+      if (n.what == what) {
         ++n.count;
         return;
       }
-    skipped_.push_back({Name(id), 1, loc, rendered});
+    skipped_.push_back({what, 1, loc, rendered});
   }
   static RequestPtr Share(const Request& r, const RequestPtr* shared) {
     return shared ? *shared : std::make_shared<const Request>(r);
@@ -439,8 +442,6 @@ void Context::Impl::FinishMotion() {
     Dispatch(first, &motion.requests.front());
     return;
   }
-  CountIfNotRendered(RequestId::MotionBegin, motion.loc,
-                     "no motion blur: each block renders its first time's key");
   if (allTransforms) {
     const MovingTransform& base = transform_;
     bool baseMatches = base.IsMoving() && base.keys.size() == count;
@@ -459,6 +460,8 @@ void Context::Impl::FinishMotion() {
     return;
   }
   if (allGeometry && allSame) {
+    CountNotRendered("MotionBegin around geometry (deformation blur)", motion.loc,
+                     "each block renders its first time's key");
     AddPrimitive(motion.requests, motion.times, first);
     return;
   }
@@ -582,9 +585,9 @@ void Context::Impl::WorldEnd(const Request& r) {
   PopTop();
   const Options& o = scene_->options;
   if (o.imager) CountIfNotRendered(RequestId::Imager, o.imager->loc);
-  if (std::isfinite(o.fStop))
-    CountIfNotRendered(RequestId::DepthOfField, o.depthOfFieldLoc,
-                       "a pinhole camera: everything is in focus");
+  if (std::isfinite(o.fStop) && o.projection != ProjectionKind::Perspective)
+    CountNotRendered("DepthOfField with an orthographic camera", o.depthOfFieldLoc,
+                     "a thin lens needs a perspective projection; everything is in focus");
   for (const NotRendered& n : skipped_) sink_.Warning(n.first, n.Message());
   scene_->notRendered = std::move(skipped_);
   skipped_.clear();

@@ -41,8 +41,6 @@ std::string NotRendered::Message() const {
 bool IsRendered(rib::RequestId id) {
   using rib::RequestId;
   switch (id) {
-    case RequestId::MotionBegin:
-    case RequestId::DepthOfField:
     case RequestId::Interior:
     case RequestId::Exterior:
     case RequestId::Deformation:

@@ -69,9 +69,8 @@ struct Scene {
 };
 
 /// Whether the renderer renders what requests of this kind ask for: false
-/// for the geometry no primitive family makes (primitives::MakesPrimitive),
-/// MotionBegin (no motion blur), DepthOfField (a pinhole camera), and
-/// Interior, Exterior, Deformation and Imager (their shaders never run);
+/// for the geometry no primitive family makes (primitives::MakesPrimitive)
+/// and Interior, Exterior, Deformation and Imager (their shaders never run);
 /// true for every other request. A change that renders one of these makes
 /// this say so, and the warning about it goes.
 bool IsRendered(rib::RequestId id);

@@ -440,14 +440,25 @@ bool Dicer::Culled(const Bound3& b) const {
       if (glm::dot(p - plane.point, plane.normal) <= 0.0) allOut = false;
     if (allOut) return true;
   }
-  // The frustum as four half-spaces in homogeneous raster coordinates.
+  // The frustum as four half-spaces in homogeneous raster coordinates;
+  // with depth of field, the region grown by the largest circle of
+  // confusion of the bound's depth range (blur reaches in from outside),
+  // and no side test for a bound reaching the eye (its blur is unbounded).
+  double gx = 0.0, gy = 0.0;
+  if (s_.lensX != 0.0 || s_.lensY != 0.0) {
+    if (!(b.min.z > s_.eyeEpsilon)) return false;
+    const double coc = std::max(std::abs(s_.invFocus - 1.0 / b.min.z), std::abs(s_.invFocus - 1.0 / b.max.z));
+    gx = std::abs(s_.lensX) * coc;
+    gy = std::abs(s_.lensY) * coc;
+  }
+  const double rx0 = s_.regionX0 - gx, rx1 = s_.regionX1 + gx, ry0 = s_.regionY0 - gy, ry1 = s_.regionY1 + gy;
   int outside[4] = {0, 0, 0, 0};
   for (const Vec3& p : corners) {
     Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
-    if (h.x - s_.regionX0 * h.w < 0.0) ++outside[0];
-    if (s_.regionX1 * h.w - h.x < 0.0) ++outside[1];
-    if (h.y - s_.regionY0 * h.w < 0.0) ++outside[2];
-    if (s_.regionY1 * h.w - h.y < 0.0) ++outside[3];
+    if (h.x - rx0 * h.w < 0.0) ++outside[0];
+    if (rx1 * h.w - h.x < 0.0) ++outside[1];
+    if (h.y - ry0 * h.w < 0.0) ++outside[2];
+    if (ry1 * h.w - h.y < 0.0) ++outside[3];
   }
   for (int side = 0; side < 4; ++side)
     if (outside[side] == 8) return true;
@@ -467,6 +478,15 @@ bool Dicer::RasterBound(const Bound3& b, double* x0, double* y0, double* x1, dou
     *x1 = std::max(*x1, x);
     *y1 = std::max(*y1, y);
   }
+  if (s_.lensX != 0.0 || s_.lensY != 0.0) {
+    // |1/fd - 1/z| is largest at one end of the depth range (both ends lie
+    // in front of the eye here).
+    const double coc = std::max(std::abs(s_.invFocus - 1.0 / b.min.z), std::abs(s_.invFocus - 1.0 / b.max.z));
+    *x0 -= std::abs(s_.lensX) * coc;
+    *x1 += std::abs(s_.lensX) * coc;
+    *y0 -= std::abs(s_.lensY) * coc;
+    *y1 += std::abs(s_.lensY) * coc;
+  }
   return std::isfinite(*x0 + *y0 + *x1 + *y1);
 }
 
@@ -476,6 +496,15 @@ Bound3 Dicer::WidenedBound(const Piece& piece) const {
   if (r > 0.0 && !b.IsEmpty()) {
     b.min -= Vec3(r);
     b.max += Vec3(r);
+  }
+  const std::vector<Matrix4>& keys = piece.info->keyFromOpen;
+  if (keys.size() > 1 && !b.IsEmpty()) {
+    Bound3 moved = b;
+    for (size_t q = 1; q < keys.size(); ++q)
+      for (int c = 0; c < 8; ++c)
+        moved.Extend(keys[q].TransformPoint(
+            Vec3(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z)));
+    b = moved;
   }
   return b;
 }

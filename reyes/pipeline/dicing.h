@@ -75,6 +75,9 @@ struct DiceScreen {
   double imagePixels = 1.0;
   int gridSize = 256;
   std::vector<ClippingPlane> clippingPlanes;
+  /// DepthOfField (hider::FrameOptions::lensX, lensY, invFocalDistance):
+  /// raster bounds grow by the circle of confusion of their depth range.
+  double lensX = 0, lensY = 0, invFocus = 0;
 };
 
 /// The dicing policy of one render's geometry step (one at a time: it keeps
@@ -83,12 +86,15 @@ class Dicer {
  public:
   Dicer(DiceScreen screen, DiceCounters& counts) : s_(std::move(screen)), count_(counts) {}
 
-  /// The piece's camera-space bound widened by its displacement bound.
+  /// The piece's camera-space bound widened by its displacement bound; for
+  /// a primitive that moves, the union over its motion keys (the motion is
+  /// linear between them, so this holds it over the whole shutter).
   Bound3 WidenedBound(const Piece& piece) const;
   /// Outside the view, the clipping range or a clipping plane.
   bool Culled(const Bound3& b) const;
   bool SpansEye(const Bound3& b) const { return s_.perspective && b.min.z < s_.eyeEpsilon; }
-  /// The raster rectangle of a bound in front of the eye; false if not.
+  /// The raster rectangle of a bound in front of the eye, grown by the
+  /// circle of confusion of its depth range (depth of field); false if not.
   bool RasterBound(const Bound3& b, double* x0, double* y0, double* x1, double* y1) const;
 
   /// Before a piece is placed on screen: plans a parametric root (or a face

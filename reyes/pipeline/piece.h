@@ -31,6 +31,14 @@ struct RecordInfo {
   GridFields fields;
   PrimitiveShading shading;  ///< the SL shaders; a null surface means fallback shading
   bool runShaders = false;   ///< some shader of the primitive runs
+  /// Motion blur: per motion key, its time across the shutter (0 at open,
+  /// 1 at close, increasing) and the transform from camera space at
+  /// shutter open to camera space then (identity first). Empty when the
+  /// primitive stands still while the shutter is open. Diced and shaded at
+  /// shutter open, a grid's vertices at key q are its shaded P times
+  /// keyFromOpen[q].
+  std::vector<float> keyTimes;
+  std::vector<Matrix4> keyFromOpen;
 };
 
 /// A value per test interval of a measure (at most kMax of them), held in

@@ -212,6 +212,22 @@ void DropBackfacing(const Grid& grid, bool perspective, DroppedMicropolygons& ou
     }
 }
 
+/// Flags the micropolygons of an nu x nv grid that touch a vertex flagged
+/// in `bad` ((nu+1)*(nv+1) flags).
+void DropTouching(const std::vector<uint8_t>& bad, int nu, int nv, DroppedMicropolygons& out) {
+  const int row = nu + 1;
+  out.drop.resize(static_cast<size_t>(nu) * static_cast<size_t>(nv), 0);
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      uint8_t& d = out.drop[static_cast<size_t>(j * nu + i)];
+      if (!d && (bad[static_cast<size_t>(j * row + i)] || bad[static_cast<size_t>(j * row + i + 1)] ||
+                 bad[static_cast<size_t>((j + 1) * row + i)] || bad[static_cast<size_t>((j + 1) * row + i + 1)])) {
+        d = 1;
+        ++out.count;
+      }
+    }
+}
+
 /// A grid spanning the eye plane: flags the micropolygons with a vertex on or
 /// behind it (z <= eyeEpsilon), which cannot be projected.
 void DropBehindEye(const Grid& grid, double eyeEpsilon, DroppedMicropolygons& out) {
@@ -219,17 +235,22 @@ void DropBehindEye(const Grid& grid, double eyeEpsilon, DroppedMicropolygons& ou
   if (grid.P.size() < 3 * n) return;
   std::vector<uint8_t> behind(n);
   for (size_t k = 0; k < n; ++k) behind[k] = !(grid.P[2 * n + k] > eyeEpsilon);
-  const int row = grid.nu + 1;
-  out.drop.resize(static_cast<size_t>(grid.nu) * static_cast<size_t>(grid.nv), 0);
-  for (int j = 0; j < grid.nv; ++j)
-    for (int i = 0; i < grid.nu; ++i) {
-      uint8_t& d = out.drop[static_cast<size_t>(j * grid.nu + i)];
-      if (!d && (behind[j * row + i] || behind[j * row + i + 1] || behind[(j + 1) * row + i] ||
-                 behind[(j + 1) * row + i + 1])) {
-        d = 1;
-        ++out.count;
+  DropTouching(behind, grid.nu, grid.nv, out);
+}
+
+/// Whether each vertex of a moving grid reaches the eye plane (depth <=
+/// eyeEpsilon) at one of its motion keys; empty when none does.
+std::vector<uint8_t> KeysBehindEye(const hider::ShadedGridStorage& shaded, double eyeEpsilon) {
+  const size_t n = shaded.x.size(), keys = shaded.keyTimes.size();
+  std::vector<uint8_t> behind;
+  if (keys < 2 || shaded.keyZ.size() != keys * n) return behind;
+  for (size_t q = 1; q < keys; ++q)
+    for (size_t k = 0; k < n; ++k)
+      if (!(shaded.keyZ[q * n + k] > eyeEpsilon)) {
+        behind.resize(n, 0);
+        behind[k] = 1;
       }
-    }
+  return behind;
 }
 
 /// Flags the micropolygons with a vertex whose colour, opacity or raster
@@ -254,17 +275,7 @@ uint64_t DropNonFinite(const hider::ShadedGridStorage& shaded, DroppedMicropolyg
     }
   }
   if (points == 0) return 0;
-  const int nu = shaded.nu, nv = shaded.nv, row = nu + 1;
-  out.drop.resize(static_cast<size_t>(nu) * static_cast<size_t>(nv), 0);
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      uint8_t& d = out.drop[static_cast<size_t>(j * nu + i)];
-      if (!d && (bad[static_cast<size_t>(j * row + i)] || bad[static_cast<size_t>(j * row + i + 1)] ||
-                 bad[static_cast<size_t>((j + 1) * row + i)] || bad[static_cast<size_t>((j + 1) * row + i + 1)])) {
-        d = 1;
-        ++out.count;
-      }
-    }
+  DropTouching(bad, shaded.nu, shaded.nv, out);
   return points;
 }
 
@@ -298,6 +309,13 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hide
         part->maskV.resize(part->x.size());
       }
       const int width = end - i + 1;
+      const size_t keys = shaded.keyTimes.size();
+      if (keys >= 2) {
+        part->keyTimes = shaded.keyTimes;
+        part->keyX.resize(keys * part->x.size());
+        part->keyY.resize(keys * part->x.size());
+        part->keyZ.resize(keys * part->x.size());
+      }
       for (int r = 0; r < 2; ++r)
         for (int c = 0; c < width; ++c) {
           const size_t from = static_cast<size_t>((j + r) * row + i + c);
@@ -305,6 +323,11 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hide
           part->x[to] = shaded.x[from];
           part->y[to] = shaded.y[from];
           part->z[to] = shaded.z[from];
+          for (size_t q = 0; q < keys && keys >= 2; ++q) {
+            part->keyX[q * part->x.size() + to] = shaded.keyX[q * n + from];
+            part->keyY[q * part->x.size() + to] = shaded.keyY[q * n + from];
+            part->keyZ[q * part->x.size() + to] = shaded.keyZ[q * n + from];
+          }
           if (masked) {
             part->maskU[to] = shaded.maskU[from];
             part->maskV[to] = shaded.maskV[from];
@@ -326,14 +349,17 @@ std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hide
 }
 
 /// A points grid: the disks that cannot be drawn get radius 0 (cover
-/// nothing): behind the eye plane (perspective, z <= eyeEpsilon), or with a
+/// nothing): behind the eye plane (perspective, z <= eyeEpsilon, at shutter
+/// open or at a motion key), or with a
 /// non-finite position, radius, colour or opacity. Returns how many had a
 /// non-finite value.
 uint64_t DropPoints(const Grid& grid, double eyeEpsilon, bool perspective, hider::ShadedGridStorage& shaded) {
   const size_t n = shaded.x.size();
   uint64_t bad = 0;
+  const std::vector<uint8_t> movesBehind = perspective ? KeysBehindEye(shaded, eyeEpsilon) : std::vector<uint8_t>();
   for (size_t k = 0; k < n && k < shaded.radius.size(); ++k) {
-    if (perspective && grid.P.size() >= 3 * n && !(grid.P[2 * n + k] > eyeEpsilon)) {
+    if (perspective && grid.P.size() >= 3 * n &&
+        (!(grid.P[2 * n + k] > eyeEpsilon) || (!movesBehind.empty() && movesBehind[k]))) {
       shaded.radius[k] = 0.0f;
       continue;
     }
@@ -385,7 +411,46 @@ void FrontRasterBound(const Grid& grid, const hider::ShadedGridStorage& shaded, 
   }
 }
 
+/// Depth of field: grows the raster bound of a projected grid by the
+/// largest circle of confusion of its vertices in front of the eye (at
+/// every motion key).
+void GrowByLens(const hider::FrameOptions& fo, const hider::ShadedGridStorage& shaded, double eyeEpsilon,
+                float* x0, float* y0, float* x1, float* y1) {
+  double coc = 0.0;
+  auto reach = [&](const std::vector<float>& z) {
+    for (float d : z)
+      if (d > eyeEpsilon) coc = std::max(coc, std::abs(double(fo.invFocalDistance) - 1.0 / d));
+  };
+  reach(shaded.z);
+  reach(shaded.keyZ);
+  *x0 -= static_cast<float>(std::abs(fo.lensX) * coc);
+  *x1 += static_cast<float>(std::abs(fo.lensX) * coc);
+  *y0 -= static_cast<float>(std::abs(fo.lensY) * coc);
+  *y1 += static_cast<float>(std::abs(fo.lensY) * coc);
+}
+
 /// One render: the scheduler and its shared state.
+/// DepthOfField with a perspective camera: the thin lens of radius
+/// focallength / (2 fstop) at the eye. A lens point L (camera units, in the
+/// plane z = 0) sees a point at depth z where the pinhole sees it plus
+/// L * (1/focaldistance - 1/z) in units of x/z (the ray from L through the
+/// point meets the focal plane there; the image distance cancels), which
+/// the projection's raster scale turns into pixels.
+void SetLens(const Options& o, const SpaceTable& spaces, hider::FrameOptions* f) {
+  if (!(std::isfinite(o.fStop) && o.fStop > 0.0f && o.focalLength > 0.0f && o.focalDistance > 0.0f)) return;
+  if (o.projection != ProjectionKind::Perspective) return;
+  const Matrix4 m = spaces.RasterFromCamera();
+  const Vec3 centre = m.TransformPoint(Vec3(0.0, 0.0, 1.0));
+  const Vec3 right = m.TransformPoint(Vec3(1.0, 0.0, 1.0));
+  const Vec3 up = m.TransformPoint(Vec3(0.0, 1.0, 1.0));
+  const double radius = double(o.focalLength) / (2.0 * double(o.fStop));
+  f->lensX = static_cast<float>(radius * (right.x - centre.x));
+  f->lensY = static_cast<float>(radius * (up.y - centre.y));
+  f->invFocalDistance = static_cast<float>(1.0 / double(o.focalDistance));
+  if (!std::isfinite(f->lensX) || !std::isfinite(f->lensY) || !std::isfinite(f->invFocalDistance))
+    f->lensX = f->lensY = f->invFocalDistance = 0.0f;
+}
+
 class Renderer {
  public:
   Renderer(const Scene& scene, const RenderSettings& settings, rib::DiagnosticSink& sink,
@@ -423,6 +488,9 @@ class Renderer {
     screen.imagePixels = double(o.xResolution) * double(o.yResolution);
     screen.gridSize = std::max(1, o.GridSize());
     screen.clippingPlanes = o.clippingPlanes;
+    screen.lensX = frame_.Options().lensX;
+    screen.lensY = frame_.Options().lensY;
+    screen.invFocus = frame_.Options().invFocalDistance;
     dicer_ = std::make_unique<Dicer>(std::move(screen), counts_);
     threads_ = tbb::this_task_arena::max_concurrency();
     window_ = bucketsX_ + 2 * threads_ + 2;
@@ -436,6 +504,10 @@ class Renderer {
   void Prepare();
   /// Says how each area light is approximated and how much geometry it registered.
   void ReportAreaLights();
+  /// Motion blur: the primitive's keys across the shutter (RecordInfo::
+  /// keyTimes, keyFromOpen) when its transform moves while the shutter is
+  /// open; atOpen is its transform at shutter open.
+  void SetMotion(const Primitive& rec, const Matrix4& atOpen, RecordInfo& info);
   /// Finds and binds the SL shaders of a scene primitive (Prepare only).
   void BindShaders(const Primitive& rec, RecordInfo& info);
   void StartGeometryLocked();
@@ -559,7 +631,9 @@ void Renderer::Prepare() {
                                                               : FallbackSurface::Facing;
     info.fields = FallbackShadingFields();
     if (info.oneSided) info.fields.Add(GridField::Ng);
-    const Matrix4& cameraFromObject = rec.cameraFromObject.First();
+    // Diced and shaded where the primitive is at shutter open.
+    const Matrix4 cameraFromObject = rec.cameraFromObject.At(scene.options.shutterOpen);
+    SetMotion(rec, cameraFromObject, info);
     BindShaders(rec, info);
     AddAovFields(frame_.Options().aovs, info.fields);
     DisplacementBound db = a.GetDisplacementBound();
@@ -605,6 +679,38 @@ void Renderer::Prepare() {
   }
 }
 
+void Renderer::SetMotion(const Primitive& rec, const Matrix4& atOpen, RecordInfo& info) {
+  const Options& o = scene_.options;
+  const MovingTransform& moving = rec.cameraFromObject;
+  const double open = o.shutterOpen, close = o.shutterClose;
+  if (!moving.IsMoving() || !(close > open)) return;
+  Matrix4 openFromCamera;
+  if (!atOpen.Invert(&openFromCamera)) {
+    report_->Warning(rec.Loc(), "the transform at shutter open is singular: no motion blur for this primitive");
+    return;
+  }
+  // Keys at shutter open, at each motion time inside the shutter, and at
+  // shutter close: between them every point moves linearly.
+  std::vector<double> times{open};
+  for (float t : moving.times)
+    if (t > open && t < close) times.push_back(t);
+  times.push_back(close);
+  bool moves = false;
+  for (double t : times) {
+    const Matrix4 at = moving.At(t);
+    moves = moves || !(at == atOpen);
+    info.keyTimes.push_back(static_cast<float>((t - open) / (close - open)));
+    info.keyFromOpen.push_back(openFromCamera * at);
+  }
+  info.keyTimes.front() = 0.0f;
+  info.keyTimes.back() = 1.0f;
+  info.keyFromOpen.front() = Matrix4();
+  if (!moves) {
+    info.keyTimes.clear();
+    info.keyFromOpen.clear();
+  }
+}
+
 void Renderer::ReportAreaLights() {
   const Scene& scene = scene_;
   std::vector<int> geometry(scene.lights.size(), 0);
@@ -626,8 +732,13 @@ void Renderer::ReportAreaLights() {
 void Renderer::BindShaders(const Primitive& rec, RecordInfo& info) {
   const Attributes& a = *rec.attributes;
   PrimitiveShading& ps = info.shading;
-  ps.cameraFromObject = rec.cameraFromObject.First();
+  ps.cameraFromObject = rec.cameraFromObject.At(scene_.options.shutterOpen);
   ps.scoped = a.scopedSpaces.get();
+  ps.time = scene_.options.shutterOpen;
+  if (!info.keyFromOpen.empty()) {
+    ps.dtime = scene_.options.shutterClose - scene_.options.shutterOpen;
+    ps.closeFromOpen = info.keyFromOpen.back();
+  }
   ps.attributes = &a;
   auto bind = [&](const ShaderBinding& b, slvm::ShaderType type) -> const slvm::vm::ShaderInstance* {
     std::shared_ptr<const slvm::vm::Shader> s = library_->Find(b.name, b.loc);
@@ -825,6 +936,10 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
         float x0, y0, x1, y1;
         ProjectGrid(grid, rasterFromCamera_, *storage, &x0, &y0, &x1, &y1);
         if (piece.spansEye) FrontRasterBound(grid, *storage, eyeEpsilon_, &x0, &y0, &x1, &y1);
+        if (!piece.info->keyFromOpen.empty())
+          ProjectMotion(grid, rasterFromCamera_, piece.info->keyTimes, piece.info->keyFromOpen, perspective_,
+                        eyeEpsilon_, *storage, &x0, &y0, &x1, &y1);
+        if (frame_.Options().DepthOfField()) GrowByLens(frame_.Options(), *storage, eyeEpsilon_, &x0, &y0, &x1, &y1);
         if (shader && piece.info->shading.surface) shader->CopyColors(*storage);
         else ShadeFallback(grid, piece.info->surface, perspective_, *storage);
         if (!frame_.Options().aovs.empty())
@@ -857,6 +972,10 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
         DroppedMicropolygons dropped;
         if (piece.info->oneSided) DropBackfacing(grid, perspective_, dropped);
         if (piece.spansEye) DropBehindEye(grid, eyeEpsilon_, dropped);
+        if (perspective_ && !storage->keyZ.empty()) {
+          const std::vector<uint8_t> behind = KeysBehindEye(*storage, eyeEpsilon_);
+          if (!behind.empty()) DropTouching(behind, storage->nu, storage->nv, dropped);
+        }
         const uint64_t droppedBefore = dropped.count;
         if (const uint64_t bad = DropNonFinite(*storage, dropped)) {
           nonFinitePoints_ += bad;
@@ -1223,6 +1342,7 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
                  RenderStats* stats) {
   const Options& o = scene.options;
   hider::FrameOptions frameOptions = ToFrameOptions(o);
+  SetLens(o, scene.spaces, &frameOptions);
   auto library = std::make_unique<ShaderLibrary>(o, sink);
   std::vector<Display> displays;
   std::vector<std::string> modes;  // per display: the mode for the hider, "" = refused

@@ -155,7 +155,28 @@
 // geometry (no soft falloff from the surface's extent), and a shader reading
 // the light surface's P or N sees the lit point's. Sides 1 culls whole
 // backfacing grids and the backfacing micropolygons of mixed ones; Matte and
-// ShadingInterpolation pass to the hider. Motion blur uses the first key.
+// ShadingInterpolation pass to the hider.
+//
+// Motion blur and depth of field. With Shutter open close (close > open), a
+// primitive whose transform moves (MotionBegin around transforms, or the
+// camera's before WorldBegin) gets motion keys: shutter open, each motion
+// time inside the shutter, shutter close (RecordInfo::keyTimes), with the
+// transform from camera space at open to camera space then (the moving
+// transform interpolated element by element between its times, so every
+// point moves linearly between them, as in PRMan). It is bound, culled,
+// split, diced and shaded at shutter open ("time" is the open time, dtime
+// the shutter's length, dPdtime the mean velocity over the shutter); its
+// bounds are the union over the keys, so culling, buckets and occlusion
+// hold for the whole shutter; the shaded grid carries its raster position
+// at every key and the hider interpolates each vertex to a sample's time.
+// A vertex reaching the eye plane at some key is left out with its
+// micropolygons. DepthOfField fstop focallength focaldistance (perspective
+// only): a thin lens of radius focallength / (2 fstop); a point at depth z
+// is blurred over a circle of raster radius lensX * |1/z - 1/focaldistance|
+// (SetLens); raster bounds and the frustum test grow by the circle of their
+// depth range. A scene with neither runs the static path, bit for bit.
+// Deforming primitives (MotionBegin around geometry) render their first
+// key (reported as not rendered).
 //
 // Non-finite values. Where a shaded grid is handed to the hider, a vertex
 // whose Ci, Oi or projected position is NaN or infinite (a shader dividing

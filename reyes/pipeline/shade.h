@@ -30,6 +30,16 @@ void ShadeFallback(const Grid& grid, FallbackSurface kind, bool perspective,
 void ProjectGrid(const Grid& grid, const Matrix4& rasterFromCamera, hider::ShadedGridStorage& out,
                  float* x0, float* y0, float* x1, float* y1);
 
+/// Motion blur: after ProjectGrid, the raster position and depth of every
+/// vertex at each motion key (keyTimes across the shutter; P moved by
+/// keyFromOpen[q], identity first) into out's key planes, and the raster
+/// bound *x0..*y1 grown to hold them (a points grid: with its radii).
+/// Positions at or behind the eye plane (depth <= eyeEpsilon, perspective)
+/// are left out of the bound; the pipeline drops what touches them.
+void ProjectMotion(const Grid& grid, const Matrix4& rasterFromCamera, const std::vector<float>& keyTimes,
+                   const std::vector<Matrix4>& keyFromOpen, bool perspective, double eyeEpsilon,
+                   hider::ShadedGridStorage& out, float* x0, float* y0, float* x1, float* y1);
+
 /// True when every vertex of `grid` faces away from the eye (Ng, or N when
 /// Ng was not diced, points away from I); Sides 1 culls such grids.
 bool AllBackfacing(const Grid& grid, bool perspective);

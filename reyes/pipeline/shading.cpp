@@ -425,7 +425,19 @@ bool GridShader::Shade(Grid& grid, const PrimitiveShading& ps, bool perspective,
     Os[k] = grid.Os.size() >= static_cast<size_t>(3 * n) ? grid.Os[static_cast<size_t>(k)] : 1.0f;
   }
   g.Global("E");  // the eye at the origin
-  g.Global("time");
+  g.Global("time")[0] = ps.time;
+  g.Global("dtime")[0] = ps.dtime;
+  if (ps.closeFromOpen && ps.dtime > 0.0f && grid.P.size() >= static_cast<size_t>(3 * n)) {
+    float* v = g.Global("dPdtime");
+    const Matrix4& m = *ps.closeFromOpen;
+    for (int k = 0; k < n; ++k) {
+      const Vec3 p(grid.P[static_cast<size_t>(k)], grid.P[static_cast<size_t>(n + k)], grid.P[static_cast<size_t>(2 * n + k)]);
+      const Vec3 d = (m.TransformPoint(p) - p) / double(ps.dtime);
+      v[k] = static_cast<float>(d.x);
+      v[n + k] = static_cast<float>(d.y);
+      v[2 * n + k] = static_cast<float>(d.z);
+    }
+  }
   float* I = g.Global("I");
   const float* P = g.Global("P");
   if (perspective) {

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <mutex>
 #include <set>
 #include <string>
@@ -69,6 +70,12 @@ struct PrimitiveShading {
   const Attributes* attributes = nullptr;  ///< answers attribute() (the scene outlives the render)
   bool flipNormals = false;
   bool readsDerivatives = false;
+  float time = 0.0f;   ///< the "time" global: shutter open
+  float dtime = 0.0f;  ///< "dtime": the shutter's length when the primitive moves, else 0
+  /// Moving primitives: camera space at shutter open to camera space at
+  /// close; dPdtime = (P at close - P at open) / dtime (the mean velocity
+  /// over the shutter, of the undisplaced surface).
+  std::optional<Matrix4> closeFromOpen;
   /// Adds the grid fields (and primitive variables) the shaders read.
   void AddFields(GridFields& fields) const;
 };

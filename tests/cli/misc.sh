@@ -68,15 +68,15 @@ grep -qxF 'Option "foo" "bar" [1]' <<<"$out" && grep -q "vendor.rib:1: warning: 
 # Requests parsed but not rendered: one warning per request name per render,
 # with the count, reported by --check and counted by --stats.
 nu='Blobby 1 [1001 0] [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1] [""]'
-printf 'Display "%s/nr.exr" "openexr" "rgba"\nFormat 16 16 1\nWorldBegin\n%s\n%s\nMotionBegin [0 1]\nTranslate 0 0 0\nTranslate 1 0 0\nMotionEnd\nSphere 1 -1 1 360\nWorldEnd\n' \
+printf 'Display "%s/nr.exr" "openexr" "rgba"\nFormat 16 16 1\nWorldBegin\n%s\n%s\nInterior "water"\nSphere 1 -1 1 360\nWorldEnd\n' \
   "$tmp" "$nu" "$nu" >"$tmp/nr.rib"
 out=$("$reyes" --check "$tmp/nr.rib" 2>&1); rc=$?
 [ $rc -eq 0 ] && ok || bad "not rendered --check: exit $rc: $out"
 [ "$(grep -c 'nr.rib:4: warning: Blobby is not rendered yet; 2 skipped' <<<"$out")" -eq 1 ] && ok || bad "Blobby warning: $out"
-grep -q 'nr.rib:6: warning: MotionBegin is not rendered yet; 1 skipped' <<<"$out" && ok || bad "MotionBegin warning: $out"
+grep -q 'nr.rib:6: warning: Interior is not rendered yet; 1 skipped' <<<"$out" && ok || bad "Interior warning: $out"
 grep -q ', 3 request(s) not rendered$' <<<"$out" && ok || bad "--check summary: $out"
 out=$("$reyes" --stats "$tmp/nr.rib" 2>&1); rc=$?
-[ $rc -eq 0 ] && grep -qE '^ +Blobby +2 \(first at .*nr.rib:4\)' <<<"$out" && grep -qE '^ +MotionBegin +1 \(first at' <<<"$out" && ok ||
+[ $rc -eq 0 ] && grep -qE '^ +Blobby +2 \(first at .*nr.rib:4\)' <<<"$out" && grep -qE '^ +Interior +1 \(first at' <<<"$out" && ok ||
   bad "not rendered --stats: rc=$rc $out"
 
 echo "$pass passed, $fail failed"

@@ -30,6 +30,10 @@ add_executable(pipeline_nurbs_test nurbs_test.cpp)
 target_link_libraries(pipeline_nurbs_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_nurbs_test DISCOVERY_TIMEOUT 60)
 
+add_executable(pipeline_motion_test motion_test.cpp)
+target_link_libraries(pipeline_motion_test PRIVATE pipeline_test_render GTest::gtest_main)
+gtest_discover_tests(pipeline_motion_test DISCOVERY_TIMEOUT 60)
+
 add_executable(pipeline_occlusion_test occlusion_test.cpp)
 target_link_libraries(pipeline_occlusion_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_occlusion_test DISCOVERY_TIMEOUT 60)

@@ -262,9 +262,9 @@ TEST(Context, MotionBlocksRecordKeyframes) {
   ASSERT_TRUE(s.primitives[1].IsDeforming());
   EXPECT_EQ(s.primitives[1].times, (std::vector<float>{0, 0.5f}));
   EXPECT_EQ(s.primitives[1].keys[1]->F(0), 2.0f);
-  // Motion blur is not rendered yet: one warning for the render counts both blocks.
+  // Transform motion renders; deformation blur is not rendered yet (one warning).
   ASSERT_EQ(h.sink.lines.size(), 1u) << h.LastLine();
-  EXPECT_NE(h.sink.lines[0].find("warning: MotionBegin is not rendered yet; 2 skipped"),
+  EXPECT_NE(h.sink.lines[0].find("warning: MotionBegin around geometry (deformation blur) is not rendered yet; 1 skipped"),
             std::string::npos)
       << h.sink.lines[0];
   EXPECT_EQ(s.notRendered.size(), 1u);

@@ -40,9 +40,12 @@ TEST(NotRendered, EachKindIsOneWarningWithItsCountAtItsFirstRequest) {
   EXPECT_EQ(p.At(7, "warning", "Points"), 0) << p.All();  // rendered
   EXPECT_EQ(p.At(8, "warning", "Blobby is not rendered yet; 1 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(9, "warning", "Procedural is not rendered yet; 1 skipped"), 1) << p.All();
-  // A motion block renders its first time's key: the warning says so.
-  EXPECT_EQ(p.At(10, "warning", "MotionBegin is not rendered yet; 2 skipped"), 1) << p.All();
-  EXPECT_EQ(p.At(10, "warning", "first time"), 1) << p.All();
+  // Transform motion renders; a deforming primitive renders its first
+  // time's key: the warning says so.
+  EXPECT_EQ(p.At(10, "warning", "MotionBegin"), 0) << p.All();
+  EXPECT_EQ(p.At(14, "warning", "MotionBegin around geometry (deformation blur) is not rendered yet; 1 skipped"), 1)
+      << p.All();
+  EXPECT_EQ(p.At(14, "warning", "first time"), 1) << p.All();
   EXPECT_EQ(p.sink.WarningCount(), 3) << p.All();
   ASSERT_EQ(p.scenes.size(), 1u);
   const std::vector<NotRendered>& skipped = p.scenes[0]->notRendered;
@@ -52,7 +55,7 @@ TEST(NotRendered, EachKindIsOneWarningWithItsCountAtItsFirstRequest) {
   EXPECT_EQ(skipped[0].first.line, 8);
   int total = 0;
   for (const NotRendered& n : skipped) total += n.count;
-  EXPECT_EQ(total, 4);
+  EXPECT_EQ(total, 3);
 }
 
 TEST(NotRendered, TheCountIsPerRender) {
@@ -77,7 +80,7 @@ TEST(NotRendered, AFrameWithoutAWorldBlockRendersNothingToReport) {
   EXPECT_TRUE(p.scenes[0]->notRendered.empty());
 }
 
-TEST(NotRendered, ShadersThatNeverRunAndDepthOfFieldAreReported) {
+TEST(NotRendered, ShadersThatNeverRunAndOrthographicDepthOfFieldAreReported) {
   Parsed p;
   testing::ParseRib(p,
                     "DepthOfField 8 0.1 5\n"   // 1
@@ -88,7 +91,8 @@ TEST(NotRendered, ShadersThatNeverRunAndDepthOfFieldAreReported) {
                     "Interior \"null\"\n"                         // "null" binds no shader
                     "Sphere 1 -1 1 360\nWorldEnd\n");
   EXPECT_EQ(p.sink.ErrorCount(), 0) << p.All();
-  EXPECT_EQ(p.At(1, "warning", "DepthOfField is not rendered yet"), 1) << p.All();
+  // (The default projection is orthographic: no lens.)
+  EXPECT_EQ(p.At(1, "warning", "DepthOfField with an orthographic camera is not rendered yet"), 1) << p.All();
   EXPECT_EQ(p.At(2, "warning", "Imager is not rendered yet; 1 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(4, "warning", "Interior is not rendered yet; 2 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(5, "warning", "Exterior is not rendered yet; 1 skipped"), 1) << p.All();
