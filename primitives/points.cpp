@@ -214,7 +214,12 @@ std::unique_ptr<Primitive> Points::Create(const rib::Request& request, const Pri
   std::vector<Vec3> positions(n);
   for (size_t k = 0; k < n; ++k)
     positions[k] = setup.cameraFromObject.TransformPoint(Vec3(f[3 * k], f[3 * k + 1], f[3 * k + 2]));
-  data->order = ScreenOrder(positions, setup.orthographic);
+  if (setup.keepPointOrder) {
+    data->order.resize(n);
+    for (size_t k = 0; k < n; ++k) data->order[k] = uint32_t(k);
+  } else {
+    data->order = ScreenOrder(positions, setup.orthographic);
+  }
   for (size_t k = 0; k < n; ++k) {
     const uint32_t item = data->order[k];
     data->positions[k] = positions[item];

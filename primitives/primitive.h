@@ -69,6 +69,9 @@ struct PrimitiveSetup {
   std::shared_ptr<const reyes::TrimCurves> trimCurves;
   /// Attribute "trimcurve" "sense": true for "inside" (the default, the inside of the loops is kept).
   bool trimKeepsInside = true;
+  /// Points keep the request's order instead of sorting along the screen
+  /// (deformation blur: every motion key's chunks must hold the same points).
+  bool keepPointOrder = false;
 
   PrimitiveSetup();
 };

@@ -233,6 +233,9 @@ class Context::Impl {
     RequestList requests;
     int nestedArchives = 0;
   };
+  /// Why two keys of a deforming primitive cannot be interpolated (another
+  /// number of arguments or values, other integers or strings), or "".
+  static std::string TopologyDifference(const Request& a, const Request& b);
   /// A MotionBegin block being collected.
   struct Motion {
     std::vector<float> times;
@@ -460,8 +463,17 @@ void Context::Impl::FinishMotion() {
     return;
   }
   if (allGeometry && allSame) {
-    CountNotRendered("MotionBegin around geometry (deformation blur)", motion.loc,
-                     "each block renders its first time's key");
+    // Deformation blur interpolates vertex by vertex: every key must have
+    // the first's topology (its integers and strings, and as many values
+    // in each argument and parameter).
+    for (size_t k = 1; k < count; ++k) {
+      std::string why = TopologyDifference(first, *motion.requests[k]);
+      if (why.empty()) continue;
+      sink_.Error(motion.requests[k]->loc, "MotionBegin key " + std::to_string(k) + " of " + Name(first.id) +
+                                               " differs from the first: " + why + "; only the first is used");
+      AddPrimitive({motion.requests.front()}, {}, first);
+      return;
+    }
     AddPrimitive(motion.requests, motion.times, first);
     return;
   }
@@ -470,6 +482,22 @@ void Context::Impl::FinishMotion() {
                             "requests; only the first is used");
   }
   Dispatch(first, &motion.requests.front());
+}
+
+std::string Context::Impl::TopologyDifference(const Request& a, const Request& b) {
+  if (a.args.size() != b.args.size()) return "another number of arguments";
+  for (size_t i = 0; i < a.args.size(); ++i) {
+    const rib::Arg &x = a.args[i], &y = b.args[i];
+    if (x.ints != y.ints || x.strings != y.strings || x.floats.size() != y.floats.size())
+      return "argument " + std::to_string(i + 1) + " differs";
+  }
+  if (a.params.size() != b.params.size()) return "another parameter list";
+  for (size_t i = 0; i < a.params.size(); ++i) {
+    const rib::Parameter &x = a.params[i], &y = b.params[i];
+    if (x.name != y.name || x.ValueCount() != y.ValueCount() || x.ints != y.ints || x.strings != y.strings)
+      return "parameter \"" + x.name + "\" differs";
+  }
+  return "";
 }
 
 void Context::Impl::PushBlock(BlockKind kind, const Request& r) {

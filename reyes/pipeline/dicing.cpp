@@ -492,6 +492,9 @@ bool Dicer::RasterBound(const Bound3& b, double* x0, double* y0, double* x1, dou
 
 Bound3 Dicer::WidenedBound(const Piece& piece) const {
   Bound3 b = piece.prim->Bound();
+  // Deforming: every key's piece (each vertex moves linearly between them).
+  for (const auto& key : piece.keys)
+    if (!b.IsEmpty()) b.Extend(key->Bound());
   const double r = piece.info->displacementRadius;
   if (r > 0.0 && !b.IsEmpty()) {
     b.min -= Vec3(r);
@@ -729,10 +732,34 @@ void Dicer::SplitParts(const Piece& piece, primitives::SplitDirection direction,
                        std::vector<Piece>& out) const {
   std::vector<std::unique_ptr<primitives::Primitive>> parts;
   piece.prim->Split(direction, parts);
+  // Deformation keys split as the piece did: the direction Auto chose (a
+  // surface's halves differ from it in u or in v), then part by part.
+  std::vector<std::vector<std::unique_ptr<primitives::Primitive>>> keyParts(piece.keys.size());
+  if (!piece.keys.empty()) {
+    primitives::SplitDirection resolved = direction;
+    const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get());
+    if (direction == primitives::SplitDirection::Auto && surface && parts.size() == 2) {
+      if (const auto* half = dynamic_cast<const primitives::ParametricSurface*>(parts[0].get()))
+        resolved = half->Range().u0 != surface->Range().u0 || half->Range().u1 != surface->Range().u1
+                       ? primitives::SplitDirection::U
+                       : primitives::SplitDirection::V;
+    }
+    bool inStep = true;
+    for (size_t k = 0; k < piece.keys.size() && inStep; ++k) {
+      piece.keys[k]->Split(resolved, keyParts[k]);
+      inStep = keyParts[k].size() == parts.size();
+      for (size_t i = 0; i < parts.size() && inStep; ++i) inStep = !parts[i] == !keyParts[k][i];
+    }
+    if (!inStep) {
+      ++count_.keysOutOfStep;
+      keyParts.clear();
+    }
+  }
   for (size_t i = parts.size(); i-- > 0;) {
     if (!parts[i]) continue;
     Piece child;
     child.prim = std::move(parts[i]);
+    for (auto& key : keyParts) child.keys.push_back(std::move(key[i]));
     child.info = piece.info;
     child.root = keepRoot ? piece.root : nullptr;
     child.eyeSplits = eyeSplits;

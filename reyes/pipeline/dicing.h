@@ -61,6 +61,8 @@ inline constexpr int kEyeSplitLimit = 40;
 /// What the dicer counts, for --stats.
 struct DiceCounters {
   std::atomic<uint64_t> splits{0}, eyeSplits{0}, culled{0}, remeasured{0}, overBudget{0};
+  /// Splits whose deformation keys did not split like the piece (they are dropped there).
+  std::atomic<uint64_t> keysOutOfStep{0};
 };
 
 /// The screen a dicer measures against.
@@ -87,7 +89,7 @@ class Dicer {
   Dicer(DiceScreen screen, DiceCounters& counts) : s_(std::move(screen)), count_(counts) {}
 
   /// The piece's camera-space bound widened by its displacement bound; for
-  /// a primitive that moves, the union over its motion keys (the motion is
+  /// a primitive that moves or deforms, the union over its motion keys (the motion is
   /// linear between them, so this holds it over the whole shutter).
   Bound3 WidenedBound(const Piece& piece) const;
   /// Outside the view, the clipping range or a clipping plane.

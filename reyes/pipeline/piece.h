@@ -39,6 +39,13 @@ struct RecordInfo {
   /// keyFromOpen[q].
   std::vector<float> keyTimes;
   std::vector<Matrix4> keyFromOpen;
+  /// Deformation blur (MotionBegin around geometry; then keyFromOpen is
+  /// empty): the primitive's motion times, and for each motion key the
+  /// deformation keys either side and the later one's weight: a vertex at
+  /// key q is (1 - w) P_j + w P_j+1 of the grids diced from key j and j + 1
+  /// (Piece::keys) at the same parameters.
+  std::vector<float> deformTimes;
+  std::vector<std::pair<int, float>> keyBlend;
 };
 
 /// A value per test interval of a measure (at most kMax of them), held in
@@ -115,6 +122,10 @@ struct Piece {
   int remeasures = 0;     ///< times an ancestor was found under-diced and its parts measured again
   double budgetShare = 1.0;  ///< the share of its scene primitive's micropolygon budget a new root of it gets
   bool spansEye = false;  ///< diced across the eye plane: keep only what lies in front
+  /// Deformation blur: the same piece of the primitive at its second and
+  /// later motion times, split in step with prim (the same direction, the
+  /// same part); empty when the primitive does not deform.
+  std::vector<std::unique_ptr<primitives::Primitive>> keys;
 };
 
 /// Buckets a raster rectangle touches (inclusive), empty when none.

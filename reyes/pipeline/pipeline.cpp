@@ -36,6 +36,12 @@ using Clock = std::chrono::steady_clock;
 
 
 /// Forwards diagnostics from any thread to a sink, one at a time.
+/// Drops every diagnostic.
+class SilentSink : public rib::DiagnosticSink {
+ protected:
+  void Report(rib::Severity, const rib::Location&, const std::string&) override {}
+};
+
 class LockedSink : public rib::DiagnosticSink {
  public:
   explicit LockedSink(rib::DiagnosticSink& target) : target_(target) {}
@@ -508,6 +514,17 @@ class Renderer {
   /// keyTimes, keyFromOpen) when its transform moves while the shutter is
   /// open; atOpen is its transform at shutter open.
   void SetMotion(const Primitive& rec, const Matrix4& atOpen, RecordInfo& info);
+  /// Deformation blur: P of each of the piece's keys (Piece::keys) diced at
+  /// nu x nv like the piece (its plan's lattice too), at index j + 1; empty
+  /// (counted) when a key dices otherwise.
+  std::vector<std::vector<float>> DiceKeys(Piece& piece, int nu, int nv, const Grid& grid);
+  /// After shading: the grid's camera-space P at each motion key of its
+  /// record (RecordInfo::keyTimes; key 0 is grid.P), from the deformation
+  /// keys (displaced like the grid, seams snapped; grid.P becomes the
+  /// position at shutter open) or the moving transform; empty when it
+  /// stands still.
+  std::vector<std::vector<float>> MotionPositions(const Piece& piece, const std::vector<float>& undisplaced,
+                                                  std::vector<std::vector<float>>& deformP, Grid& grid) const;
   /// Finds and binds the SL shaders of a scene primitive (Prepare only).
   void BindShaders(const Primitive& rec, RecordInfo& info);
   void StartGeometryLocked();
@@ -634,6 +651,7 @@ void Renderer::Prepare() {
     // Diced and shaded where the primitive is at shutter open.
     const Matrix4 cameraFromObject = rec.cameraFromObject.At(scene.options.shutterOpen);
     SetMotion(rec, cameraFromObject, info);
+    const bool deforming = !info.keyBlend.empty();
     BindShaders(rec, info);
     AddAovFields(frame_.Options().aovs, info.fields);
     DisplacementBound db = a.GetDisplacementBound();
@@ -652,7 +670,9 @@ void Renderer::Prepare() {
     }
 
     primitives::PrimitiveSetup setup;
-    setup.cameraFromObject = cameraFromObject;
+    // A deforming primitive's keys stand where the transform is at their
+    // own times (its first key where the first time is).
+    setup.cameraFromObject = deforming ? rec.cameraFromObject.At(rec.times.front()) : cameraFromObject;
     setup.uBasis = a.uBasis.matrix;
     setup.vBasis = a.vBasis.matrix;
     setup.uStep = a.uBasis.step;
@@ -665,6 +685,7 @@ void Renderer::Prepare() {
     setup.orthographic = !perspective_;
     setup.trimCurves = a.trimCurves;
     setup.trimKeepsInside = a.user.String("trimcurve", "sense", "inside") != "outside";
+    setup.keepPointOrder = deforming;
     info.shading.flipNormals = setup.flipNormals;
     std::unique_ptr<primitives::Primitive> prim =
         primitives::CreatePrimitive(rec.Request(), setup, sink_);
@@ -673,6 +694,23 @@ void Renderer::Prepare() {
     Piece piece;
     piece.prim = std::move(prim);
     piece.info = &info;
+    if (deforming) {
+      // The later keys, made quietly (the first reported what their requests share).
+      SilentSink quiet;
+      for (size_t j = 1; j < rec.keys.size(); ++j) {
+        primitives::PrimitiveSetup at = setup;
+        at.cameraFromObject = rec.cameraFromObject.At(rec.times[j]);
+        std::unique_ptr<primitives::Primitive> key = primitives::CreatePrimitive(*rec.keys[j], at, quiet);
+        if (!key) {
+          report_->Warning(rec.keys[j]->loc, "this motion key makes no geometry: the primitive is not blurred");
+          piece.keys.clear();
+          info.keyTimes.clear();
+          info.keyBlend.clear();
+          break;
+        }
+        piece.keys.push_back(std::move(key));
+      }
+    }
     // Every primitive starts at bucket 0, whose geometry step culls it or
     // moves it to the bucket where its raster bound starts.
     slots_[0].queue.push_back(std::move(piece));
@@ -683,7 +721,28 @@ void Renderer::SetMotion(const Primitive& rec, const Matrix4& atOpen, RecordInfo
   const Options& o = scene_.options;
   const MovingTransform& moving = rec.cameraFromObject;
   const double open = o.shutterOpen, close = o.shutterClose;
-  if (!moving.IsMoving() || !(close > open)) return;
+  if (!(close > open)) return;
+  if (rec.IsDeforming() && rec.times.size() == rec.keys.size()) {
+    // Keys at open, at each motion time inside the shutter and at close,
+    // each a blend of the deformation keys either side.
+    std::vector<double> times{open};
+    for (float t : rec.times)
+      if (t > open && t < close) times.push_back(t);
+    times.push_back(close);
+    for (double t : times) {
+      size_t j = 0;
+      while (j + 2 < rec.times.size() && t >= rec.times[j + 1]) ++j;
+      const double span = double(rec.times[j + 1]) - double(rec.times[j]);
+      const double w = span > 0.0 ? std::clamp((t - double(rec.times[j])) / span, 0.0, 1.0) : 0.0;
+      info.keyTimes.push_back(static_cast<float>((t - open) / (close - open)));
+      info.keyBlend.emplace_back(int(j), static_cast<float>(w));
+    }
+    info.keyTimes.front() = 0.0f;
+    info.keyTimes.back() = 1.0f;
+    info.deformTimes = rec.times;
+    return;
+  }
+  if (!moving.IsMoving()) return;
   Matrix4 openFromCamera;
   if (!atOpen.Invert(&openFromCamera)) {
     report_->Warning(rec.Loc(), "the transform at shutter open is singular: no motion blur for this primitive");
@@ -894,6 +953,74 @@ void Renderer::MakeReady(Piece piece, int nu, int nv, const BucketRange& range, 
   slots_[k].ready.push_back(std::move(ready));
 }
 
+std::vector<std::vector<float>> Renderer::DiceKeys(Piece& piece, int nu, int nv, const Grid& grid) {
+  std::vector<std::vector<float>> deformP(piece.keys.size() + 1);
+  Grid keyGrid;
+  for (size_t j = 0; j < piece.keys.size(); ++j) {
+    if (piece.plan && piece.plan->lattice)
+      if (auto* surface = dynamic_cast<primitives::ParametricSurface*>(piece.keys[j].get()))
+        surface->SetLattice(piece.plan->lattice);
+    piece.keys[j]->Dice(nu, nv, GridFields(GridField::P), keyGrid);
+    if (keyGrid.P.size() != grid.P.size()) {
+      ++counts_.keysOutOfStep;
+      return {};
+    }
+    deformP[j + 1] = std::move(keyGrid.P);
+  }
+  return deformP;
+}
+
+std::vector<std::vector<float>> Renderer::MotionPositions(const Piece& piece, const std::vector<float>& undisplaced,
+                                                          std::vector<std::vector<float>>& deformP, Grid& grid) const {
+  const RecordInfo& info = *piece.info;
+  const size_t m = grid.P.size();
+  std::vector<std::vector<float>> keyP;
+  if (!deformP.empty() && undisplaced.size() == m) {
+    // The displacement at the first key moves every key alike; seams snap
+    // at every key as at the first.
+    for (size_t j = 1; j < deformP.size(); ++j) {
+      std::vector<float>& P = deformP[j];
+      for (size_t i = 0; i < m; ++i) P[i] += grid.P[i] - undisplaced[i];
+      if (piece.plan) {
+        Grid key;
+        key.nu = grid.nu;
+        key.nv = grid.nv;
+        key.P = std::move(P);
+        SnapToLattice(key, *piece.plan);
+        P = std::move(key.P);
+      }
+    }
+    keyP.resize(info.keyBlend.size());
+    for (size_t q = 0; q < keyP.size(); ++q) {
+      const auto [j, w] = info.keyBlend[q];
+      const std::vector<float>& a = j == 0 ? grid.P : deformP[size_t(j)];
+      if (w == 0.0f || size_t(j) + 1 >= deformP.size()) {
+        keyP[q] = a;
+        continue;
+      }
+      const std::vector<float>& b = deformP[size_t(j) + 1];
+      keyP[q].resize(m);
+      for (size_t i = 0; i < m; ++i) keyP[q][i] = a[i] + w * (b[i] - a[i]);
+    }
+    // The grid stands where the shutter opens.
+    grid.P = keyP[0];
+  } else if (!info.keyFromOpen.empty()) {
+    const size_t n = m / 3;
+    keyP.resize(info.keyFromOpen.size());
+    for (size_t q = 1; q < keyP.size(); ++q) {
+      const Matrix4& t = info.keyFromOpen[q];
+      keyP[q].resize(m);
+      for (size_t k = 0; k < n; ++k) {
+        const Vec3 p = t.TransformPoint(Vec3(grid.P[k], grid.P[n + k], grid.P[2 * n + k]));
+        keyP[q][k] = static_cast<float>(p.x);
+        keyP[q][n + k] = static_cast<float>(p.y);
+        keyP[q][2 * n + k] = static_cast<float>(p.z);
+      }
+    }
+  }
+  return keyP;
+}
+
 ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
   ShadedPiece out;
   Piece& piece = ready.piece;
@@ -910,6 +1037,11 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
       // A points grid counts its points (one disk each).
       micropolygons_ += grid.points ? static_cast<uint64_t>(grid.VertexCount())
                                     : static_cast<uint64_t>(nu) * static_cast<uint64_t>(nv);
+      // Deformation blur: P of the piece at its other motion times, at the
+      // same parameters, and P before displacement moves it.
+      std::vector<std::vector<float>> deformP;
+      if (!piece.keys.empty() && !piece.info->keyBlend.empty()) deformP = DiceKeys(piece, nu, nv, grid);
+      const std::vector<float> undisplaced = deformP.empty() ? std::vector<float>() : grid.P;
       Clock::time_point t1 = Clock::now();
       if (piece.info->oneSided && AllBackfacing(grid, perspective_)) {
         ++counts_.culled;
@@ -929,6 +1061,7 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
           }
         }
         if (piece.plan) SnapToLattice(grid, *piece.plan);
+        std::vector<std::vector<float>> keyP = MotionPositions(piece, undisplaced, deformP, grid);
         if (settings_.onGrid) {
           std::lock_guard<std::mutex> lock(blockMutex_);
           settings_.onGrid(grid);
@@ -936,9 +1069,9 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
         float x0, y0, x1, y1;
         ProjectGrid(grid, rasterFromCamera_, *storage, &x0, &y0, &x1, &y1);
         if (piece.spansEye) FrontRasterBound(grid, *storage, eyeEpsilon_, &x0, &y0, &x1, &y1);
-        if (!piece.info->keyFromOpen.empty())
-          ProjectMotion(grid, rasterFromCamera_, piece.info->keyTimes, piece.info->keyFromOpen, perspective_,
-                        eyeEpsilon_, *storage, &x0, &y0, &x1, &y1);
+        if (!keyP.empty())
+          ProjectMotion(grid, rasterFromCamera_, piece.info->keyTimes, keyP, perspective_, eyeEpsilon_, *storage,
+                        &x0, &y0, &x1, &y1);
         if (frame_.Options().DepthOfField()) GrowByLens(frame_.Options(), *storage, eyeEpsilon_, &x0, &y0, &x1, &y1);
         if (shader && piece.info->shading.surface) shader->CopyColors(*storage);
         else ShadeFallback(grid, piece.info->surface, perspective_, *storage);
@@ -1299,6 +1432,10 @@ bool Renderer::Run(RenderStats* stats) {
                       "primitive); the " +
                       std::to_string(nonFiniteMicropolygons_.load()) +
                       " micropolygons touching them were left out of the image");
+  if (counts_.keysOutOfStep > 0)
+    sink_.Warning(scene_.worldBegin, std::to_string(counts_.keysOutOfStep.load()) +
+                                         " pieces of deforming primitives split or diced otherwise at a later "
+                                         "motion key; they render without deformation blur");
   if (settings_.profile) {
     // Merged by shader name and code (not by thread), so the counts do not
     // depend on which thread shaded which grid.

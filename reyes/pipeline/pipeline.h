@@ -175,8 +175,16 @@
 // is blurred over a circle of raster radius lensX * |1/z - 1/focaldistance|
 // (SetLens); raster bounds and the frustum test grow by the circle of their
 // depth range. A scene with neither runs the static path, bit for bit.
-// Deforming primitives (MotionBegin around geometry) render their first
-// key (reported as not rendered).
+// Deformation blur (MotionBegin around geometry, keys of one topology):
+// the primitive is made at each motion time (its transform taken at that
+// time), and a piece keeps its keys split in step with it (Piece::keys: the
+// direction Auto chose, the same part); the bound is their union. A grid
+// dices every key at its parameters (and its plan's lattice), adds the
+// first key's displacement to each and snaps seams alike, and the hider
+// keys blend the keys either side of each motion time. Shading is done on
+// the first key's geometry; the grid then stands at its shutter-open
+// position. Deforming points keep their request order (no screen sort),
+// so that every key's chunks hold the same points.
 //
 // Non-finite values. Where a shaded grid is handed to the hider, a vertex
 // whose Ci, Oi or projected position is NaN or infinite (a shader dividing

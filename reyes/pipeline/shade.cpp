@@ -100,11 +100,13 @@ void ProjectGrid(const Grid& grid, const Matrix4& m, hider::ShadedGridStorage& o
 }
 
 void ProjectMotion(const Grid& grid, const Matrix4& m, const std::vector<float>& keyTimes,
-                   const std::vector<Matrix4>& keyFromOpen, bool perspective, double eyeEpsilon,
+                   const std::vector<std::vector<float>>& keyP, bool perspective, double eyeEpsilon,
                    hider::ShadedGridStorage& out, float* x0, float* y0, float* x1, float* y1) {
   const size_t n = static_cast<size_t>(grid.VertexCount());
-  const size_t keys = keyFromOpen.size();
-  if (keys < 2 || keyTimes.size() != keys || grid.P.size() < 3 * n || out.x.size() != n) return;
+  const size_t keys = keyTimes.size();
+  if (keys < 2 || keyP.size() != keys || out.x.size() != n) return;
+  for (size_t q = 1; q < keys; ++q)
+    if (keyP[q].size() < 3 * n) return;
   out.keyTimes = keyTimes;
   out.keyX.resize(keys * n);
   out.keyY.resize(keys * n);
@@ -112,21 +114,20 @@ void ProjectMotion(const Grid& grid, const Matrix4& m, const std::vector<float>&
   std::copy(out.x.begin(), out.x.end(), out.keyX.begin());
   std::copy(out.y.begin(), out.y.end(), out.keyY.begin());
   std::copy(out.z.begin(), out.z.end(), out.keyZ.begin());
-  const float* P = grid.P.data();
   for (size_t q = 1; q < keys; ++q) {
-    // The key's camera transform folded into the projection: one matrix.
-    const Matrix4 rasterFromOpen = keyFromOpen[q] * m;
-    const Matrix4& c = keyFromOpen[q];
+    const float* P = keyP[q].data();
     float* kx = &out.keyX[q * n];
     float* ky = &out.keyY[q * n];
     float* kz = &out.keyZ[q * n];
     for (size_t k = 0; k < n; ++k) {
-      const Vec3 p(P[k], P[n + k], P[2 * n + k]);
-      const Vec4 h = rasterFromOpen.TransformHPoint(Vec4(p, 1.0));
-      const double z = p.x * c(0, 2) + p.y * c(1, 2) + p.z * c(2, 2) + c(3, 2);
-      const double inv = h.w != 0.0 ? 1.0 / h.w : 0.0;
-      kx[k] = static_cast<float>(h.x * inv);
-      ky[k] = static_cast<float>(h.y * inv);
+      // ProjectGrid's arithmetic.
+      const double x = P[k], y = P[n + k], z = P[2 * n + k];
+      const double hx = x * m(0, 0) + y * m(1, 0) + z * m(2, 0) + m(3, 0);
+      const double hy = x * m(0, 1) + y * m(1, 1) + z * m(2, 1) + m(3, 1);
+      const double hw = x * m(0, 3) + y * m(1, 3) + z * m(2, 3) + m(3, 3);
+      const double inv = hw != 0.0 ? 1.0 / hw : 0.0;
+      kx[k] = static_cast<float>(hx * inv);
+      ky[k] = static_cast<float>(hy * inv);
       kz[k] = static_cast<float>(z);
       if (perspective && !(z > eyeEpsilon)) continue;
       const float reach = out.radius.size() == n ? out.radius[k] : 0.0f;

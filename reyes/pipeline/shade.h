@@ -2,6 +2,8 @@
 // The fallback shading of grids whose shader is missing, and the projection
 // of shaded grids into raster space for the hider.
 
+#include <vector>
+
 #include "hider/shaded_grid.h"
 #include "reyes/core/grid.h"
 #include "reyes/core/matrix4.h"
@@ -31,13 +33,14 @@ void ProjectGrid(const Grid& grid, const Matrix4& rasterFromCamera, hider::Shade
                  float* x0, float* y0, float* x1, float* y1);
 
 /// Motion blur: after ProjectGrid, the raster position and depth of every
-/// vertex at each motion key (keyTimes across the shutter; P moved by
-/// keyFromOpen[q], identity first) into out's key planes, and the raster
-/// bound *x0..*y1 grown to hold them (a points grid: with its radii).
-/// Positions at or behind the eye plane (depth <= eyeEpsilon, perspective)
-/// are left out of the bound; the pipeline drops what touches them.
+/// vertex at each motion key (keyTimes across the shutter; keyP[q] the
+/// camera-space P planes of the grid at key q >= 1, key 0 being grid.P)
+/// into out's key planes, and the raster bound *x0..*y1 grown to hold them
+/// (a points grid: with its radii). Positions at or behind the eye plane
+/// (depth <= eyeEpsilon, perspective) are left out of the bound; the
+/// pipeline drops what touches them.
 void ProjectMotion(const Grid& grid, const Matrix4& rasterFromCamera, const std::vector<float>& keyTimes,
-                   const std::vector<Matrix4>& keyFromOpen, bool perspective, double eyeEpsilon,
+                   const std::vector<std::vector<float>>& keyP, bool perspective, double eyeEpsilon,
                    hider::ShadedGridStorage& out, float* x0, float* y0, float* x1, float* y1);
 
 /// True when every vertex of `grid` faces away from the eye (Ng, or N when

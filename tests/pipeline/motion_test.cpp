@@ -237,3 +237,74 @@ TEST(MotionBlur, ShadersSeeTheShutterOpenTimeAndTheVelocity) {
 }
 
 }  // namespace
+
+namespace {
+
+// Orthographic, 8 pixels per unit on 64 x 64, centred on the origin.
+std::string OrthoHeader(const std::string& extra = "") {
+  return "Format 64 64 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+         "ScreenWindow -4 4 -4 4\nShutter 0 1\n" + extra;
+}
+
+TEST(DeformationBlur, AGrowingSphereFadesLinearlyFromItsFirstRadiusToItsLast) {
+  // Radius 1 + t over the shutter (8 pixels per unit): a point at radius
+  // rho in [1, 2] is covered while 1 + t > rho, alpha = 2 - rho; the
+  // summed alpha is the mean area, pi * integral (1 + t)^2 dt = 7 pi / 3.
+  const Image image = Render(OrthoHeader() + "WorldBegin\nSurface \"constant\"\nTranslate 0 0 5\n"
+                             "MotionBegin [0 1] Sphere 1 -1 1 360 Sphere 2 -2 2 360 MotionEnd\nWorldEnd\n");
+  EXPECT_NEAR(image.AlphaSum(), 64.0 * 7.0 * std::numbers::pi / 3.0, 0.01 * 64.0 * 7.0 * std::numbers::pi / 3.0);
+  // Rings of pixels at radius rho (in units) average 2 - rho.
+  for (double rho = 1.2; rho < 1.85; rho += 0.15) {
+    double sum = 0;
+    int count = 0;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const double r = std::hypot(x + 0.5 - 32.0, y + 0.5 - 32.0) / 8.0;
+        if (std::abs(r - rho) > 0.05) continue;
+        sum += image.Alpha(x, y);
+        ++count;
+      }
+    ASSERT_GT(count, 20);
+    EXPECT_NEAR(sum / count, 2.0 - rho, 0.04) << "radius " << rho;
+  }
+}
+
+TEST(DeformationBlur, APolygonWhoseCornerMovesCoversItsMeanArea) {
+  // A unit square whose upper-right corner moves from (1, 1) to (2, 2):
+  // the quadrilateral's area grows linearly from 1 to 2, mean 1.5 units.
+  const Image image =
+      Render(OrthoHeader() + "WorldBegin\nSurface \"constant\"\nTranslate -1 -1 5\nMotionBegin [0 1]\n"
+             "Polygon \"P\" [0 0 0  1 0 0  1 1 0  0 1 0]\nPolygon \"P\" [0 0 0  1 0 0  2 2 0  0 1 0]\nMotionEnd\nWorldEnd\n");
+  EXPECT_NEAR(image.AlphaSum(), 64.0 * 1.5, 0.01 * 64.0 * 1.5);
+  // The fixed corner's square stays fully covered, the far corner's pixel
+  // only at the end of the shutter.
+  EXPECT_NEAR(image.Alpha(26, 37), 1.0, 1e-6);
+  EXPECT_LT(image.Alpha(47, 16), 0.2);
+}
+
+TEST(DeformationBlur, KeysOfAnotherTopologyAreAnErrorAndTheFirstRenders) {
+  pipelinetest::RenderOptions how;
+  const Image image = pipelinetest::Render(
+      OrthoHeader() + "WorldBegin\nSurface \"constant\"\nTranslate 0 0 5\nMotionBegin [0 1]\n"
+                      "Polygon \"P\" [0 0 0  1 0 0  1 1 0]\nPolygon \"P\" [0 0 0  1 0 0  1 1 0  0 1 0]\nMotionEnd\nWorldEnd\n",
+      how);
+  EXPECT_EQ(image.errors, 1);
+  EXPECT_EQ(image.Mentions("test.rib:12"), 1) << image.FirstLine();
+  EXPECT_EQ(image.Mentions("differs from the first"), 1) << image.FirstLine();
+  EXPECT_NEAR(image.AlphaSum(), 64.0 * 0.5, 1.0);  // the first key's triangle, sharp
+}
+
+TEST(DeformationBlur, MovingPointsKeepTheirArea) {
+  const Image image =
+      Render(OrthoHeader() + "WorldBegin\nSurface \"constant\"\nTranslate 0 0 5\nMotionBegin [0 1]\n"
+             "Points \"P\" [-2 0 0  1 1 0] \"constantwidth\" [0.5]\nPoints \"P\" [-1 0 0  1 -1 0] \"constantwidth\" [0.5]\n"
+             "MotionEnd\nWorldEnd\n");
+  const double area = 2.0 * std::numbers::pi * 0.25 * 0.25 * 64.0;
+  EXPECT_NEAR(image.AlphaSum(), area, 0.03 * area);
+  // Swept along x and along y: the middle of each path is covered part of the time.
+  EXPECT_GT(image.Alpha(20, 32), 0.05);
+  EXPECT_LT(image.Alpha(20, 32), 0.5);
+  EXPECT_GT(image.Alpha(40, 32), 0.05);
+}
+
+}  // namespace

@@ -262,12 +262,9 @@ TEST(Context, MotionBlocksRecordKeyframes) {
   ASSERT_TRUE(s.primitives[1].IsDeforming());
   EXPECT_EQ(s.primitives[1].times, (std::vector<float>{0, 0.5f}));
   EXPECT_EQ(s.primitives[1].keys[1]->F(0), 2.0f);
-  // Transform motion renders; deformation blur is not rendered yet (one warning).
-  ASSERT_EQ(h.sink.lines.size(), 1u) << h.LastLine();
-  EXPECT_NE(h.sink.lines[0].find("warning: MotionBegin around geometry (deformation blur) is not rendered yet; 1 skipped"),
-            std::string::npos)
-      << h.sink.lines[0];
-  EXPECT_EQ(s.notRendered.size(), 1u);
+  // Transform motion and deformation both render: nothing to report.
+  EXPECT_TRUE(h.sink.lines.empty()) << h.LastLine();
+  EXPECT_TRUE(s.notRendered.empty());
 }
 
 TEST(Context, MotionBlockWithWrongKeyCountIsAnError) {

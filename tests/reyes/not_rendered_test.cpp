@@ -40,22 +40,19 @@ TEST(NotRendered, EachKindIsOneWarningWithItsCountAtItsFirstRequest) {
   EXPECT_EQ(p.At(7, "warning", "Points"), 0) << p.All();  // rendered
   EXPECT_EQ(p.At(8, "warning", "Blobby is not rendered yet; 1 skipped"), 1) << p.All();
   EXPECT_EQ(p.At(9, "warning", "Procedural is not rendered yet; 1 skipped"), 1) << p.All();
-  // Transform motion renders; a deforming primitive renders its first
-  // time's key: the warning says so.
+  // Transform motion and deforming primitives render.
   EXPECT_EQ(p.At(10, "warning", "MotionBegin"), 0) << p.All();
-  EXPECT_EQ(p.At(14, "warning", "MotionBegin around geometry (deformation blur) is not rendered yet; 1 skipped"), 1)
-      << p.All();
-  EXPECT_EQ(p.At(14, "warning", "first time"), 1) << p.All();
-  EXPECT_EQ(p.sink.WarningCount(), 3) << p.All();
+  EXPECT_EQ(p.At(14, "warning", "MotionBegin"), 0) << p.All();
+  EXPECT_EQ(p.sink.WarningCount(), 2) << p.All();
   ASSERT_EQ(p.scenes.size(), 1u);
   const std::vector<NotRendered>& skipped = p.scenes[0]->notRendered;
-  ASSERT_EQ(skipped.size(), 3u);
+  ASSERT_EQ(skipped.size(), 2u);
   EXPECT_EQ(skipped[0].what, "Blobby");
   EXPECT_EQ(skipped[0].count, 1);
   EXPECT_EQ(skipped[0].first.line, 8);
   int total = 0;
   for (const NotRendered& n : skipped) total += n.count;
-  EXPECT_EQ(total, 3);
+  EXPECT_EQ(total, 2);
 }
 
 TEST(NotRendered, TheCountIsPerRender) {
@@ -67,7 +64,7 @@ TEST(NotRendered, TheCountIsPerRender) {
   EXPECT_EQ(p.At(22, "warning", "Blobby is not rendered yet; 2 skipped"), 1) << p.All();
   ASSERT_EQ(p.scenes[1]->notRendered.size(), 1u);
   EXPECT_EQ(p.scenes[1]->notRendered[0].count, 2);
-  EXPECT_EQ(p.sink.WarningCount(), 4) << p.All();
+  EXPECT_EQ(p.sink.WarningCount(), 3) << p.All();
 }
 
 TEST(NotRendered, AFrameWithoutAWorldBlockRendersNothingToReport) {
