@@ -53,6 +53,7 @@ void Bucket::Reset(int bx, int by) {
   // bucket nothing reaches never generates them.
   materialized_ = false;
   blurMaterialized_ = false;
+  lensBins_.built = motionBins_.built = false;
   nodes_.clear();
   listData_.clear();
   seq_ = 0;

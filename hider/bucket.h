@@ -94,6 +94,19 @@ struct BucketStats {
   std::uint64_t depthRejects = 0;    ///< chunks of a micropolygon's samples skipped by the depth reject
 };
 
+/// The samples of a bucket grouped for blurred micropolygons (internal to
+/// the hider): by bins of shutter time and of lens position, then by
+/// sample pixel, so that a micropolygon visits, per bin, only the pixels
+/// it can reach at those times through those parts of the lens.
+struct BlurBins {
+  int time = 1, lensX = 1, lensY = 1;  ///< bins along the shutter and across the lens
+  bool built = false;
+  std::vector<std::uint32_t> start;    ///< per bin and sample pixel: first entry in samples; one more at the end
+  std::vector<std::uint32_t> samples;  ///< sample indices, grouped
+  std::vector<float> range;            ///< per bin: least, greatest time, lens u, lens v of its samples
+  int Count() const { return time * lensX * lensY; }
+};
+
 /// Sampling, visibility and filtering for one bucket at a time.
 class Bucket {
  public:
@@ -165,6 +178,10 @@ class Bucket {
   void StrataRange(float xmin, float xmax, float ymin, float ymax, int* c0, int* c1, int* r0, int* r1) const;
   /// Computes the samples' times and lens positions, once per Reset.
   void MaterializeBlur();
+  /// The bins of moving grids (moving: shutter time and lens) or of
+  /// standing grids in a frame with depth of field (lens only), built once
+  /// per Reset when first asked for.
+  const BlurBins& Bins(bool moving);
   /// Records a covered sample s at depth z with values val (stride_ floats).
   void Store(std::size_t s, float z, const float* val, bool opaque, bool matte);
   const Frame& frame_;
@@ -185,6 +202,7 @@ class Bucket {
   bool materialized_ = false;
   bool blurMaterialized_ = false;
   std::vector<float> sampleTime_, sampleLensU_, sampleLensV_;  // MaterializeBlur: per sample
+  BlurBins lensBins_, motionBins_;
   bool anyTransparent_ = false;
   // Resolve scratch: per-sample r g b a aovs, and nearest depth.
   std::vector<float> sampleOut_, sampleDepth_;

@@ -241,9 +241,171 @@ struct Motion {
     const float my = grow + 1e-3f + 1e-5f * (std::abs(b[2]) + std::abs(b[3]));
     return sx >= b[0] - mx && sx <= b[1] + mx && sy >= b[2] - my && sy <= b[3] + my;
   }
+
+  // The bound out = x0 x1 y0 y1 of vertices with reach r over the samples
+  // of a bin (range: its least and greatest time, lens u and lens v), grown
+  // by `grow` and MayReach's margin: the bounds at the interval's ends and
+  // at the keys inside it, shifted by the lens offsets the bin allows.
+  void BinBound(const Reach& r, const float* range, float grow, float* out) const {
+    int q0, q1;
+    float w0, w1;
+    Segment(range[0], &q0, &w0);
+    Segment(range[1], &q1, &w1);
+    auto at = [&](int q, float w, float* b) {
+      const float* a = r.bounds + 4 * q;
+      for (int k = 0; k < 4; ++k) b[k] = a[k];
+      if (keys > 1)
+        for (int k = 0; k < 4; ++k) b[k] += w * (a[4 + k] - a[k]);
+    };
+    float b[4], e[4];
+    at(q0, w0, b);
+    at(q1, w1, e);
+    b[0] = std::min(b[0], e[0]);
+    b[1] = std::max(b[1], e[1]);
+    b[2] = std::min(b[2], e[2]);
+    b[3] = std::max(b[3], e[3]);
+    for (int q = q0 + 1; q <= q1 && keys > 1; ++q) {
+      const float* k = r.bounds + 4 * q;
+      b[0] = std::min(b[0], k[0]);
+      b[1] = std::max(b[1], k[1]);
+      b[2] = std::min(b[2], k[2]);
+      b[3] = std::max(b[3], k[3]);
+    }
+    if (dof) {
+      auto shift = [&](float l0, float l1, float scale, float* lo, float* hi) {
+        const float p[4] = {l0 * scale * r.fmin, l0 * scale * r.fmax, l1 * scale * r.fmin, l1 * scale * r.fmax};
+        *lo += std::min(std::min(p[0], p[1]), std::min(p[2], p[3]));
+        *hi += std::max(std::max(p[0], p[1]), std::max(p[2], p[3]));
+      };
+      shift(range[2], range[3], lensX, &b[0], &b[1]);
+      shift(range[4], range[5], lensY, &b[2], &b[3]);
+    }
+    const float mx = grow + 2e-3f + 2e-5f * (std::abs(b[0]) + std::abs(b[1]));
+    const float my = grow + 2e-3f + 2e-5f * (std::abs(b[2]) + std::abs(b[3]));
+    out[0] = b[0] - mx;
+    out[1] = b[1] + mx;
+    out[2] = b[2] - my;
+    out[3] = b[3] + my;
+  }
 };
 
+// The bucket's samples as the blurred paths read them.
+struct SampleSpace {
+  const float *x, *y, *time, *lensU, *lensV;
+  int strataW = 0, strataH = 0, xs = 1, ys = 1;
+  PixelRect pixels;                 // the sample pixels
+  const BlurBins* bins = nullptr;   // null: visit the strata range plainly
+};
+
+// Blur (in pixels) from which a micropolygon visits its samples bin by bin.
+constexpr float kBinnedBlur = 2.0f;
+
+// Calls visit(s) for every sample s inside bound b = x0 x1 y0 y1 that the
+// vertices with reach r may cover at its time through its lens (a
+// superset; visit makes the exact test). A little blur: the strata range
+// of b; more: bin by bin, the pixels of the bin's bound (BinBound) only.
+template <class Visit>
+void ForReachable(const SampleSpace& sp, const Motion& m, const Motion::Reach& r, const float* b, float grow,
+                  Visit visit) {
+  const float* still = r.bounds;  // the bound at the first key, less the lens
+  const float blur = std::max((b[1] - b[0]) - (still[1] - still[0]), (b[3] - b[2]) - (still[3] - still[2])) - 2.0f * grow;
+  const float rx0 = float(sp.pixels.x0), ry0 = float(sp.pixels.y0);
+  if (!sp.bins || !(blur >= kBinnedBlur)) {
+    const double padX = (sp.xs & (sp.xs - 1)) == 0 ? 0.0 : 1.0;
+    const double padY = (sp.ys & (sp.ys - 1)) == 0 ? 0.0 : 1.0;
+    const int c0 = ClampedIndex((double(b[0]) - rx0) * sp.xs - padX, sp.strataW - 1);
+    const int c1 = ClampedIndex((double(b[1]) - rx0) * sp.xs + padX, sp.strataW - 1);
+    const int r0 = ClampedIndex((double(b[2]) - ry0) * sp.ys - padY, sp.strataH - 1);
+    const int r1 = ClampedIndex((double(b[3]) - ry0) * sp.ys + padY, sp.strataH - 1);
+    for (int row = r0; row <= r1; ++row)
+      for (int col = c0; col <= c1; ++col) {
+        const std::size_t s = std::size_t(row) * std::size_t(sp.strataW) + std::size_t(col);
+        if (sp.x[s] < b[0] || sp.x[s] > b[1] || sp.y[s] < b[2] || sp.y[s] > b[3]) continue;
+        visit(s);
+      }
+    return;
+  }
+  const BlurBins& bins = *sp.bins;
+  const int width = sp.pixels.Width(), height = sp.pixels.Height();
+  const std::size_t pixelCount = std::size_t(width) * std::size_t(height);
+  for (int bin = 0; bin < bins.Count(); ++bin) {
+    const float* range = &bins.range[std::size_t(bin) * 6];
+    if (range[0] > range[1]) continue;  // no sample
+    float bb[4];
+    m.BinBound(r, range, grow, bb);
+    bb[0] = std::max(bb[0], b[0]);
+    bb[1] = std::min(bb[1], b[1]);
+    bb[2] = std::max(bb[2], b[2]);
+    bb[3] = std::min(bb[3], b[3]);
+    if (!(bb[0] <= bb[1] && bb[2] <= bb[3])) continue;
+    // Sample pixels whose samples may lie in bb (a sample lies in its pixel;
+    // one pixel more each side for positions rounded onto a pixel edge).
+    const int px0 = ClampedIndex(std::floor(double(bb[0]) - rx0) - 1.0, width - 1);
+    const int px1 = ClampedIndex(std::floor(double(bb[1]) - rx0) + 1.0, width - 1);
+    const int py0 = ClampedIndex(std::floor(double(bb[2]) - ry0) - 1.0, height - 1);
+    const int py1 = ClampedIndex(std::floor(double(bb[3]) - ry0) + 1.0, height - 1);
+    const std::uint32_t* start = &bins.start[std::size_t(bin) * pixelCount];
+    for (int py = py0; py <= py1; ++py)
+      for (int px = px0; px <= px1; ++px) {
+        const std::size_t p = std::size_t(py) * std::size_t(width) + std::size_t(px);
+        for (std::uint32_t e = start[p]; e < start[p + 1]; ++e) {
+          const std::size_t s = bins.samples[e];
+          if (sp.x[s] < bb[0] || sp.x[s] > bb[1] || sp.y[s] < bb[2] || sp.y[s] > bb[3]) continue;
+          visit(s);
+        }
+      }
+  }
+}
+
 }  // namespace
+
+const BlurBins& Bucket::Bins(bool moving) {
+  BlurBins& bins = moving ? motionBins_ : lensBins_;
+  if (bins.built) return bins;
+  bins.built = true;
+  const bool dof = frame_.Options().DepthOfField();
+  const int perPixel = xs_ * ys_;
+  bins.lensX = dof ? std::min(xs_, 8) : 1;
+  bins.lensY = dof ? std::min(ys_, 8) : 1;
+  bins.time = moving ? std::max(1, std::min({16, perPixel, 256 / (bins.lensX * bins.lensY)})) : 1;
+  const int count = bins.Count();
+  const int width = samplePixels_.Width();
+  const std::size_t pixelCount = std::size_t(width) * std::size_t(samplePixels_.Height());
+  auto binOf = [&](std::size_t s) {
+    const int t = std::min(bins.time - 1, int(sampleTime_[s] * float(bins.time)));
+    const int u = std::min(bins.lensX - 1, std::max(0, int((sampleLensU_[s] + 1.0f) * 0.5f * float(bins.lensX))));
+    const int v = std::min(bins.lensY - 1, std::max(0, int((sampleLensV_[s] + 1.0f) * 0.5f * float(bins.lensY))));
+    return (t * bins.lensY + v) * bins.lensX + u;
+  };
+  auto pixelOf = [&](std::size_t s) {
+    const std::size_t row = s / std::size_t(strataW_), col = s % std::size_t(strataW_);
+    return (row / std::size_t(ys_)) * std::size_t(width) + col / std::size_t(xs_);
+  };
+  bins.start.assign(std::size_t(count) * pixelCount + 1, 0);
+  bins.range.assign(std::size_t(count) * 6, 0.0f);
+  for (int b = 0; b < count; ++b) {
+    float* r = &bins.range[std::size_t(b) * 6];
+    r[0] = r[2] = r[4] = kInfinity;
+    r[1] = r[3] = r[5] = -kInfinity;
+  }
+  for (std::size_t s = 0; s < sampleCount_; ++s) {
+    const int b = binOf(s);
+    ++bins.start[std::size_t(b) * pixelCount + pixelOf(s) + 1];
+    float* r = &bins.range[std::size_t(b) * 6];
+    r[0] = std::min(r[0], sampleTime_[s]);
+    r[1] = std::max(r[1], sampleTime_[s]);
+    r[2] = std::min(r[2], sampleLensU_[s]);
+    r[3] = std::max(r[3], sampleLensU_[s]);
+    r[4] = std::min(r[4], sampleLensV_[s]);
+    r[5] = std::max(r[5], sampleLensV_[s]);
+  }
+  for (std::size_t k = 1; k < bins.start.size(); ++k) bins.start[k] += bins.start[k - 1];
+  bins.samples.assign(sampleCount_, 0);
+  std::vector<std::uint32_t> fill(bins.start.begin(), bins.start.end() - 1);
+  for (std::size_t s = 0; s < sampleCount_; ++s)
+    bins.samples[fill[std::size_t(binOf(s)) * pixelCount + pixelOf(s)]++] = std::uint32_t(s);
+  return bins;
+}
 
 void Bucket::MaterializeBlur() {
   if (blurMaterialized_) return;
@@ -308,6 +470,8 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
   static constexpr int kTriEdges[2][3] = {{1, 4, 0}, {2, 3, 4}};
   double ev[5][kChunk];
   Motion::Reach reach;
+  const SampleSpace space{sampleX_.data(), sampleY_.data(), sampleTime_.data(), sampleLensU_.data(),
+                          sampleLensV_.data(), strataW_, strataH_, xs_, ys_, samplePixels_, &Bins(motion.keys > 1)};
   for (int j = 0; j < grid.nv; ++j) {
     for (int i = 0; i < grid.nu; ++i) {
       const int k00 = j * rowStride + i;
@@ -321,8 +485,6 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
       if (!(bound[5] >= nearClip && bound[4] <= farClip)) continue;
       if (!(xmax >= rx0 && xmin < rx1 && ymax >= ry0 && ymin < ry1)) continue;
       ++micropolygons;
-      int c0, c1, r0, r1;
-      StrataRange(xmin, xmax, ymin, ymax, &c0, &c1, &r0, &r1);
       bool opaque = true;
       if (constant) {
         planes.Centre(corner, val.data());
@@ -335,16 +497,13 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
       }
       bool any = false;
       motion.SetReach(corner, 4, reach);
-      for (int r = r0; r <= r1; ++r) {
-        for (int c = c0; c <= c1; ++c) {
-          const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
+      ForReachable(space, motion, reach, bound, 0.0f, [&](std::size_t s) {
           const float sx = sampleX_[s], sy = sampleY_[s];
-          if (sx < xmin || sx > xmax || sy < ymin || sy > ymax) continue;
           int q;
           float w;
           motion.Segment(sampleTime_[s], &q, &w);
           const float lu = sampleLensU_[s], lv = sampleLensV_[s];
-          if (!motion.MayReach(reach, q, w, lu, lv, 0.0f, sx, sy)) continue;
+          if (!motion.MayReach(reach, q, w, lu, lv, 0.0f, sx, sy)) return;
           // The four vertices at the sample's time, through its lens.
           float X[4], Y[4], Z[4];
           motion.At(corner, 4, q, w, lu, lv, X, Y, Z);
@@ -352,7 +511,7 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
               sx > std::max(std::max(X[0], X[1]), std::max(X[2], X[3])) ||
               sy < std::min(std::min(Y[0], Y[1]), std::min(Y[2], Y[3])) ||
               sy > std::max(std::max(Y[0], Y[1]), std::max(Y[2], Y[3])))
-            continue;
+            return;
           ++tested;
           Edge edge[5];
           SetupEdge(X, Y, 0, 1, edge[0]);
@@ -363,10 +522,10 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
           Triangle tri[2];
           SetupTriangle(X, Y, 0, 1, 2, edge[1].swapped, !edge[4].swapped, edge[0], edge[0].swapped, tri[0]);
           SetupTriangle(X, Y, 0, 2, 3, edge[2].swapped, edge[3].swapped, edge[4], edge[4].swapped, tri[1]);
-          if (!tri[0].valid && !tri[1].valid) continue;
+          if (!tri[0].valid && !tri[1].valid) return;
           float px[2] = {sx, sx}, py[2] = {sy, sy};
           std::uint64_t first = 0;
-          if (!CoverMask(edge, tri, px, py, 1, ev, &first)) continue;
+          if (!CoverMask(edge, tri, px, py, 1, ev, &first)) return;
           const int t = (first & 1) ? 0 : 1;
           TriangleDepth td;
           SetupTriangleDepth(tri[t], Z, kTriEdges[t][0], kTriEdges[t][1], kTriEdges[t][2], td);
@@ -378,17 +537,16 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
                                    bary[2] * double(grid.maskU[gv[2]]));
             const float sv = float(bary[0] * double(grid.maskV[gv[0]]) + bary[1] * double(grid.maskV[gv[1]]) +
                                    bary[2] * double(grid.maskV[gv[2]]));
-            if (!grid.mask->Keeps(su, sv)) continue;
+            if (!grid.mask->Keeps(su, sv)) return;
           }
           ++hits;
           const float sz = float(bary[0] * td.z[0] + bary[1] * td.z[1] + bary[2] * td.z[2]);
-          if (!(sz >= nearClip && sz <= farClip)) continue;
-          if (!(sz < opaqueZ_[s])) continue;
+          if (!(sz >= nearClip && sz <= farClip)) return;
+          if (!(sz < opaqueZ_[s])) return;
           if (!constant) planes.At(gv, bary, val.data());
           any = true;
           Store(s, sz, val.data(), opaque, grid.matte);
-        }
-      }
+      });
       if (any && !opaque) anyTransparent_ = true;
     }
   }
@@ -411,6 +569,8 @@ void Bucket::InsertBlurredPoints(const ShadedGrid& grid) {
   std::vector<float> val(static_cast<std::size_t>(stride_));
   std::uint64_t tested = 0, hits = 0, disks = 0;
   Motion::Reach reach;
+  const SampleSpace space{sampleX_.data(), sampleY_.data(), sampleTime_.data(), sampleLensU_.data(),
+                          sampleLensV_.data(), strataW_, strataH_, xs_, ys_, samplePixels_, &Bins(motion.keys > 1)};
   for (std::size_t k = 0; k < n; ++k) {
     const float radius = grid.radius[k];
     if (!(radius > 0.0f) || !std::isfinite(radius)) continue;
@@ -420,8 +580,6 @@ void Bucket::InsertBlurredPoints(const ShadedGrid& grid) {
     if (!(bound[5] >= opt.nearClip && bound[4] <= opt.farClip)) continue;
     if (!(bound[1] >= rx0 && bound[0] < rx1 && bound[3] >= ry0 && bound[2] < ry1)) continue;
     ++disks;
-    int c0, c1, r0, r1;
-    StrataRange(bound[0], bound[1], bound[2], bound[3], &c0, &c1, &r0, &r1);
     planes.Vertex(k, val.data());
     bool opaque = true;
     for (int ch = 0; ch < 3; ++ch)
@@ -429,26 +587,23 @@ void Bucket::InsertBlurredPoints(const ShadedGrid& grid) {
     const double rr = double(radius) * double(radius);
     bool any = false;
     motion.SetReach(&vertex, 1, reach);
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) {
-        const std::size_t s = std::size_t(r) * std::size_t(strataW_) + std::size_t(c);
-        int q;
-        float w;
-        motion.Segment(sampleTime_[s], &q, &w);
-        const float lu = sampleLensU_[s], lv = sampleLensV_[s];
-        if (!motion.MayReach(reach, q, w, lu, lv, radius, sampleX_[s], sampleY_[s])) continue;
-        float cx, cy, cz;
-        motion.At(&vertex, 1, q, w, lu, lv, &cx, &cy, &cz);
-        ++tested;
-        const double dx = double(sampleX_[s]) - double(cx), dy = double(sampleY_[s]) - double(cy);
-        if (!(dx * dx + dy * dy < rr)) continue;
-        ++hits;
-        if (!(cz >= opt.nearClip && cz <= opt.farClip)) continue;
-        if (!(cz < opaqueZ_[s])) continue;
-        any = true;
-        Store(s, cz, val.data(), opaque, grid.matte);
-      }
-    }
+    ForReachable(space, motion, reach, bound, radius, [&](std::size_t s) {
+      int q;
+      float w;
+      motion.Segment(sampleTime_[s], &q, &w);
+      const float lu = sampleLensU_[s], lv = sampleLensV_[s];
+      if (!motion.MayReach(reach, q, w, lu, lv, radius, sampleX_[s], sampleY_[s])) return;
+      float cx, cy, cz;
+      motion.At(&vertex, 1, q, w, lu, lv, &cx, &cy, &cz);
+      ++tested;
+      const double dx = double(sampleX_[s]) - double(cx), dy = double(sampleY_[s]) - double(cy);
+      if (!(dx * dx + dy * dy < rr)) return;
+      ++hits;
+      if (!(cz >= opt.nearClip && cz <= opt.farClip)) return;
+      if (!(cz < opaqueZ_[s])) return;
+      any = true;
+      Store(s, cz, val.data(), opaque, grid.matte);
+    });
     if (any && !opaque) anyTransparent_ = true;
   }
   stats_.micropolygons += disks;

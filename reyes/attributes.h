@@ -102,6 +102,21 @@ struct Attributes {
   std::string Identifier() const { return user.String("identifier", "name", ""); }
   /// Attribute "dice" "binary" (default false).
   bool DiceBinary() const { return user.Int("dice", "binary", 0) != 0; }
+  /// How much coarser a motion-blurred primitive dices: its shading rate
+  /// grows by this times its blur length over 16 pixels.
+  /// GeometricApproximation "motionfactor", or PRMan's Attribute "dice"
+  /// "motionfactor"; default 1 (0 turns it off).
+  float MotionFactor() const {
+    auto it = geometricApproximation.find("motionfactor");
+    return user.Float("dice", "motionfactor", it != geometricApproximation.end() ? it->second : 1.0f);
+  }
+  /// The same for depth of field (GeometricApproximation "focusfactor",
+  /// default 1): the shading rate is at least this times (D / 4)^2 for a
+  /// circle of confusion of diameter D pixels (0 turns it off).
+  float FocusFactor() const {
+    auto it = geometricApproximation.find("focusfactor");
+    return it != geometricApproximation.end() ? it->second : 1.0f;
+  }
 };
 
 /// Handedness of a primitive's object space: camera space is left-handed, so

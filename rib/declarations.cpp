@@ -133,6 +133,7 @@ constexpr Predeclared kPredeclared[] = {
     {"coordinatesystem", "uniform string"},
     {"name", "uniform string"},
     {"binary", "uniform integer"},
+    {"motionfactor", "uniform float"},
     {"rasterorient", "uniform integer"},
     {"hidden", "uniform integer"},
     {"backfacing", "uniform integer"},

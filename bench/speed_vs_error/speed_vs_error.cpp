@@ -50,6 +50,8 @@ std::vector<BenchScene> Scenes() {
       {"nurbs", "", [](std::FILE* f) { return speedbench::WriteNurbsRib(f); }},
       {"hair100k", "", [](std::FILE* f) { return speedbench::WriteHairRib(100000, f); }},
       {"points1m", "", [](std::FILE* f) { return speedbench::WritePointsRib(1000000, f); }},
+      {"motion", "scenes/bench/motion.rib", nullptr},
+      {"dof", "scenes/bench/dof.rib", nullptr},
   };
 }
 

@@ -490,6 +490,47 @@ bool Dicer::RasterBound(const Bound3& b, double* x0, double* y0, double* x1, dou
   return std::isfinite(*x0 + *y0 + *x1 + *y1);
 }
 
+double Dicer::ShadingRate(const Piece& piece) const {
+  const RecordInfo& info = *piece.info;
+  const bool moving = !info.keyFromOpen.empty() || !piece.keys.empty();
+  const bool lens = s_.lensX != 0.0 || s_.lensY != 0.0;
+  double rate = info.shadingRate;
+  if (!(moving && info.motionFactor > 0.0) && !(lens && info.focusFactor > 0.0)) return rate;
+  Bound3 b = piece.prim->Bound();
+  if (b.IsEmpty()) return rate;
+  auto raster = [&](const Vec3& p, double* x, double* y) {
+    const Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
+    if (!(h.w > s_.eyeEpsilon) && s_.perspective) return false;
+    *x = h.x / h.w;
+    *y = h.y / h.w;
+    return std::isfinite(*x) && std::isfinite(*y);
+  };
+  if (moving && info.motionFactor > 0.0) {
+    const Vec3 centre = 0.5 * (b.min + b.max);
+    double x0, y0, x, y, motion = 0.0;
+    if (raster(centre, &x0, &y0)) {
+      for (size_t q = 1; q < info.keyFromOpen.size(); ++q)
+        if (raster(info.keyFromOpen[q].TransformPoint(centre), &x, &y)) motion = std::max(motion, std::hypot(x - x0, y - y0));
+      for (const auto& key : piece.keys) {
+        const Bound3 k = key->Bound();
+        if (!k.IsEmpty() && raster(0.5 * (k.min + k.max), &x, &y)) motion = std::max(motion, std::hypot(x - x0, y - y0));
+      }
+    }
+    rate *= 1.0 + info.motionFactor * std::min(motion, 1e6) / 16.0;
+  }
+  if (lens && info.focusFactor > 0.0 && b.min.z > s_.eyeEpsilon) {
+    // The least |1/fd - 1/z| over the depth range: 0 when it spans the focus.
+    const double a = s_.invFocus - 1.0 / b.min.z, c = s_.invFocus - 1.0 / b.max.z;
+    const double least = (a > 0.0) == (c > 0.0) ? std::min(std::abs(a), std::abs(c)) : 0.0;
+    // The image is the surface seen through a disk of this diameter:
+    // micropolygons a quarter of it across show no more than the disk does.
+    const double diameter = 2.0 * std::min(std::abs(s_.lensX), std::abs(s_.lensY)) * least;
+    const double quarter = 0.25 * std::min(diameter, 1e6);
+    rate = std::max(rate, info.focusFactor * quarter * quarter);
+  }
+  return rate;
+}
+
 Bound3 Dicer::WidenedBound(const Piece& piece) const {
   Bound3 b = piece.prim->Bound();
   // Deforming: every key's piece (each vertex moves linearly between them).
@@ -622,7 +663,11 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       density->gainV = 1.0 - (ua * va + ub * vb) / (2.0 * u * v);
     }
   }
-  const double side = std::sqrt(piece.info->shadingRate);
+  const double shadingRate = ShadingRate(piece);
+  const double side = std::sqrt(shadingRate);
+  // A blurred piece's silhouettes may stray as much farther as its
+  // micropolygons' sides are longer (ShadingRate).
+  const double flatness = kFlatness * std::sqrt(shadingRate / piece.info->shadingRate);
   const bool binary = piece.info->binaryDice;
   // However small on screen, a curved root gets enough micropolygons to
   // follow its shape (a sub-pixel sphere diced 1 x 1 has no area at all).
@@ -684,7 +729,7 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
         if (t + 1 < count) turn += 0.5 * turnAt[size_t(t + 1)];
         if (t == 0 || t + 1 == count) turn *= 2.0;
         const double chord = glm::length(P[b] - P[a]) * 0.5 * (scale[a] + scale[b]);
-        double flat = std::sqrt(std::max(0.0, chord * turn) / (8.0 * kFlatness));
+        double flat = std::sqrt(std::max(0.0, chord * turn) / (8.0 * flatness));
         if (!std::isfinite(flat)) flat = 0.0;
         const double grazing = displaced ? std::min(kDisplacedGrazing * chord, s_.maxEdge) / side : 0.0;
         need[size_t(t)] = std::max({need[size_t(t)], len(a, b) / side, std::min(flat, s_.maxEdge), grazing});
@@ -807,7 +852,7 @@ bool Dicer::UnderDiced(const Piece& piece, double nu, double nv) {
       if (!fixedU) edge(size_t(j * (t + 1) + i), size_t(j * (t + 1) + i + 1), nu / t);
       edge(size_t(i * (t + 1) + j), size_t((i + 1) * (t + 1) + j), nv / t);
     }
-  return most > kUnderDiceFactor * std::sqrt(piece.info->shadingRate) + kUnderDiceSlack;
+  return most > kUnderDiceFactor * std::sqrt(ShadingRate(piece)) + kUnderDiceSlack;
 }
 
 Dicer::RootSides Dicer::SideLattices(const Closure& closure, double shadingRate) const {
@@ -910,7 +955,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       const int nv = kPieceTestRate * std::max(1, static_cast<int>(std::lround(r.v1 - r.v0)));
       if (nu <= 4 * kPieceTestRate && nv <= 4 * kPieceTestRate) {
         root.prim->Dice(nu, nv, GridFields(GridField::P), testGrid_);
-        sides = SideLattices(closure, root.info->shadingRate);
+        sides = SideLattices(closure, ShadingRate(root));
       }
     } else {
       root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);

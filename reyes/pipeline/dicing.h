@@ -92,6 +92,17 @@ class Dicer {
   /// a primitive that moves or deforms, the union over its motion keys (the motion is
   /// linear between them, so this holds it over the whole shutter).
   Bound3 WidenedBound(const Piece& piece) const;
+  /// The shading rate a piece dices at: its primitive's, times 1 +
+  /// motionFactor * (its motion on screen) / 16 pixels (PRMan's
+  /// motionfactor), and at least focusFactor * (D / 4)^2 for D the
+  /// diameter of its least circle of confusion (a quarter of the disk the
+  /// image is blurred over, per micropolygon side): blurred pieces are not
+  /// diced finer than the blur shows.
+  /// The motion is how far the centre of its bound moves on screen between
+  /// motion keys; a piece whose depths span the focal plane has no depth of
+  /// field blur here. 1 x the primitive's rate for a piece that stands still
+  /// in a frame without depth of field.
+  double ShadingRate(const Piece& piece) const;
   /// Outside the view, the clipping range or a clipping plane.
   bool Culled(const Bound3& b) const;
   bool SpansEye(const Bound3& b) const { return s_.perspective && b.min.z < s_.eyeEpsilon; }

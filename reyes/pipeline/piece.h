@@ -26,6 +26,9 @@ struct RecordInfo {
   bool matte = false;
   bool oneSided = false;
   bool binaryDice = false;  ///< Attribute "dice" "binary": power-of-two rates only
+  /// Blurred primitives dice coarser: the shading rate times 1 + factor *
+  /// blur / 16 pixels (Attributes::MotionFactor, FocusFactor; Dicer::ShadingRate).
+  double motionFactor = 1.0, focusFactor = 1.0;
   hider::ShadingInterpolation interpolation = hider::ShadingInterpolation::Constant;
   FallbackSurface surface = FallbackSurface::Facing;
   GridFields fields;

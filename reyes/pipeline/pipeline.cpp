@@ -641,6 +641,8 @@ void Renderer::Prepare() {
     info.matte = a.matte;
     info.oneSided = a.sides == 1;
     info.binaryDice = a.DiceBinary();
+    info.motionFactor = std::max(0.0f, a.MotionFactor());
+    info.focusFactor = std::max(0.0f, a.FocusFactor());
     info.interpolation = a.shadingInterpolation == ShadingInterpolation::Smooth
                              ? hider::ShadingInterpolation::Smooth
                              : hider::ShadingInterpolation::Constant;

@@ -308,3 +308,27 @@ TEST(DeformationBlur, MovingPointsKeepTheirArea) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(BlurredDicing, OutOfFocusAndMovingPrimitivesDiceCoarserAndCoverTheSame) {
+  // A sphere of radius 1 at depth 4 focused at 16: at least 48 * 2 *
+  // |1/16 - 1/5| = 13.2 pixels of circle of confusion (at its back), a
+  // disk 26 across: shading rate (26 / 4)^2 = 43 by default.
+  const std::string lens = LensHeader("DepthOfField 0.25 1 16\n");
+  const std::string sphere = "WorldBegin\nSurface \"constant\"\nTranslate 0 0 4\nSphere 1 -1 1 360\nWorldEnd\n";
+  const Image coarse = Render(lens + sphere);
+  const Image fine = Render(lens + "GeometricApproximation \"focusfactor\" 0\n" + sphere);
+  EXPECT_GT(double(fine.stats.micropolygons), 2.5 * double(coarse.stats.micropolygons));
+  EXPECT_NEAR(coarse.AlphaSum(), fine.AlphaSum(), 0.01 * fine.AlphaSum());
+  // Moving 64 pixels: the rate grows by 1 + 64 / 16 = 5.
+  const std::string moving = "Format 96 96 1\nPixelSamples 4 4\nProjection \"orthographic\"\nScreenWindow -6 6 -6 6\n"
+                             "Shutter 0 1\nWorldBegin\nSurface \"constant\"\n";
+  const std::string flight = "MotionBegin [0 1] Translate -4 0 5 Translate 4 0 5 MotionEnd\nSphere 2 -2 2 360\nWorldEnd\n";
+  const Image blurred = Render(moving + flight);
+  const Image sharp = Render(moving + "Attribute \"dice\" \"motionfactor\" [0]\n" + flight);
+  EXPECT_GT(double(sharp.stats.micropolygons), 2.0 * double(blurred.stats.micropolygons));
+  EXPECT_NEAR(blurred.AlphaSum(), sharp.AlphaSum(), 0.01 * sharp.AlphaSum());
+}
+
+}  // namespace
