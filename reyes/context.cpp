@@ -447,7 +447,37 @@ void Context::Impl::FinishMotion() {
   }
   if (allTransforms) {
     const MovingTransform& base = transform_;
-    bool baseMatches = base.IsMoving() && base.keys.size() == count;
+    bool baseMatches = base.IsMoving() && base.keys.size() == count && base.times == motion.times;
+    bool relative = true;
+    for (const RequestPtr& r : motion.requests)
+      relative = relative && r->id != RequestId::Identity && r->id != RequestId::Transform;
+    if (base.IsMoving() && !baseMatches && relative) {
+      // Moving already at other times (the camera, an outer block): both
+      // taken at the union of the times, each interpolated between its own.
+      std::vector<float> times = base.times;
+      times.insert(times.end(), motion.times.begin(), motion.times.end());
+      std::sort(times.begin(), times.end());
+      times.erase(std::unique(times.begin(), times.end()), times.end());
+      MovingTransform moved;
+      moved.times = times;
+      moved.keys.clear();
+      for (float t : times) {
+        const Matrix4 at = base.At(t);
+        size_t k = 0;
+        while (k + 2 < count && t >= motion.times[k + 1]) ++k;
+        const double span = double(motion.times[k + 1]) - double(motion.times[k]);
+        const double w = span > 0.0 ? std::clamp((double(t) - motion.times[k]) / span, 0.0, 1.0) : 0.0;
+        Matrix4 a, b;
+        if (!TransformKey(*motion.requests[k], k, at, &a) || !TransformKey(*motion.requests[k + 1], k + 1, at, &b))
+          return;
+        Matrix4 key;
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) key(r, c) = (1.0 - w) * a(r, c) + w * b(r, c);
+        moved.keys.push_back(key);
+      }
+      transform_ = std::move(moved);
+      return;
+    }
     if (base.IsMoving() && !baseMatches)
       sink_.Error(motion.loc, "MotionBegin times do not match the motion of the current "
                               "transform; using its first key");

@@ -69,6 +69,18 @@ TEST(MotionBlur, ASquareMovingOneUnitRampsOverOneUnitAndKeepsItsArea) {
   EXPECT_EQ(ColumnAlpha(image, 30, 24, 32), 0.0);
 }
 
+TEST(MotionBlur, AMovingCameraBlursLikeTheObjectMovingTheOtherWay) {
+  // The camera's transform moving (before WorldBegin) composes into the
+  // object's keys exactly as the object's own motion does: the same image.
+  const std::string header = "Format 64 32 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+                             "ScreenWindow -4 4 -2 2\nShutter 0 1\n";
+  const std::string square = "Polygon \"P\" [-2 -1 0  0 -1 0  0 1 0  -2 1 0]\nWorldEnd\n";
+  const Image camera = Render(header + "MotionBegin [0 1] Translate 0 0 5 Translate 1 0 5 MotionEnd\n"
+                                       "WorldBegin\nSurface \"constant\"\n" + square);
+  const Image object = Render(MovingSquare("Shutter 0 1\n"));
+  EXPECT_TRUE(SameBits(camera, object));
+}
+
 TEST(MotionBlur, HalfTheShutterGivesHalfTheRamp) {
   // Open for the first half: half a unit of motion, 4 pixel ramps.
   const Image first = Render(MovingSquare("Shutter 0 0.5\n"));

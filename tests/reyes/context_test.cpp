@@ -267,6 +267,31 @@ TEST(Context, MotionBlocksRecordKeyframes) {
   EXPECT_TRUE(s.notRendered.empty());
 }
 
+TEST(Context, MotionAtOtherTimesThanTheCamerasIsTakenAtTheUnionOfTheTimes) {
+  // The camera moves 2 along x over [0, 1]; an object moves up and back
+  // over [0, 0.5, 1]: keys at 0, 0.5, 1, each the two motions composed.
+  Harness h;
+  h.Do("MotionBegin", {FA({0, 1})});
+  h.Do("Translate", {F(0), F(0), F(0)});
+  h.Do("Translate", {F(2), F(0), F(0)});
+  h.Do("MotionEnd");
+  h.Do("WorldBegin");
+  h.Do("MotionBegin", {FA({0, 0.5f, 1})});
+  h.Do("Translate", {F(0), F(0), F(0)});
+  h.Do("Translate", {F(0), F(1), F(0)});
+  h.Do("Translate", {F(0), F(0), F(0)});
+  h.Do("MotionEnd");
+  Sphere(h);
+  h.Do("WorldEnd");
+  EXPECT_TRUE(h.sink.lines.empty()) << h.LastLine();
+  const MovingTransform& m = h.scenes.at(0)->primitives.at(0).cameraFromObject;
+  ASSERT_EQ(m.times, (std::vector<float>{0, 0.5f, 1}));
+  ExpectNear(m.keys[0].TransformPoint(Vec3(0, 0, 0)), Vec3(0, 0, 0));
+  ExpectNear(m.keys[1].TransformPoint(Vec3(0, 0, 0)), Vec3(1, 1, 0));
+  ExpectNear(m.keys[2].TransformPoint(Vec3(0, 0, 0)), Vec3(2, 0, 0));
+  ExpectNear(m.At(0.25).TransformPoint(Vec3(0, 0, 0)), Vec3(0.5, 0.5, 0));
+}
+
 TEST(Context, MotionBlockWithWrongKeyCountIsAnError) {
   Harness h;
   h.Do("WorldBegin");
