@@ -338,12 +338,13 @@ void ForReachable(const SampleSpace& sp, const Motion& m, const Motion::Reach& r
     bb[2] = std::max(bb[2], b[2]);
     bb[3] = std::min(bb[3], b[3]);
     if (!(bb[0] <= bb[1] && bb[2] <= bb[3])) continue;
-    // Sample pixels whose samples may lie in bb (a sample lies in its pixel;
-    // one pixel more each side for positions rounded onto a pixel edge).
-    const int px0 = ClampedIndex(std::floor(double(bb[0]) - rx0) - 1.0, width - 1);
-    const int px1 = ClampedIndex(std::floor(double(bb[1]) - rx0) + 1.0, width - 1);
-    const int py0 = ClampedIndex(std::floor(double(bb[2]) - ry0) - 1.0, height - 1);
-    const int py1 = ClampedIndex(std::floor(double(bb[3]) - ry0) + 1.0, height - 1);
+    // Sample pixels whose samples may lie in bb: a sample of pixel p lies
+    // in [p, p + 1) (PixelSampler keeps it below the edge), so a sample at
+    // or beyond bb[0] is in pixel floor(bb[0]) or later (exact in double).
+    const int px0 = ClampedIndex(std::floor(double(bb[0]) - rx0), width - 1);
+    const int px1 = ClampedIndex(std::floor(double(bb[1]) - rx0), width - 1);
+    const int py0 = ClampedIndex(std::floor(double(bb[2]) - ry0), height - 1);
+    const int py1 = ClampedIndex(std::floor(double(bb[3]) - ry0), height - 1);
     const std::uint32_t* start = &bins.start[std::size_t(bin) * pixelCount];
     for (int py = py0; py <= py1; ++py)
       for (int px = px0; px <= px1; ++px) {

@@ -3,7 +3,8 @@
 // 2x2 and 4x4 (1, 4 and 16 samples per pixel), without and with AOVs
 // (N, P and s: 7 more floats per sample), micropolygons of 0.4 pixel, and
 // the per-bucket sample generation (Reset); smooth and constant shading
-// interpolation. peak_rss_MB is the process's
+// interpolation; and the same with motion blur and depth of field
+// (BM_SampleBlurred). peak_rss_MB is the process's
 // peak resident memory so far.
 //
 //   build/bin/hider_bench
@@ -115,6 +116,53 @@ void BM_SampleSmallOpaque(benchmark::State& state) { RunSampling(state, 0.4f, 1.
 // Same as BM_SampleOpaque with partly transparent grids (visible-point lists).
 void BM_SampleTransparent(benchmark::State& state) { RunSampling(state, 1.0f, 0.4f, 20u); }
 
+// Blurred sampling: the opaque 1-pixel micropolygons of BM_SampleOpaque
+// moving `motion` pixels along x over the shutter, in a frame whose lens
+// gives a circle of confusion of `coc` pixels at their depth (0: none).
+// Compared with BM_SampleOpaque at the same samples, it is the price of the
+// blur (each micropolygon reaches more samples, and tests each at its time
+// through its lens).
+void BM_SampleBlurred(benchmark::State& state) {
+  const int samples = int(state.range(0));
+  const float motion = float(state.range(1)), coc = float(state.range(2));
+  hider::FrameOptions o = Options(samples);
+  if (coc > 0.0f) {
+    // focus at depth 10; the layers lie at 20 - l: |1/10 - 1/z| about 0.05.
+    o.lensX = o.lensY = coc / 0.05f;
+    o.invFocalDistance = 0.1f;
+  }
+  const hider::Frame frame(o);
+  std::vector<hider::ShadedGridStorage> layers;
+  for (int l = 0; l < kLayers; ++l) {
+    hider::ShadedGridStorage g = MakeGrid(30.0f - motion / 2, 30.0f, 22.0f, 1.0f, 20.0f - float(l), 1.0f, 10u + unsigned(l));
+    if (motion > 0.0f) {
+      g.keyTimes = {0.0f, 1.0f};
+      g.keyX = g.x;
+      g.keyY = g.y;
+      g.keyZ = g.z;
+      for (float x : g.x) g.keyX.push_back(x + motion);
+      g.keyY.insert(g.keyY.end(), g.y.begin(), g.y.end());
+      g.keyZ.insert(g.keyZ.end(), g.z.begin(), g.z.end());
+    }
+    layers.push_back(std::move(g));
+  }
+  std::vector<hider::ShadedGrid> views;
+  for (auto& l : layers) views.push_back(l.View());
+  hider::Bucket bucket(frame);
+  std::uint64_t tested = 0, micropolygons = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    bucket.Reset(2, 2);
+    state.ResumeTiming();
+    for (const auto& v : views) bucket.Insert(v);
+    tested += bucket.Stats().samplesTested;
+    micropolygons += bucket.Stats().micropolygons;
+  }
+  state.counters["samples_tested/s"] = benchmark::Counter(double(tested), benchmark::Counter::kIsRate);
+  state.counters["micropolygons/s"] = benchmark::Counter(double(micropolygons), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
+}
+
 // Reset: the samples of a bucket (16x16 pixels plus margin).
 void BM_Reset(benchmark::State& state) {
   const int samples = int(state.range(0));
@@ -162,6 +210,10 @@ BENCHMARK(BM_SampleTransparent)
     ->ArgsProduct({{1, 2, 4}, {0, 1}, {0, 1}})
     ->ArgNames({"xy_samples", "aovs", "constant"});
 BENCHMARK(BM_SampleSmallOpaque)->ArgsProduct({{2, 4}, {0}, {0, 1}})->ArgNames({"xy_samples", "aovs", "constant"});
+// motion 0 / 8 / 32 pixels, circle of confusion 0 / 4 / 16 pixels.
+BENCHMARK(BM_SampleBlurred)
+    ->ArgsProduct({{2, 4}, {0, 8, 32}, {0, 4, 16}})
+    ->ArgNames({"xy_samples", "motion", "coc"});
 BENCHMARK(BM_Reset)->Arg(2)->Arg(4)->ArgName("xy_samples");
 BENCHMARK(BM_Resolve)->ArgsProduct({{1, 2, 4}, {0, 1}})->ArgNames({"xy_samples", "aovs"});
 BENCHMARK_MAIN();
