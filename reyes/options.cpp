@@ -33,6 +33,11 @@ int Options::GridSize() const {
   return n > 0 ? std::min(n, kMaxGridSize) : 256;
 }
 
+double Options::ShutterOffset() const {
+  const float offset = user.Float("shutter", "offset", 0.0f);
+  return std::isfinite(offset) ? double(offset) : 0.0;
+}
+
 Color Options::OpacityThreshold() const {
   std::vector<float> v = user.Floats("limits", "othreshold", {0.996f, 0.996f, 0.996f});
   if (v.size() == 1) return Color(v[0]);

@@ -139,6 +139,13 @@ struct Options {
   std::array<int, 2> BucketSize() const;
   /// Option "limits" "gridsize" (default 256 micropolygons).
   int GridSize() const;
+  /// Option "shutter" "offset" (PRMan; default 0): added to both Shutter
+  /// times, so that a shutter given per frame meets absolute motion times.
+  /// Finite values only (others count as 0).
+  double ShutterOffset() const;
+  /// The shutter's open and close times with the offset added.
+  double ShutterOpen() const { return double(shutterOpen) + ShutterOffset(); }
+  double ShutterClose() const { return double(shutterClose) + ShutterOffset(); }
   /// Option "limits" "othreshold" (default 0.996 each).
   Color OpacityThreshold() const;
   /// Option "searchpath" `kind` ("shader", "texture", ...), already expanded.

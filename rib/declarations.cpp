@@ -134,6 +134,8 @@ constexpr Predeclared kPredeclared[] = {
     {"name", "uniform string"},
     {"binary", "uniform integer"},
     {"motionfactor", "uniform float"},
+    // Option "shutter".
+    {"offset", "uniform float"},
     {"rasterorient", "uniform integer"},
     {"hidden", "uniform integer"},
     {"backfacing", "uniform integer"},

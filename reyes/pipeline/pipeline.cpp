@@ -651,7 +651,7 @@ void Renderer::Prepare() {
     info.fields = FallbackShadingFields();
     if (info.oneSided) info.fields.Add(GridField::Ng);
     // Diced and shaded where the primitive is at shutter open.
-    const Matrix4 cameraFromObject = rec.cameraFromObject.At(scene.options.shutterOpen);
+    const Matrix4 cameraFromObject = rec.cameraFromObject.At(scene.options.ShutterOpen());
     SetMotion(rec, cameraFromObject, info);
     const bool deforming = !info.keyBlend.empty();
     BindShaders(rec, info);
@@ -722,7 +722,7 @@ void Renderer::Prepare() {
 void Renderer::SetMotion(const Primitive& rec, const Matrix4& atOpen, RecordInfo& info) {
   const Options& o = scene_.options;
   const MovingTransform& moving = rec.cameraFromObject;
-  const double open = o.shutterOpen, close = o.shutterClose;
+  const double open = o.ShutterOpen(), close = o.ShutterClose();
   if (!(close > open)) return;
   if (rec.IsDeforming() && rec.times.size() == rec.keys.size()) {
     // Keys at open, at each motion time inside the shutter and at close,
@@ -793,11 +793,11 @@ void Renderer::ReportAreaLights() {
 void Renderer::BindShaders(const Primitive& rec, RecordInfo& info) {
   const Attributes& a = *rec.attributes;
   PrimitiveShading& ps = info.shading;
-  ps.cameraFromObject = rec.cameraFromObject.At(scene_.options.shutterOpen);
+  ps.cameraFromObject = rec.cameraFromObject.At(scene_.options.ShutterOpen());
   ps.scoped = a.scopedSpaces.get();
-  ps.time = scene_.options.shutterOpen;
+  ps.time = static_cast<float>(scene_.options.ShutterOpen());
   if (!info.keyFromOpen.empty()) {
-    ps.dtime = scene_.options.shutterClose - scene_.options.shutterOpen;
+    ps.dtime = static_cast<float>(scene_.options.ShutterClose() - scene_.options.ShutterOpen());
     ps.closeFromOpen = info.keyFromOpen.back();
   }
   ps.attributes = &a;

@@ -94,6 +94,15 @@ TEST(MotionBlur, HalfTheShutterGivesHalfTheRamp) {
   EXPECT_NEAR(second.AlphaSum(), 256.0, 0.005 * 256.0);
 }
 
+TEST(MotionBlur, AShutterOffsetMovesTheShutterAgainstTheMotionTimes) {
+  // Option "shutter" "offset" 0.5 with Shutter 0 0.5 opens at 0.5 and
+  // closes at 1: the second half of the motion, as Shutter 0.5 1.
+  const Image offset = Render(MovingSquare("Shutter 0 0.5\nOption \"shutter\" \"offset\" [0.5]\n"));
+  const Image later = Render(MovingSquare("Shutter 0.5 1\n"));
+  EXPECT_TRUE(SameBits(offset, later));
+  EXPECT_FALSE(SameBits(offset, Render(MovingSquare("Shutter 0 0.5\n"))));
+}
+
 TEST(MotionBlur, NoShutterRendersTheFirstKeySharp) {
   // The default shutter (0 0) does not blur: the square at time 0.
   const Image image = Render(MovingSquare(""));
