@@ -156,6 +156,21 @@ struct Motion {
     if (keys > 1) KeySegment(times, keys, t, q, w);
   }
 
+  // A grid that stands still: 1/fd - 1/z of vertices v[0, count), which
+  // At would compute per sample (the same values, once).
+  void StillFocus(const int* v, int count, float* f) const {
+    for (int i = 0; i < count; ++i) f[i] = invFocus - 1.0f / z[v[i]];
+  }
+  // At for a grid that stands still, with StillFocus's values.
+  void StillAt(const int* v, int count, const float* f, float lu, float lv, float* X, float* Y, float* Z) const {
+    const float ou = lu * lensX, ov = lv * lensY;
+    for (int i = 0; i < count; ++i) {
+      X[i] = x[v[i]] + ou * f[i];
+      Y[i] = y[v[i]] + ov * f[i];
+      Z[i] = z[v[i]];
+    }
+  }
+
   // Vertices v[0, count) at segment (q, w) (Segment) seen through lens
   // offset (lu, lv) in the unit disk: raster X, Y and depth Z.
   void At(const int* v, int count, int q, float w, float lu, float lv, float* X, float* Y, float* Z) const {
@@ -498,6 +513,10 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
       }
       bool any = false;
       motion.SetReach(corner, 4, reach);
+      // Standing still through a lens: each corner's 1/fd - 1/z once.
+      const bool still = motion.keys == 1 && motion.dof;
+      float focus[4];
+      if (still) motion.StillFocus(corner, 4, focus);
       ForReachable(space, motion, reach, bound, 0.0f, [&](std::size_t s) {
           const float sx = sampleX_[s], sy = sampleY_[s];
           int q;
@@ -507,7 +526,8 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
           if (!motion.MayReach(reach, q, w, lu, lv, 0.0f, sx, sy)) return;
           // The four vertices at the sample's time, through its lens.
           float X[4], Y[4], Z[4];
-          motion.At(corner, 4, q, w, lu, lv, X, Y, Z);
+          if (still) motion.StillAt(corner, 4, focus, lu, lv, X, Y, Z);
+          else motion.At(corner, 4, q, w, lu, lv, X, Y, Z);
           if (sx < std::min(std::min(X[0], X[1]), std::min(X[2], X[3])) ||
               sx > std::max(std::max(X[0], X[1]), std::max(X[2], X[3])) ||
               sy < std::min(std::min(Y[0], Y[1]), std::min(Y[2], Y[3])) ||
