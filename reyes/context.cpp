@@ -236,6 +236,10 @@ class Context::Impl {
   /// Why two keys of a deforming primitive cannot be interpolated (another
   /// number of arguments or values, other integers or strings), or "".
   static std::string TopologyDifference(const Request& a, const Request& b);
+  /// A moving transform where it stands when the shutter opens (the
+  /// primitives are diced and shaded there; so are shader, light and named
+  /// spaces): the first key when it does not move.
+  Matrix4 AtOpen(const MovingTransform& t) const { return t.At(options_.ShutterOpen()); }
   /// A MotionBegin block being collected.
   struct Motion {
     std::vector<float> times;
@@ -606,10 +610,10 @@ SpaceTable Context::Impl::CurrentSpaceTable() const {
 std::optional<Matrix4> Context::Impl::CameraFromSpace(std::string_view space) const {
   if (space == "world" && !scene_) return std::nullopt;
   LocalSpaces local;
-  local.cameraFromObject = transform_.First();
-  local.cameraFromShader = transform_.First();
+  local.cameraFromObject = AtOpen(transform_);
+  local.cameraFromShader = AtOpen(transform_);
   local.scoped = attributes_->scopedSpaces.get();
-  if (space == "current") return transform_.First();
+  if (space == "current") return AtOpen(transform_);
   return CurrentSpaceTable().CameraFrom(space, local);
 }
 
@@ -623,7 +627,7 @@ void Context::Impl::WorldBegin(const Request& r) {
   scene_ = std::make_shared<Scene>();
   scene_->options = options_;
   scene_->cameraFromWorld = cameraFromWorld_;
-  scene_->spaces = BuildSpaceTable(options_, cameraFromWorld_.First(), named_);
+  scene_->spaces = BuildSpaceTable(options_, AtOpen(cameraFromWorld_), named_);
   scene_->worldBegin = r.loc;
   lightHandles_.clear();
   if (!attributes_->lights.empty() || attributes_->areaLight >= 0) {
@@ -807,7 +811,7 @@ void Context::Impl::SetShader(const Request& r,
   auto binding = std::make_shared<ShaderBinding>();
   binding->name = ArgString(r, 0);
   binding->params = ShaderParams(r);
-  binding->cameraFromShader = transform_.First();
+  binding->cameraFromShader = AtOpen(transform_);
   binding->loc = r.loc;
   if (binding->name != "null" && !binding->name.empty()) CountIfNotRendered(r.id, r.loc);
   MutableAttributes().*slot = std::move(binding);
@@ -822,7 +826,7 @@ void Context::Impl::LightSource(const Request& r, bool isArea) {
   light.handle = HandleKey(r, 1);
   light.shader.name = ArgString(r, 0);
   light.shader.params = ShaderParams(r);
-  light.shader.cameraFromShader = transform_.First();
+  light.shader.cameraFromShader = AtOpen(transform_);
   light.shader.loc = r.loc;
   light.isArea = isArea;
   int index = static_cast<int>(scene_->lights.size());
@@ -974,7 +978,7 @@ void Context::Impl::HandleOption(const Request& r) {
         Error(r, "ClippingPlane with a zero normal");
         return;
       }
-      const Matrix4& m = transform_.First();
+      const Matrix4 m = AtOpen(transform_);
       o.clippingPlanes.push_back({m.TransformPoint(point), m.TransformNormal(normal)});
       return;
     }
@@ -1134,7 +1138,7 @@ void Context::Impl::HandleOption(const Request& r) {
     case RequestId::Camera: {
       std::string name = ArgString(r, 0);
       WarnOnce(r, "Camera is recorded only as the coordinate system \"" + name + "\"");
-      if (!IsStandardSpace(name)) named_[name] = transform_.First();
+      if (!IsStandardSpace(name)) named_[name] = AtOpen(transform_);
       return;
     }
     default: return;
@@ -1210,7 +1214,7 @@ void Context::Impl::HandleAttribute(const Request& r) {
       return;
     case RequestId::Orientation: {
       std::string s = ArgString(r, 0);
-      Handedness current = HandednessOf(transform_.First());
+      Handedness current = HandednessOf(AtOpen(transform_));
       bool reversed;
       if (s == "outside")
         reversed = false;
@@ -1397,11 +1401,11 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
         Attributes& a = MutableAttributes();
         auto scoped = a.scopedSpaces ? std::make_shared<NamedSpaces>(*a.scopedSpaces)
                                      : std::make_shared<NamedSpaces>();
-        (*scoped)[name] = transform_.First();
+        (*scoped)[name] = AtOpen(transform_);
         a.scopedSpaces = std::move(scoped);
         return;
       }
-      named_[name] = transform_.First();
+      named_[name] = AtOpen(transform_);
       return;
     }
     case RequestId::CoordSysTransform: CoordSysTransform(r); return;

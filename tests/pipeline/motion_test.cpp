@@ -81,6 +81,27 @@ TEST(MotionBlur, AMovingCameraBlursLikeTheObjectMovingTheOtherWay) {
   EXPECT_TRUE(SameBits(camera, object));
 }
 
+TEST(MotionBlur, ShadersSeeTheSpacesWhereTheShutterOpens) {
+  // The camera moves 2 along x over [0, 1]; the shutter opens (and closes)
+  // at 1: the square is drawn where the camera is then, and "world" space
+  // in its shader is the world then too: world x at the pixel's centre.
+  const std::string dir = pipelinetest::ShaderDir(
+      "motion_spaces", {{"worldx.sl", "surface worldx() {\n"
+                                      "  Oi = 1; Ci = color(xcomp(transform(\"world\", P)), 0, 0);\n}\n"}});
+  pipelinetest::RenderOptions how;
+  how.shaderPath = dir;
+  const Image image = pipelinetest::RenderClean(
+      "Format 32 32 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
+      "ScreenWindow -4 4 -4 4\nShutter 1 1\nMotionBegin [0 1] Translate 0 0 5 Translate 2 0 5 MotionEnd\n"
+      "WorldBegin\nSurface \"worldx\"\nPolygon \"P\" [-1 -1 0  1 -1 0  1 1 0  -1 1 0]\nWorldEnd\n",
+      how);
+  // Camera x = world x + 2; raster x = (camera x + 4) * 4: pixel 24's
+  // centre is world x 0.125.
+  EXPECT_NEAR(image.At(24, 16, 3), 1.0, 1e-6);
+  EXPECT_NEAR(image.At(24, 16, 0), 0.125, 0.01);
+  EXPECT_EQ(image.At(12, 16, 3), 0.0f);  // where the square stood at time 0
+}
+
 TEST(MotionBlur, HalfTheShutterGivesHalfTheRamp) {
   // Open for the first half: half a unit of motion, 4 pixel ramps.
   const Image first = Render(MovingSquare("Shutter 0 0.5\n"));
