@@ -23,6 +23,13 @@ Image Render(const std::string& rib, int threads = 2) {
   return pipelinetest::RenderClean(rib, how);
 }
 
+// Renders rib with the surface shader `name` (SL `source`) on the path.
+Image RenderWithShader(const std::string& name, const std::string& source, const std::string& rib) {
+  pipelinetest::RenderOptions how;
+  how.shaderPath = pipelinetest::ShaderDir("motion_" + name, {{name + ".sl", source}});
+  return pipelinetest::RenderClean(rib, how);
+}
+
 bool SameBits(const Image& a, const Image& b) {
   return a.rgba.size() == b.rgba.size() && a.rgba.size() > 0 &&
          std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)) == 0;
@@ -85,16 +92,11 @@ TEST(MotionBlur, ShadersSeeTheSpacesWhereTheShutterOpens) {
   // The camera moves 2 along x over [0, 1]; the shutter opens (and closes)
   // at 1: the square is drawn where the camera is then, and "world" space
   // in its shader is the world then too: world x at the pixel's centre.
-  const std::string dir = pipelinetest::ShaderDir(
-      "motion_spaces", {{"worldx.sl", "surface worldx() {\n"
-                                      "  Oi = 1; Ci = color(xcomp(transform(\"world\", P)), 0, 0);\n}\n"}});
-  pipelinetest::RenderOptions how;
-  how.shaderPath = dir;
-  const Image image = pipelinetest::RenderClean(
+  const Image image = RenderWithShader(
+      "worldx", "surface worldx() {\n  Oi = 1; Ci = color(xcomp(transform(\"world\", P)), 0, 0);\n}\n",
       "Format 32 32 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\nProjection \"orthographic\"\n"
       "ScreenWindow -4 4 -4 4\nShutter 1 1\nMotionBegin [0 1] Translate 0 0 5 Translate 2 0 5 MotionEnd\n"
-      "WorldBegin\nSurface \"worldx\"\nPolygon \"P\" [-1 -1 0  1 -1 0  1 1 0  -1 1 0]\nWorldEnd\n",
-      how);
+      "WorldBegin\nSurface \"worldx\"\nPolygon \"P\" [-1 -1 0  1 -1 0  1 1 0  -1 1 0]\nWorldEnd\n");
   // Camera x = world x + 2; raster x = (camera x + 4) * 4: pixel 24's
   // centre is world x 0.125.
   EXPECT_NEAR(image.At(24, 16, 3), 1.0, 1e-6);
@@ -260,17 +262,12 @@ TEST(MotionBlur, SameImageForAnyThreadCountWithMotionAndDepthOfField) {
 TEST(MotionBlur, ShadersSeeTheShutterOpenTimeAndTheVelocity) {
   // Moving 2 units along x over a shutter of 0.5 from time 0.25: time is
   // 0.25, dPdtime (4, 0, 0), dtime 0.5.
-  const std::string dir = pipelinetest::ShaderDir(
-      "motion_globals", {{"velocity.sl", "surface velocity() {\n"
-                                         "  Oi = 1; Ci = color(xcomp(dPdtime) / 8, time, dtime);\n}\n"}});
-  pipelinetest::RenderOptions how;
-  how.shaderPath = dir;
-  const Image image = pipelinetest::RenderClean(
+  const Image image = RenderWithShader(
+      "velocity", "surface velocity() {\n  Oi = 1; Ci = color(xcomp(dPdtime) / 8, time, dtime);\n}\n",
       "Format 32 32 1\nProjection \"orthographic\"\nScreenWindow -4 4 -4 4\nShutter 0.25 0.75\n"
       "WorldBegin\nSurface \"velocity\"\n"
       "MotionBegin [0 1] Translate -2 0 5 Translate 2 0 5 MotionEnd\n"
-      "Polygon \"P\" [-3 -3 0  3 -3 0  3 3 0  -3 3 0]\nWorldEnd\n",
-      how);
+      "Polygon \"P\" [-3 -3 0  3 -3 0  3 3 0  -3 3 0]\nWorldEnd\n");
   // The square stands at x in [-4, 2] (raster 0..24) at shutter open and
   // at [-2, 4] (raster 8..32) at close: the middle is covered throughout.
   EXPECT_NEAR(image.At(16, 16, 0), 4.0 / 8.0, 1e-5);
