@@ -511,15 +511,8 @@ void Bucket::InsertPoints(const ShadedGrid& grid) {
 
 void Bucket::StrataRange(float xmin, float xmax, float ymin, float ymax, int* c0, int* c1, int* r0,
                          int* r1) const {
-  // With power-of-two PixelSamples every sample lies exactly inside its
-  // stratum; otherwise one stratum more on each side (see InsertGrid).
-  const float rx0 = float(samplePixels_.x0), ry0 = float(samplePixels_.y0);
-  const double padX = (xs_ & (xs_ - 1)) == 0 ? 0.0 : 1.0;
-  const double padY = (ys_ & (ys_ - 1)) == 0 ? 0.0 : 1.0;
-  *c0 = ClampedIndex((double(xmin) - rx0) * double(xs_) - padX, strataW_ - 1);
-  *c1 = ClampedIndex((double(xmax) - rx0) * double(xs_) + padX, strataW_ - 1);
-  *r0 = ClampedIndex((double(ymin) - ry0) * double(ys_) - padY, strataH_ - 1);
-  *r1 = ClampedIndex((double(ymax) - ry0) * double(ys_) + padY, strataH_ - 1);
+  StrataRangeOf(float(samplePixels_.x0), float(samplePixels_.y0), xs_, ys_, strataW_, strataH_, xmin, xmax, ymin,
+                ymax, c0, c1, r0, r1);
 }
 
 bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) {

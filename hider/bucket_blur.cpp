@@ -326,12 +326,8 @@ void ForReachable(const SampleSpace& sp, const Motion& m, const Motion::Reach& r
   const float blur = std::max((b[1] - b[0]) - (still[1] - still[0]), (b[3] - b[2]) - (still[3] - still[2])) - 2.0f * grow;
   const float rx0 = float(sp.pixels.x0), ry0 = float(sp.pixels.y0);
   if (!sp.bins || !(blur >= kBinnedBlur)) {
-    const double padX = (sp.xs & (sp.xs - 1)) == 0 ? 0.0 : 1.0;
-    const double padY = (sp.ys & (sp.ys - 1)) == 0 ? 0.0 : 1.0;
-    const int c0 = ClampedIndex((double(b[0]) - rx0) * sp.xs - padX, sp.strataW - 1);
-    const int c1 = ClampedIndex((double(b[1]) - rx0) * sp.xs + padX, sp.strataW - 1);
-    const int r0 = ClampedIndex((double(b[2]) - ry0) * sp.ys - padY, sp.strataH - 1);
-    const int r1 = ClampedIndex((double(b[3]) - ry0) * sp.ys + padY, sp.strataH - 1);
+    int c0, c1, r0, r1;
+    StrataRangeOf(rx0, ry0, sp.xs, sp.ys, sp.strataW, sp.strataH, b[0], b[1], b[2], b[3], &c0, &c1, &r0, &r1);
     for (int row = r0; row <= r1; ++row)
       for (int col = c0; col <= c1; ++col) {
         const std::size_t s = std::size_t(row) * std::size_t(sp.strataW) + std::size_t(col);

@@ -34,6 +34,21 @@ inline int ClampedIndex(double v, int hi) {
   return int(v);
 }
 
+// The strata columns [*c0, *c1] and rows [*r0, *r1] of a sample region
+// whose top-left corner is (rx0, ry0), xs x ys strata per pixel, strataW x
+// strataH in all, whose samples may lie in [xmin, xmax] x [ymin, ymax].
+// With power-of-two PixelSamples every sample lies exactly inside its
+// stratum; otherwise one stratum more on each side.
+inline void StrataRangeOf(float rx0, float ry0, int xs, int ys, int strataW, int strataH, float xmin, float xmax,
+                          float ymin, float ymax, int* c0, int* c1, int* r0, int* r1) {
+  const double padX = (xs & (xs - 1)) == 0 ? 0.0 : 1.0;
+  const double padY = (ys & (ys - 1)) == 0 ? 0.0 : 1.0;
+  *c0 = ClampedIndex((double(xmin) - rx0) * double(xs) - padX, strataW - 1);
+  *c1 = ClampedIndex((double(xmax) - rx0) * double(xs) + padX, strataW - 1);
+  *r0 = ClampedIndex((double(ymin) - ry0) * double(ys) - padY, strataH - 1);
+  *r1 = ClampedIndex((double(ymax) - ry0) * double(ys) + padY, strataH - 1);
+}
+
 inline bool CanonicalLess(float px, float py, float qx, float qy) {
   return px < qx || (px == qx && py < qy);
 }

@@ -77,6 +77,28 @@ hider::FrameOptions Options(int samples, bool aovs = false) {
   return o;
 }
 
+// The timed part of the sampling benchmarks: every layer inserted into a
+// bucket Reset (untimed) before each pass; counts samples tested and
+// micropolygons met per second.
+void TimeInserts(benchmark::State& state, const hider::Frame& frame,
+                 const std::vector<hider::ShadedGridStorage>& layers) {
+  std::vector<hider::ShadedGrid> views;
+  for (const auto& l : layers) views.push_back(l.View());
+  hider::Bucket bucket(frame);
+  std::uint64_t tested = 0, micropolygons = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    bucket.Reset(2, 2);
+    state.ResumeTiming();
+    for (const auto& v : views) bucket.Insert(v);
+    tested += bucket.Stats().samplesTested;
+    micropolygons += bucket.Stats().micropolygons;
+  }
+  state.counters["samples_tested/s"] = benchmark::Counter(double(tested), benchmark::Counter::kIsRate);
+  state.counters["micropolygons/s"] = benchmark::Counter(double(micropolygons), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = PeakRssMb();
+}
+
 // Inserts kLayers grids of micropolygons `mpSize` pixels on a side and
 // opacity `opacity` into a 16x16 bucket (the timed part), several layers deep.
 void RunSampling(benchmark::State& state, float mpSize, float opacity, unsigned seed) {
@@ -90,19 +112,7 @@ void RunSampling(benchmark::State& state, float mpSize, float opacity, unsigned 
     if (aovs) AddAovs(layers.back());
     if (constant) layers.back().interpolation = hider::ShadingInterpolation::Constant;
   }
-  std::vector<hider::ShadedGrid> views;
-  for (auto& l : layers) views.push_back(l.View());
-  hider::Bucket bucket(frame);
-  std::uint64_t tested = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    bucket.Reset(2, 2);
-    state.ResumeTiming();
-    for (const auto& v : views) bucket.Insert(v);
-    tested += bucket.Stats().samplesTested;
-  }
-  state.counters["samples_tested/s"] = benchmark::Counter(double(tested), benchmark::Counter::kIsRate);
-  state.counters["peak_rss_MB"] = PeakRssMb();
+  TimeInserts(state, frame, layers);
 }
 
 // Sampling: opaque grids, micropolygons ~1 pixel (shading rate 1).
@@ -146,21 +156,7 @@ void BM_SampleBlurred(benchmark::State& state) {
     }
     layers.push_back(std::move(g));
   }
-  std::vector<hider::ShadedGrid> views;
-  for (auto& l : layers) views.push_back(l.View());
-  hider::Bucket bucket(frame);
-  std::uint64_t tested = 0, micropolygons = 0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    bucket.Reset(2, 2);
-    state.ResumeTiming();
-    for (const auto& v : views) bucket.Insert(v);
-    tested += bucket.Stats().samplesTested;
-    micropolygons += bucket.Stats().micropolygons;
-  }
-  state.counters["samples_tested/s"] = benchmark::Counter(double(tested), benchmark::Counter::kIsRate);
-  state.counters["micropolygons/s"] = benchmark::Counter(double(micropolygons), benchmark::Counter::kIsRate);
-  state.counters["peak_rss_MB"] = PeakRssMb();
+  TimeInserts(state, frame, layers);
 }
 
 // Reset: the samples of a bucket (16x16 pixels plus margin).
