@@ -91,6 +91,20 @@ std::string Type::Name() const {
     return s;
 }
 
+bool BuiltinImpliesVarying(const BuiltinRef& b) {
+    // Renderer extensions that answer per point (rayinfo, raylevel,
+    // isshadowray and isindirectray describe the ray of the whole grid).
+    static const char* const names[] = {"random", "ambient", "diffuse", "specular", "phong",
+                                        "trace", "surface", "displacement", "atmosphere", "incident",
+                                        "opposite", "lightsource", "occlusion", "indirectdiffuse",
+                                        "transmission", "bake3d", "texture3d", "photonmap", "caustic",
+                                        "visibility"};
+    for (const char* n : names)
+        if (b.name == n) return true;
+    if (b.name == "texture" && b.args == "s ...") return true; // uses s and t
+    return false;
+}
+
 const OpcodeInfo& GetOpcodeInfo(Opcode op) {
     size_t i = size_t(op);
     if (i >= kOpcodeInfo.size()) i = 0;
@@ -101,6 +115,40 @@ bool OpcodeFromName(std::string_view name, Opcode& op) {
     for (size_t i = 0; i < kOpcodeInfo.size(); ++i)
         if (kOpcodeInfo[i].name == name) {
             op = Opcode(i);
+            return true;
+        }
+    return false;
+}
+
+namespace {
+constexpr bool kCompileHint = true;
+constexpr bool kRunHint = false;
+constexpr std::array<HintKindInfo, 0
+#define HINT(name, source, title, change) +1
+#include "slvm/hints.def"
+#undef HINT
+                     >
+    kHintKindInfo = {{
+#define HINT(name, source, title, change) {#name, source == kCompileHint, title, change},
+#define compile kCompileHint
+#define run kRunHint
+#include "slvm/hints.def"
+#undef run
+#undef compile
+#undef HINT
+    }};
+} // namespace
+
+const HintKindInfo& GetHintKindInfo(HintKind kind) {
+    size_t i = size_t(kind);
+    if (i >= kHintKindInfo.size()) i = 0;
+    return kHintKindInfo[i];
+}
+
+bool HintKindFromName(std::string_view name, HintKind& kind) {
+    for (size_t i = 0; i < kHintKindInfo.size(); ++i)
+        if (kHintKindInfo[i].name == name) {
+            kind = HintKind(i);
             return true;
         }
     return false;
@@ -307,6 +355,12 @@ bool Program::Verify(std::string* error) {
         if (!CheckTypes(code[pos]))
             return Fail(error, "instruction " + std::to_string(pos) + " (" +
                                    std::string(GetOpcodeInfo(code[pos].op).name) + "): operand types do not fit");
+    for (const CodeHint& h : hints) {
+        bool ok = size_t(h.kind) < kHintKindInfo.size() &&
+                  (h.anchor == -1 || (h.anchor >= 0 && size_t(h.anchor) < code.size()));
+        for (int32_t pc : h.pcs) ok = ok && pc >= 0 && size_t(pc) < code.size();
+        if (!ok) return Fail(error, "bad hint");
+    }
     return Link(error);
 }
 

@@ -91,6 +91,38 @@ struct BuiltinRef {
     bool operator==(const BuiltinRef&) const = default;
 };
 
+/// Kinds of speed-up hint the shader profile gives (see hints.def).
+enum class HintKind : uint8_t {
+#define HINT(name, source, title, change) name,
+#include "slvm/hints.def"
+#undef HINT
+};
+
+/// Properties of a hint kind generated from hints.def.
+struct HintKindInfo {
+    std::string_view name;   ///< e.g. "loop_invariant"
+    bool compileTime;        ///< sites come from the compiler's analysis (Program::hints)
+    std::string_view title;  ///< short label, e.g. "loop-invariant"
+    std::string_view change; ///< the change to make, in words
+};
+
+/// Properties of a hint kind.
+const HintKindInfo& GetHintKindInfo(HintKind kind);
+/// Hint kind of a name; false when unknown.
+bool HintKindFromName(std::string_view name, HintKind& kind);
+
+/// A place where the compiler's analysis sees a speed-up that only the
+/// run-time counts can size: the profile measures the instructions the
+/// change affects and gives the hint when they cost something.
+struct CodeHint {
+    HintKind kind = HintKind::uniform_variable;
+    int32_t file = 0, line = 0, col = 0; ///< where to make the change (a declaration, an expression)
+    std::string subject;                 ///< the variable or the expression as written
+    std::vector<int32_t> pcs;            ///< instructions the change would make uniform or move out
+    int32_t anchor = -1;                 ///< loop_invariant: the loop or illuminance instruction
+    bool operator==(const CodeHint&) const = default;
+};
+
 /// A compiled shader.
 struct Program {
     static constexpr int kFormatVersion = 1; ///< bumped on incompatible changes
@@ -106,6 +138,7 @@ struct Program {
     std::vector<std::string> globalsRead;    ///< sorted global names the program reads
     std::vector<std::string> globalsWritten; ///< sorted global names the program writes
     bool needsDerivatives = false;       ///< some instruction differentiates (Du, area, filtered lookups...)
+    std::vector<CodeHint> hints;         ///< sites of possible speed-ups, for the profile (never affect execution)
 
     /// Computes Instruction::match for every structured instruction; returns
     /// false (and an explanation) when the nesting is broken.
@@ -125,6 +158,10 @@ struct Program {
 /// Output call arguments are reported as written; "u" operands both ways.
 template <typename F>
 void ForEachRegister(const Program& prog, const Instruction& ins, F&& f);
+
+/// True when a call of this built-in yields a varying result even from
+/// uniform arguments (lights, random numbers, implicit s/t lookups...).
+bool BuiltinImpliesVarying(const BuiltinRef& b);
 
 /// True when builtin argument number i (0-based) of b is an output argument.
 bool BuiltinArgIsOutput(const BuiltinRef& b, size_t i);

@@ -211,6 +211,15 @@ std::string WriteSlo(const Program& prog) {
         for (int32_t a : ins.args) o << " " << a;
         o << "   # " << i << "\n";
     }
+    if (!prog.hints.empty()) {
+        o << "hints " << prog.hints.size() << "\n";
+        for (const CodeHint& h : prog.hints) {
+            o << "  " << GetHintKindInfo(h.kind).name << " " << h.file << ":" << h.line << ":" << h.col << " "
+              << Quote(h.subject) << " " << h.anchor << " " << h.pcs.size();
+            for (int32_t pc : h.pcs) o << " " << pc;
+            o << "\n";
+        }
+    }
     o << "end\n";
     return o.str();
 }
@@ -327,7 +336,36 @@ bool ReadSlo(const std::string& text, Program& prog, std::string* error) {
             a = int32_t(v);
         }
     }
-    if (!in.Expect("end")) return fail();
+    std::string section;
+    if (!in.Word(section)) return in.Fail("expected 'end'"), fail();
+    if (section == "hints") {
+        if (!in.Int(n, 0, kMaxCount)) return fail();
+        p.hints.resize(size_t(n));
+        for (CodeHint& h : p.hints) {
+            std::string kind, where;
+            int64_t anchor = 0, count = 0;
+            if (!in.Word(kind) || !in.Word(where) || !in.String(h.subject) || !in.Int(anchor, -1, kMaxCount) ||
+                !in.Int(count, 0, kMaxCount))
+                return fail();
+            if (!HintKindFromName(kind, h.kind)) {
+                in.Fail("unknown hint kind '" + kind + "'");
+                return fail();
+            }
+            if (std::sscanf(where.c_str(), "%d:%d:%d", &h.file, &h.line, &h.col) != 3) {
+                in.Fail("bad source position '" + where + "'");
+                return fail();
+            }
+            h.anchor = int32_t(anchor);
+            h.pcs.resize(size_t(count));
+            for (auto& pc : h.pcs) {
+                int64_t v;
+                if (!in.Int(v, 0, kMaxCount)) return fail();
+                pc = int32_t(v);
+            }
+        }
+        if (!in.Word(section)) return in.Fail("expected 'end'"), fail();
+    }
+    if (section != "end") return in.Fail("expected 'end'"), fail();
     std::string verifyError;
     if (!p.Verify(&verifyError)) {
         if (error) *error = "invalid program: " + verifyError;

@@ -8,20 +8,6 @@
 
 namespace slvm::compiler {
 
-bool BuiltinImpliesVarying(const BuiltinRef& b) {
-    // Renderer extensions that answer per point (rayinfo, raylevel,
-    // isshadowray and isindirectray describe the ray of the whole grid).
-    static const char* const names[] = {"random", "ambient", "diffuse", "specular", "phong",
-                                        "trace", "surface", "displacement", "atmosphere", "incident",
-                                        "opposite", "lightsource", "occlusion", "indirectdiffuse",
-                                        "transmission", "bake3d", "texture3d", "photonmap", "caustic",
-                                        "visibility"};
-    for (const char* n : names)
-        if (b.name == n) return true;
-    if (b.name == "texture" && b.args == "s ...") return true; // uses s and t
-    return false;
-}
-
 namespace {
 
 // An open structure: cond says a varying condition selects the points

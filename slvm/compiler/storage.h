@@ -19,8 +19,4 @@ void InferStorage(ProgramBuilder& b, Diagnostics* diags);
 /// globals it may only read.
 void CheckGlobalWrites(const ProgramBuilder& b, Diagnostics& diags);
 
-/// True when a call of this built-in yields a varying result even from
-/// uniform arguments (lights, random numbers, implicit s/t lookups...).
-bool BuiltinImpliesVarying(const BuiltinRef& b);
-
 } // namespace slvm::compiler

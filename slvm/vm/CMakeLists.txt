@@ -17,6 +17,7 @@ add_library(slvm_vm STATIC
   lights.cpp
   noise.cpp
   profile.cpp
+  profile_hints.cpp
   renderer_services.cpp
   shader.cpp
   shading_grid.cpp

@@ -13,6 +13,34 @@ namespace slvm::vm {
 
 namespace {
 
+// Whether a varying register holds one value at every active point.
+bool SameAtActive(const ValueView& v, const uint8_t* mask, int n) {
+    if (!v.f || v.type.base == BaseType::String) return true;
+    int first = 0;
+    while (first < n && !mask[first]) ++first;
+    if (first >= n) return true;
+    const int comps = v.type.Components(), elems = v.type.arrayLen > 0 ? v.type.arrayLen : 1;
+    for (int e = 0; e < elems; ++e)
+        for (int c = 0; c < comps; ++c) {
+            const float x = v.At(first, c, e);
+            for (int i = first + 1; i < n; ++i)
+                if (mask[i] && !(v.At(i, c, e) == x)) return false;
+        }
+    return true;
+}
+
+// Profiling: records whether a varying run of ins reads varying sources and
+// whether they differ across the active points. Checked until a grid shows
+// a difference, so the cost is paid once per instruction in most shaders.
+void CheckInputs(const Exec& ex, const Instruction& ins, InstructionCounters& c) {
+    ForEachRegister(ex.prog, ins, [&](int r, bool written) {
+        const ValueView& v = ex.regs[r];
+        if (written || !v.varying || c.inputsDiffer) return;
+        c.varyingInput = true;
+        if (!SameAtActive(v, ex.mask, ex.n)) c.inputsDiffer = true;
+    });
+}
+
 int Planes(const ValueView& v) { return v.type.Components() * (v.type.arrayLen > 0 ? v.type.arrayLen : 1); }
 
 // d = f(a) plane by plane.
@@ -333,8 +361,12 @@ void Exec::Loop(int begin, int end) {
     while (pc < end) {
         const Instruction& ins = code[pc];
         std::chrono::steady_clock::time_point t0;
+        uint64_t nested0 = 0;
         int activeBefore = count;
-        if constexpr (Prof) t0 = std::chrono::steady_clock::now();
+        if constexpr (Prof) {
+            t0 = std::chrono::steady_clock::now();
+            nested0 = grid.nestedNanoseconds;
+        }
         int at = pc;
         bool counted = true, uniformExec = false;
         switch (ins.op) {
@@ -552,6 +584,8 @@ void Exec::Loop(int begin, int end) {
                         regs[ins.args[k]].varying)
                         uniformExec = false;
                 }
+                if (!uniformExec && profile && !profile->instructions[size_t(pc)].inputsDiffer)
+                    CheckInputs(*this, ins, profile->instructions[size_t(pc)]);
             }
             ExecData(*this, ins, pc);
             ++pc;
@@ -565,9 +599,12 @@ void Exec::Loop(int begin, int end) {
                 else ++c.varyingExecutions;
                 c.activePoints += uint64_t(uniformExec ? 1 : activeBefore);
                 c.gridPoints += uint64_t(uniformExec ? 1 : n);
-                c.nanoseconds += uint64_t(
+                // Own time: runs nested in the instruction (lights) count in their own shader.
+                uint64_t spent = uint64_t(
                     std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
                         .count());
+                uint64_t nested = grid.nestedNanoseconds - nested0;
+                c.nanoseconds += spent > nested ? spent - nested : 0;
             }
         } else {
             (void)at;
@@ -575,6 +612,7 @@ void Exec::Loop(int begin, int end) {
             (void)uniformExec;
             (void)activeBefore;
             (void)t0;
+            (void)nested0;
         }
     }
 }

@@ -16,28 +16,43 @@ void InstructionCounters::Add(const InstructionCounters& o) {
     activePoints += o.activePoints;
     gridPoints += o.gridPoints;
     nanoseconds += o.nanoseconds;
+    varyingInput |= o.varyingInput;
+    inputsDiffer |= o.inputsDiffer;
 }
 
-std::vector<std::pair<int, InstructionCounters>> ShaderProfile::ByLine() const {
-    std::map<int, InstructionCounters> lines;
-    for (size_t i = 0; i < instructions.size() && i < this->lines.size(); ++i)
-        lines[this->lines[i]].Add(instructions[i]);
-    return {lines.begin(), lines.end()};
+std::vector<std::pair<ShaderProfile::Line, InstructionCounters>> ShaderProfile::ByLine() const {
+    std::map<Line, InstructionCounters> byLine;
+    for (size_t i = 0; i < instructions.size() && i < lines.size(); ++i)
+        byLine[{i < fileOf.size() ? fileOf[i] : 0, lines[i]}].Add(instructions[i]);
+    return {byLine.begin(), byLine.end()};
+}
+
+InstructionCounters ShaderProfile::Total() const {
+    InstructionCounters sum;
+    for (const InstructionCounters& c : instructions) sum.Add(c);
+    return sum;
 }
 
 ShaderProfile& Profile::For(const Program& prog) {
     for (auto& s : shaders)
         if (s.program == &prog) return s;
-    shaders.emplace_back();
-    shaders.back().name = prog.name;
-    shaders.back().program = &prog;
-    shaders.back().instructions.resize(prog.code.size());
+    ShaderProfile& s = shaders.emplace_back();
+    s.name = prog.name;
+    s.program = &prog;
+    s.instructions.resize(prog.code.size());
     for (const Instruction& ins : prog.code) {
-        shaders.back().lines.push_back(ins.line);
-        shaders.back().ops.push_back(GetOpcodeInfo(ins.op).name);
+        s.lines.push_back(ins.line);
+        s.ops.push_back(GetOpcodeInfo(ins.op).name);
+        s.fileOf.push_back(ins.file);
+        s.match.push_back(ins.match);
+        bool call = ins.op == Opcode::call_ && !ins.args.empty() && ins.args[0] >= 0 &&
+                    size_t(ins.args[0]) < prog.builtins.size();
+        s.callee.push_back(call ? prog.builtins[size_t(ins.args[0])].name : std::string());
     }
-    if (!prog.files.empty()) shaders.back().file = prog.files.front();
-    return shaders.back();
+    s.files = prog.files;
+    s.hints = prog.hints;
+    if (!prog.files.empty()) s.file = prog.files.front();
+    return s;
 }
 
 namespace {
@@ -88,7 +103,7 @@ std::string Profile::ToText() const {
         out += "  line      execs   uniform   varying active   time(us)\n";
         for (auto& [line, c] : s.ByLine()) {
             char buf[32];
-            std::snprintf(buf, sizeof buf, "  %4d ", line);
+            std::snprintf(buf, sizeof buf, "  %4d ", line.line);
             out += buf + Row(c) + "\n";
         }
         out += "  pc  op            execs   uniform   varying active   time(us)\n";
@@ -109,7 +124,8 @@ std::string Profile::ToJson() const {
     for (size_t k = 0; k < shaders.size(); ++k) {
         const ShaderProfile& s = shaders[k];
         if (k) out += ",";
-        out += "{\"name\":" + JsonString(s.name) + ",\"file\":" + JsonString(s.file) + ",\"instructions\":[";
+        out += "{\"name\":" + JsonString(s.name) + ",\"file\":" + JsonString(s.file) +
+               ",\"runs\":" + std::to_string(s.runs) + ",\"points\":" + std::to_string(s.points) + ",\"instructions\":[";
         for (size_t i = 0; i < s.instructions.size(); ++i) {
             if (i) out += ",";
             out += "{\"pc\":" + std::to_string(i) + ",\"op\":" +
@@ -121,7 +137,8 @@ std::string Profile::ToJson() const {
         for (auto& [line, c] : s.ByLine()) {
             if (!first) out += ",";
             first = false;
-            out += "{\"line\":" + std::to_string(line) + "," + Json(c) + "}";
+            out += "{\"file\":" + JsonString(line.file >= 0 && size_t(line.file) < s.files.size() ? s.files[size_t(line.file)] : "") +
+                   ",\"line\":" + std::to_string(line.line) + "," + Json(c) + "}";
         }
         out += "]}";
     }
@@ -132,7 +149,8 @@ void Profile::Merge(const Profile& other) {
     for (const ShaderProfile& o : other.shaders) {
         auto key = [](const ShaderProfile& s) { return std::tie(s.name, s.file); };
         auto it = std::find_if(shaders.begin(), shaders.end(), [&](const ShaderProfile& s) {
-            return key(s) == key(o) && s.lines == o.lines && s.ops == o.ops;
+            return key(s) == key(o) && s.lines == o.lines && s.ops == o.ops && s.fileOf == o.fileOf &&
+                   s.files == o.files;
         });
         if (it == shaders.end()) {
             // Keep (name, file) order; equal keys with other code go after their peers.
@@ -144,13 +162,15 @@ void Profile::Merge(const Profile& other) {
         }
         for (size_t i = 0; i < it->instructions.size() && i < o.instructions.size(); ++i)
             it->instructions[i].Add(o.instructions[i]);
+        it->runs += o.runs;
+        it->points += o.points;
     }
 }
 
 std::string Profile::TopLines(size_t n) const {
     struct Entry {
         const ShaderProfile* shader;
-        int line;
+        ShaderProfile::Line line;
         InstructionCounters c;
     };
     std::vector<Entry> all;
@@ -164,7 +184,9 @@ std::string Profile::TopLines(size_t n) const {
     std::string out = "  shader:line                         time(ms)      execs  uniform  varying active\n";
     for (size_t k = 0; k < all.size() && k < n; ++k) {
         const Entry& e = all[k];
-        std::string where = e.shader->name + " " + e.shader->file + ":" + std::to_string(e.line);
+        const std::string& file = size_t(e.line.file) < e.shader->files.size() ? e.shader->files[size_t(e.line.file)]
+                                                                               : e.shader->file;
+        std::string where = e.shader->name + " " + file + ":" + std::to_string(e.line.line);
         if (where.size() > 34) where = "..." + where.substr(where.size() - 31);
         double eff = e.c.gridPoints ? 100.0 * double(e.c.activePoints) / double(e.c.gridPoints) : 0.0;
         char buf[256];

@@ -9,9 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace slvm {
-struct Program;
-}
+#include "slvm/program.h"
 
 namespace slvm::vm {
 
@@ -23,6 +21,12 @@ struct InstructionCounters {
     uint64_t activePoints = 0;      ///< sum of active points over the runs
     uint64_t gridPoints = 0;        ///< sum of grid sizes over the runs
     uint64_t nanoseconds = 0;       ///< time spent in the instruction
+    /// Value checks of the profiled loop (not counts: they do not depend on
+    /// how many grids ran, only on whether some grid did, so merges in any
+    /// order agree): a varying run read a varying source register, and on
+    /// some grid such a source held different values at the active points.
+    bool varyingInput = false;
+    bool inputsDiffer = false;
     /// Adds another counter set.
     void Add(const InstructionCounters& o);
 };
@@ -35,8 +39,23 @@ struct ShaderProfile {
     std::vector<InstructionCounters> instructions; ///< indexed like Program::code
     std::vector<int> lines;                     ///< source line of each instruction
     std::vector<std::string_view> ops;          ///< mnemonic of each instruction (static strings)
-    /// Counters summed per source line (line, counters), by line.
-    std::vector<std::pair<int, InstructionCounters>> ByLine() const;
+    std::vector<std::string> files;             ///< Program::files: the source and its headers
+    std::vector<int> fileOf;                    ///< file index of each instruction
+    std::vector<int> match;                     ///< Instruction::match of each instruction
+    std::vector<std::string> callee;            ///< built-in of each call instruction ("" otherwise)
+    std::vector<CodeHint> hints;                ///< Program::hints
+    uint64_t runs = 0;                          ///< grids the shader ran on
+    uint64_t points = 0;                        ///< points of those grids
+    /// A source line of one of the files.
+    struct Line {
+        int file = 0; ///< index into files
+        int line = 0;
+        auto operator<=>(const Line&) const = default;
+    };
+    /// Counters summed per source line, by (file, line).
+    std::vector<std::pair<Line, InstructionCounters>> ByLine() const;
+    /// Counters of all instructions together.
+    InstructionCounters Total() const;
 };
 
 /// Counters of every shader run with this profile attached.

@@ -4,6 +4,7 @@
 #include "slvm/vm/lights.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 
 namespace slvm::vm {
@@ -439,6 +440,13 @@ bool ShadingGrid::RunSimd(const ShaderInstance& inst, std::string* error) {
     RunRecord& rec = *recp;
     Exec ex(*this, sh, inst, rec);
     ex.profile = options.profile ? &options.profile->For(prog) : nullptr;
+    std::chrono::steady_clock::time_point started;
+    if (ex.profile) {
+        ++ex.profile->runs;
+        ex.profile->points += uint64_t(n_);
+        started = std::chrono::steady_clock::now();
+    }
+    const uint64_t nestedBefore = nestedNanoseconds;
     ex.fullMask = ex.masks.Alloc(n_);
     std::memset(ex.fullMask, 1, size_t(n_));
     Frame root;
@@ -481,6 +489,11 @@ bool ShadingGrid::RunSimd(const ShaderInstance& inst, std::string* error) {
     }
     ex.Execute(prog.bodyBegin, int(prog.code.size()));
     --depth;
+    if (ex.profile) {
+        // This run, with what it nested, is nested time of the caller's instruction.
+        auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - started);
+        nestedNanoseconds = nestedBefore + uint64_t(ns.count());
+    }
     return true;
 }
 

@@ -123,6 +123,10 @@ public:
     const LightResult* currentLight = nullptr;
     /// Nesting level of interpreter runs (a light run inside a surface run).
     int depth = 0;
+    /// Profiling: time of the profiled runs nested in the instruction being
+    /// timed (a light run inside an illuminance), which the instruction's own
+    /// time leaves out: each shader's times are its own code's.
+    uint64_t nestedNanoseconds = 0;
     /// The mask pool for a run at nesting level d (reused across grids).
     MaskPool& MaskPoolAt(int d);
     /// The light whose shader is running (its illuminate/solar record lit points).

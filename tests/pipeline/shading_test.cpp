@@ -353,7 +353,7 @@ TEST(PipelineShading, ProfileCountsPerLineAndIsTheSameForAnyThreadCount) {
   // The plastic body runs once per grid: its executions are a multiple of the grid count.
   const std::string json = one.ToJson();
   EXPECT_NE(json.find("\"name\":\"plastic\""), std::string::npos);
-  EXPECT_NE(json.find("\"lines\":[{\"line\":"), std::string::npos);
+  EXPECT_NE(json.find("\"lines\":[{\"file\":"), std::string::npos);
   EXPECT_NE(one.TopLines(5).find("plastic"), std::string::npos);
 }
 

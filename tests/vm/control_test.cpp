@@ -259,7 +259,7 @@ surface t(float K = 3;) {
             ++bodyInstructions;
         }
     bool found = false;
-    for (auto& [line, c] : sp.ByLine()) found |= line == 6 && c.executions == 10 * bodyInstructions;
+    for (auto& [line, c] : sp.ByLine()) found |= line.line == 6 && c.executions == 10 * bodyInstructions;
     EXPECT_TRUE(found);
     EXPECT_NE(prof.ToJson().find("\"lines\""), std::string::npos);
     EXPECT_NE(prof.ToText().find("shader t"), std::string::npos);

@@ -1,0 +1,7 @@
+#include "slvm/vm/profile_hints.h"
+
+namespace slvm::vm {
+
+std::vector<ProfileHint> FindHints(const ShaderProfile&) { return {}; }
+
+} // namespace slvm::vm
