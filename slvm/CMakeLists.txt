@@ -15,6 +15,7 @@ add_library(slvm_compiler STATIC
   compiler/constfold.cpp
   compiler/diagnostics.cpp
   compiler/find_shader.cpp
+  compiler/hints.cpp
   compiler/lexer.cpp
   compiler/optimize.cpp
   compiler/parser.cpp

@@ -2,6 +2,7 @@
 
 #include "slvm/compiler/builtins.h"
 #include "slvm/compiler/codegen.h"
+#include "slvm/compiler/hints.h"
 #include "slvm/compiler/lexer.h"
 #include "slvm/compiler/parser.h"
 #include "slvm/compiler/storage.h"
@@ -54,6 +55,7 @@ CompileResult Compile(const std::string& name, const std::string* source, const 
         Optimize(builder, options.optimize);
         InferStorage(builder, nullptr);
         result.programs.push_back(Finalize(builder, diags.Files()));
+        FindHintSites(builder, result.programs.back());
     }
     result.ok = diags.ErrorCount() == 0;
     if (!result.ok) result.programs.clear();

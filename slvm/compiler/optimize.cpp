@@ -56,7 +56,27 @@ Matches Match(const Segment& seg) {
     return m;
 }
 
-// The single destination register of an instruction, or -1.
+} // namespace
+
+bool PureComputation(const Program& prog, const Instruction& ins) {
+    switch (ins.op) {
+    case Opcode::promote_: case Opcode::neg_: case Opcode::add_: case Opcode::sub_: case Opcode::mul_:
+    case Opcode::div_: case Opcode::dot_: case Opcode::cross_: case Opcode::eq_: case Opcode::ne_:
+    case Opcode::lt_: case Opcode::le_: case Opcode::gt_: case Opcode::ge_: case Opcode::and_:
+    case Opcode::or_: case Opcode::not_: case Opcode::triple_: case Opcode::matrix16_:
+    case Opcode::fromspace_: case Opcode::aref_:
+        return true;
+    case Opcode::call_: {
+        const BuiltinRef& b = prog.builtins[size_t(ins.args[0])];
+        if (b.name == "printf" || b.flags.find('L') != std::string::npos) return false;
+        for (size_t i = 0; i + 2 < ins.args.size(); ++i)
+            if (BuiltinArgIsOutput(b, i)) return false;
+        return ins.args[1] >= 0;
+    }
+    default: return false;
+    }
+}
+
 int SingleDest(const Program& prog, const Instruction& ins) {
     int dest = -1, count = 0;
     ForEachRegister(prog, ins, [&](int r, bool w) {
@@ -67,6 +87,8 @@ int SingleDest(const Program& prog, const Instruction& ins) {
     });
     return count == 1 ? dest : -1;
 }
+
+namespace {
 
 bool Reads(const Program& prog, const Instruction& ins, int reg) {
     bool found = false;
@@ -346,24 +368,7 @@ private:
         return changed;
     }
 
-    bool Hoistable(const Instruction& ins) const {
-        switch (ins.op) {
-        case Opcode::promote_: case Opcode::neg_: case Opcode::add_: case Opcode::sub_: case Opcode::mul_:
-        case Opcode::div_: case Opcode::dot_: case Opcode::cross_: case Opcode::eq_: case Opcode::ne_:
-        case Opcode::lt_: case Opcode::le_: case Opcode::gt_: case Opcode::ge_: case Opcode::and_:
-        case Opcode::or_: case Opcode::not_: case Opcode::triple_: case Opcode::matrix16_:
-        case Opcode::fromspace_: case Opcode::aref_:
-            return true;
-        case Opcode::call_: {
-            const BuiltinRef& b = b_.prog.builtins[size_t(ins.args[0])];
-            if (b.name == "printf" || b.flags.find('L') != std::string::npos) return false;
-            for (size_t i = 0; i + 2 < ins.args.size(); ++i)
-                if (BuiltinArgIsOutput(b, i)) return false;
-            return ins.args[1] >= 0;
-        }
-        default: return false;
-        }
-    }
+    bool Hoistable(const Instruction& ins) const { return PureComputation(b_.prog, ins); }
 
     // Whether a region (opener index) runs under a varying condition.
     bool VaryingRegion(const Segment& seg, const Matches& m, int opener) const {

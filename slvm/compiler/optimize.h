@@ -12,6 +12,13 @@ struct OptimizeOptions {
     bool hoist = true;    ///< move uniform computations out of varying regions
 };
 
+/// Whether ins computes its one destination from its sources alone (no
+/// output arguments, no lights, no printf): it may move or be computed once.
+bool PureComputation(const Program& prog, const Instruction& ins);
+
+/// The one register ins writes, or -1 (none or several).
+int SingleDest(const Program& prog, const Instruction& ins);
+
 /// Optimises the segments in place. Storage classes must have been inferred.
 void Optimize(ProgramBuilder& b, const OptimizeOptions& options);
 

@@ -428,6 +428,7 @@ void Exec::Loop(int begin, int end) {
         }
         case Opcode::else_: {
             Frame& f = frames.back();
+            uniformExec = !f.varyingCond;
             if (f.otherCount == 0) {
                 pc = ins.match; // endif pops
             } else {
@@ -450,6 +451,14 @@ void Exec::Loop(int begin, int end) {
                 pc = ins.match + 1;
                 counted = false;
                 break;
+            }
+            if constexpr (Prof) {
+                // A loop with a uniform condition runs its bookkeeping once per grid.
+                for (int k = pc + 1; k < ins.match; ++k)
+                    if (code[k].op == Opcode::looptest_ && code[k].match == ins.match) {
+                        uniformExec = !regs[code[k].args[0]].varying;
+                        break;
+                    }
             }
             Frame f;
             f.kind = Frame::Loop;
@@ -497,6 +506,7 @@ void Exec::Loop(int begin, int end) {
         case Opcode::loopnext_:
         case Opcode::endloop_: {
             Frame& f = frames.back();
+            uniformExec = !f.varyingCond;
             if (f.dirty) {
                 std::memcpy(f.mask, f.other, size_t(n));
                 f.count = f.otherCount;

@@ -4,6 +4,7 @@ add_executable(vm_tests
   extensions_test.cpp
   legacy_sl_test.cpp
   lights_test.cpp
+  profile_hints_test.cpp
 )
 target_link_libraries(vm_tests PRIVATE slvm_vm slvm_compiler GTest::gtest_main)
 target_compile_definitions(vm_tests PRIVATE REYES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
