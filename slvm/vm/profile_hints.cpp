@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <set>
+#include <tuple>
 
 namespace slvm::vm {
 
@@ -31,13 +33,17 @@ public:
     explicit HintFinder(const ShaderProfile& s) : s_(s), total_(double(s.Total().nanoseconds)) {}
 
     std::vector<ProfileHint> Run() {
-        for (const CodeHint& h : s_.hints) {
-            if (!Valid(h)) continue;
-            switch (h.kind) {
-            case HintKind::uniform_variable: UniformVariable(h); break;
-            case HintKind::loop_invariant: LoopInvariant(h); break;
+        // A function expanded at several calls gives one site per copy: one
+        // hint covers them all.
+        std::map<std::tuple<HintKind, int, int, std::string>, std::vector<const CodeHint*>> groups;
+        for (const CodeHint& h : s_.hints)
+            if (Valid(h)) groups[{h.kind, h.file, h.line, h.subject}].push_back(&h);
+        for (auto& [key, sites] : groups) {
+            switch (std::get<0>(key)) {
+            case HintKind::uniform_variable: UniformVariable(sites); break;
+            case HintKind::loop_invariant: LoopInvariant(sites); break;
             case HintKind::uniform_recomputed:
-            case HintKind::builtin_uniform_form: EqualInputs(h); break;
+            case HintKind::builtin_uniform_form: EqualInputs(sites); break;
             case HintKind::sparse_if: break;
             }
         }
@@ -81,11 +87,22 @@ private:
         return out;
     }
 
-    void UniformVariable(const CodeHint& h) {
+    using Sites = std::vector<const CodeHint*>;
+
+    static std::vector<int32_t> Pcs(const Sites& sites) {
+        std::vector<int32_t> pcs;
+        for (const CodeHint* h : sites) pcs.insert(pcs.end(), h->pcs.begin(), h->pcs.end());
+        std::sort(pcs.begin(), pcs.end());
+        pcs.erase(std::unique(pcs.begin(), pcs.end()), pcs.end());
+        return pcs;
+    }
+
+    void UniformVariable(const Sites& sites) {
+        const CodeHint& h = *sites.front();
         std::set<ShaderProfile::Line> lines;
         uint64_t becoming = 0;
         double saved = 0;
-        for (int32_t pc : h.pcs) {
+        for (int32_t pc : Pcs(sites)) {
             const InstructionCounters& c = At(size_t(pc));
             if (!c.varyingExecutions) continue;
             lines.insert(LineOf(size_t(pc)));
@@ -105,17 +122,24 @@ private:
             saved, share);
     }
 
-    void LoopInvariant(const CodeHint& h) {
-        if (h.anchor < 0) return;
-        const double entries = double(At(size_t(h.anchor)).executions);
-        if (entries <= 0) return;
-        double saved = 0, runs = 0;
-        for (int32_t pc : h.pcs) {
-            const InstructionCounters& c = At(size_t(pc));
-            if (!c.executions) continue;
-            saved += double(c.nanoseconds) * std::max(0.0, 1.0 - entries / double(c.executions));
-            runs = std::max(runs, double(c.executions));
+    void LoopInvariant(const Sites& sites) {
+        const CodeHint& h = *sites.front();
+        double saved = 0, runs = 0, entries = 0;
+        for (const CodeHint* site : sites) {
+            if (site->anchor < 0) continue;
+            const double in = double(At(size_t(site->anchor)).executions);
+            if (in <= 0) continue;
+            double most = 0;
+            for (int32_t pc : site->pcs) {
+                const InstructionCounters& c = At(size_t(pc));
+                if (!c.executions) continue;
+                saved += double(c.nanoseconds) * std::max(0.0, 1.0 - in / double(c.executions));
+                most = std::max(most, double(c.executions));
+            }
+            entries += in;
+            runs += most;
         }
+        if (entries <= 0) return;
         char per[32];
         std::snprintf(per, sizeof per, "%.1f", runs / entries);
         const bool light = s_.ops[size_t(h.anchor)] == "illuminance";
@@ -126,10 +150,11 @@ private:
             saved, entries / std::max(runs, 1.0));
     }
 
-    void EqualInputs(const CodeHint& h) {
+    void EqualInputs(const Sites& sites) {
+        const CodeHint& h = *sites.front();
         double saved = 0;
         uint64_t varying = 0;
-        for (int32_t pc : h.pcs) {
+        for (int32_t pc : Pcs(sites)) {
             const InstructionCounters& c = At(size_t(pc));
             if (!c.varyingExecutions || !c.varyingInput || c.inputsDiffer) continue;
             saved += OncePerGridSaving(c);
