@@ -1,6 +1,7 @@
 #include "slvm/vm/profile.h"
 
 #include "slvm/program.h"
+#include "slvm/vm/profile_hints.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -94,6 +95,10 @@ std::string JsonString(const std::string& s) {
     return out + "\"";
 }
 
+std::string FileName(const ShaderProfile& s, int file) {
+    return file >= 0 && size_t(file) < s.files.size() ? s.files[size_t(file)] : s.file;
+}
+
 } // namespace
 
 std::string Profile::ToText() const {
@@ -137,8 +142,18 @@ std::string Profile::ToJson() const {
         for (auto& [line, c] : s.ByLine()) {
             if (!first) out += ",";
             first = false;
-            out += "{\"file\":" + JsonString(line.file >= 0 && size_t(line.file) < s.files.size() ? s.files[size_t(line.file)] : "") +
-                   ",\"line\":" + std::to_string(line.line) + "," + Json(c) + "}";
+            out += "{\"file\":" + JsonString(FileName(s, line.file)) + ",\"line\":" + std::to_string(line.line) +
+                   "," + Json(c) + "}";
+        }
+        out += "],\"hints\":[";
+        first = true;
+        for (const ProfileHint& h : FindHints(s)) {
+            if (!first) out += ",";
+            first = false;
+            out += "{\"kind\":" + JsonString(std::string(GetHintKindInfo(h.kind).name)) +
+                   ",\"file\":" + JsonString(FileName(s, h.where.file)) + ",\"line\":" + std::to_string(h.where.line) +
+                   ",\"subject\":" + JsonString(h.subject) + ",\"savedNanoseconds\":" +
+                   std::to_string(h.savedNanoseconds) + ",\"text\":" + JsonString(h.text) + "}";
         }
         out += "]}";
     }
@@ -184,8 +199,7 @@ std::string Profile::TopLines(size_t n) const {
     std::string out = "  shader:line                         time(ms)      execs  uniform  varying active\n";
     for (size_t k = 0; k < all.size() && k < n; ++k) {
         const Entry& e = all[k];
-        const std::string& file = size_t(e.line.file) < e.shader->files.size() ? e.shader->files[size_t(e.line.file)]
-                                                                               : e.shader->file;
+        const std::string file = FileName(*e.shader, e.line.file);
         std::string where = e.shader->name + " " + file + ":" + std::to_string(e.line.line);
         if (where.size() > 34) where = "..." + where.substr(where.size() - 31);
         double eff = e.c.gridPoints ? 100.0 * double(e.c.activePoints) / double(e.c.gridPoints) : 0.0;

@@ -25,7 +25,7 @@ out=$("$reyes" --profile "$tmp/prof.json" "$tmp/p.rib" 2>&1); rc=$?
 [ $rc -eq 0 ] && [ -s "$tmp/prof.json" ] && ok || bad "--profile: rc=$rc out=$out"
 json=$(cat "$tmp/prof.json" 2>/dev/null)
 for key in '"name":"plastic"' '"name":"distantlight"' '"lines":[{"file":' '"uniform":' '"varying":' \
-           '"activePoints":' '"gridPoints":' '"nanoseconds":'; do
+           '"activePoints":' '"gridPoints":' '"nanoseconds":' '"runs":' '"hints":['; do
   grep -qF "$key" <<<"$json" && ok || bad "profile JSON lacks $key"
 done
 if command -v python3 >/dev/null; then
