@@ -1,11 +1,11 @@
-/* cells_tuned: cells.sl after following its profile's hints: blur and
-   jitter uniform (they only ever hold one value per grid), so are the
-   grain loop's counter and total, the shading point, cs + i and the
-   grain's shader-space point computed once outside the loops that do not
-   change them, and V once outside the illuminance loop. The same image. */
+/* cells_tuned: cells.sl after following its profile's hints: blur, the
+   grain loop's counter and its total uniform (they only ever receive
+   uniform values), the shading point, cs + i and the grain's shader-space
+   point computed once outside the loops that do not change them, and V
+   once outside the illuminance loop. The same image. */
 surface cells_tuned(float Ka = 1, Kd = 0.8, Ks = 0.35, roughness = 0.15;
                     float frequency = 10;
-                    float jitter = 0.8;
+                    varying float jitter = 0.8;
                     color cellcolor = color(0.55, 0.33, 0.18);
                     color seamcolor = color(0.08, 0.04, 0.02);
                     float seam = 0.06;
