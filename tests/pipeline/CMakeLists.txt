@@ -40,6 +40,9 @@ gtest_discover_tests(pipeline_occlusion_test DISCOVERY_TIMEOUT 60)
 
 add_test(NAME pipeline.stats_profile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stats_profile.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
+add_test(NAME pipeline.profile_hints_scene
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/profile_hints_scene.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:slc>
+                 $<TARGET_FILE:imgdiff> ${CMAKE_SOURCE_DIR})
 
 # OpenImageIO is loaded only by renders that need it. Links no OpenImageIO
 # itself (libtiff and libpng read the TIFF and PNG back), so that
