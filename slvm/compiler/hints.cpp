@@ -3,6 +3,7 @@
 #include "slvm/compiler/optimize.h"
 #include "slvm/compiler/storage.h"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <tuple>
@@ -85,6 +86,9 @@ private:
             return inBody[r] && regs[r].kind == RegisterKind::Local && b_.info[r].declared == StorageSpec::Varying &&
                    regs[r].type.base != BaseType::String;
         };
+        bool any = false;
+        for (size_t r = 0; r < regs.size() && !any; ++r) any = candidate(r);
+        if (!any) return;
         ProgramBuilder c = Relaxed(b_, candidate);
         for (size_t r = 0; r < regs.size(); ++r) {
             if (!candidate(r) || c.prog.registers[r].varying) continue;
@@ -140,10 +144,13 @@ private:
 
     void Region(size_t open, size_t close, bool illuminance, std::vector<char>& claimed) {
         const auto& regs = b_.prog.registers;
-        std::vector<int> writes(regs.size(), 0), writer(regs.size(), -1);
+        std::vector<int> writes(regs.size(), 0), writer(regs.size(), -1), firstRead(regs.size(), int(close));
         for (size_t k = open + 1; k < close; ++k)
             ForEachRegister(b_.prog, seg_[k], [&](int r, bool w) {
-                if (!w) return;
+                if (!w) {
+                    firstRead[size_t(r)] = std::min(firstRead[size_t(r)], int(k));
+                    return;
+                }
                 ++writes[size_t(r)];
                 writer[size_t(r)] = int(k);
             });
@@ -172,9 +179,7 @@ private:
                 });
                 // The destination must not be read before it is set (that
                 // read sees the previous iteration's value).
-                for (size_t j = open + 1; j < k && ok; ++j)
-                    ForEachRegister(b_.prog, seg_[j], [&](int r, bool w) { ok = ok && (w || r != d); });
-                if (!ok) continue;
+                if (!ok || firstRead[size_t(d)] < int(k)) continue;
                 inv[k] = 1;
                 changed = true;
             }
@@ -234,10 +239,14 @@ private:
     // once. Grouped per line, calls apart.
     void EqualInputs(const std::vector<char>& covered) {
         const auto& regs = b_.prog.registers;
-        ProgramBuilder c = Relaxed(b_, [&](size_t r) {
+        auto declaredOnly = [&](size_t r) {
             if (b_.info[r].declared != StorageSpec::Varying) return false;
             return regs[r].kind == RegisterKind::Local || (regs[r].kind == RegisterKind::Parameter && !regs[r].output);
-        });
+        };
+        bool any = false;
+        for (size_t r = 0; r < regs.size() && !any; ++r) any = declaredOnly(r);
+        if (!any) return; // everything varying is varying by nature
+        ProgramBuilder c = Relaxed(b_, declaredOnly);
         std::map<std::tuple<int, int, bool>, size_t> byLine; // (file, line, call) -> hint
         for (size_t k = 0; k < seg_.size(); ++k) {
             const Instruction& ins = seg_[k];

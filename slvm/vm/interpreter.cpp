@@ -30,8 +30,8 @@ bool SameAtActive(const ValueView& v, const uint8_t* mask, int n) {
 }
 
 // Profiling: records whether a varying run of ins reads varying sources and
-// whether they differ across the active points. Checked until a grid shows
-// a difference, so the cost is paid once per instruction in most shaders.
+// whether they differ across the active points. Run for the instructions of
+// the hint sites that need it, until a grid shows a difference.
 void CheckInputs(const Exec& ex, const Instruction& ins, InstructionCounters& c) {
     ForEachRegister(ex.prog, ins, [&](int r, bool written) {
         const ValueView& v = ex.regs[r];
@@ -594,7 +594,8 @@ void Exec::Loop(int begin, int end) {
                         regs[ins.args[k]].varying)
                         uniformExec = false;
                 }
-                if (!uniformExec && profile && !profile->instructions[size_t(pc)].inputsDiffer)
+                if (!uniformExec && profile && profile->checkInputs[size_t(pc)] &&
+                    !profile->instructions[size_t(pc)].inputsDiffer)
                     CheckInputs(*this, ins, profile->instructions[size_t(pc)]);
             }
             ExecData(*this, ins, pc);

@@ -52,6 +52,11 @@ ShaderProfile& Profile::For(const Program& prog) {
     }
     s.files = prog.files;
     s.hints = prog.hints;
+    s.checkInputs.assign(prog.code.size(), 0);
+    for (const CodeHint& h : prog.hints)
+        if (h.kind == HintKind::uniform_recomputed || h.kind == HintKind::builtin_uniform_form)
+            for (int32_t pc : h.pcs)
+                if (pc >= 0 && size_t(pc) < prog.code.size()) s.checkInputs[size_t(pc)] = 1;
     if (!prog.files.empty()) s.file = prog.files.front();
     return s;
 }

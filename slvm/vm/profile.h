@@ -44,6 +44,10 @@ struct ShaderProfile {
     std::vector<int> match;                     ///< Instruction::match of each instruction
     std::vector<std::string> callee;            ///< built-in of each call instruction ("" otherwise)
     std::vector<CodeHint> hints;                ///< Program::hints
+    /// Instructions whose inputs the profiled loop checks for one value at
+    /// every point: those of the hint sites that need it (not every varying
+    /// instruction, which would cost a pass over each operand per grid).
+    std::vector<char> checkInputs;
     uint64_t runs = 0;                          ///< grids the shader ran on
     uint64_t points = 0;                        ///< points of those grids
     /// A source line of one of the files.
