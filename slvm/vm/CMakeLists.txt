@@ -18,6 +18,7 @@ add_library(slvm_vm STATIC
   noise.cpp
   profile.cpp
   profile_hints.cpp
+  profile_report.cpp
   renderer_services.cpp
   shader.cpp
   shading_grid.cpp
