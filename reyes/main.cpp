@@ -25,6 +25,9 @@
 #include "rib/parser.h"
 #include "rib/writer.h"
 #include "slvm/compiler/find_shader.h"
+#ifdef REYES_HAVE_PIPELINE
+#include "slvm/vm/profile_report.h"
+#endif
 
 #ifndef REYES_VERSION
 #define REYES_VERSION "0.0.0"
@@ -44,6 +47,9 @@ struct CommandLine {
   bool progress = false;
   std::string shaderPath;
   std::string profile;
+  std::string profileReport;  // directory of the HTML report
+  /// --profile or --profile-report: the interpreter counts its work.
+  bool Profiling() const { return !profile.empty() || !profileReport.empty(); }
 };
 
 /// Set by SIGINT: the render stops after the buckets in flight. A signal
@@ -72,8 +78,8 @@ void PrintSceneStats(const reyes::Scene& scene, int frame) {
 
 #ifdef REYES_HAVE_PIPELINE
 /// Writes the shader profile as JSON to path (through a temporary file, so a
-/// failed write leaves no half file) and prints its top lines to stderr.
-bool WriteProfile(const slvm::vm::Profile& profile, const std::string& path, bool quiet) {
+/// failed write leaves no half file).
+bool WriteProfileJson(const slvm::vm::Profile& profile, const std::string& path, bool quiet) {
   const std::string temp = path + ".tmp";
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   const std::string json = profile.ToJson() + "\n";
@@ -85,11 +91,31 @@ bool WriteProfile(const slvm::vm::Profile& profile, const std::string& path, boo
     std::fprintf(stderr, "reyes: error: --profile: cannot write %s\n", path.c_str());
     return false;
   }
-  if (!quiet) {
-    std::fprintf(stderr, "reyes: shader profile written to %s; the most expensive source lines:\n%s",
-                 path.c_str(), profile.TopLines(10).c_str());
-  }
+  if (!quiet) std::fprintf(stderr, "reyes: shader profile written to %s\n", path.c_str());
   return true;
+}
+
+/// Writes what --profile and --profile-report ask for, then prints the
+/// summary (each shader's most expensive lines) to stderr.
+bool WriteProfile(const slvm::vm::Profile& profile, const CommandLine& cmd) {
+  bool ok = true;
+  if (!cmd.profile.empty()) ok = WriteProfileJson(profile, cmd.profile, cmd.quiet) && ok;
+  if (!cmd.profileReport.empty()) {
+    std::string error;
+    if (slvm::vm::WriteProfileReport(profile, cmd.profileReport, &error)) {
+      if (!cmd.quiet)
+        std::fprintf(stderr, "reyes: shader profile report written to %s/index.html\n",
+                     cmd.profileReport.c_str());
+    } else {
+      std::fprintf(stderr, "reyes: error: --profile-report: %s\n", error.c_str());
+      ok = false;
+    }
+  }
+  if (!cmd.quiet) {
+    std::fprintf(stderr, "reyes: shader profile, the most expensive source lines of each shader:\n%s",
+                 slvm::vm::ProfileSummary(profile).c_str());
+  }
+  return ok;
 }
 #endif
 
@@ -136,7 +162,7 @@ int Run(const CommandLine& cmd) {
         reyes::RenderSettings settings;
         settings.cancel = &interrupted;
         settings.progress = cmd.progress && !cmd.quiet;
-        if (!cmd.profile.empty()) settings.profile = &profile;
+        if (cmd.Profiling()) settings.profile = &profile;
         reyes::RenderStats stats;
         std::signal(SIGINT, OnInterrupt);
         bool ok = reyes::RenderScene(*scene, settings, sink, &stats);
@@ -172,7 +198,7 @@ int Run(const CommandLine& cmd) {
   }
 #endif
 #ifdef REYES_HAVE_PIPELINE
-  if (!cmd.profile.empty() && !WriteProfile(profile, cmd.profile, cmd.quiet)) return 1;
+  if (cmd.Profiling() && !WriteProfile(profile, cmd)) return 1;
 #endif
   if (interrupted.load()) return 130;
   return sink.ErrorCount() > 0 || failedRenders > 0 ? 1 : 0;
@@ -206,6 +232,8 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", cmd.quiet, "no warnings, no progress");
   app.add_flag("--progress", cmd.progress, "show bucket progress on stderr");
   app.add_option("--profile", cmd.profile, "write the shader profile (JSON) to this file");
+  app.add_option("--profile-report", cmd.profileReport,
+                 "write the shader profile as an HTML report, DIR/index.html (implies profiling)");
   app.get_formatter()->column_width(24);
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@ packages=(
   libosd-dev libmcpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core                   # labels in the gallery contact sheet
+  chromium                            # headless: the profile report's test and screenshots
 )
 
 missing=()

@@ -1,12 +1,14 @@
 // slshade: runs one shader on a test grid and prints what it computed.
 //   slshade [--grid WxH] [--param NAME=VALUE]... [--light "SHADER NAME=VALUE ..."]...
-//           [--print VAR]... [--iterations N] [--profile] [--texturepath PATH] [--shaderpath PATH]
+//           [--print VAR]... [--iterations N] [--profile] [--profile-report DIR]
+//           [--texturepath PATH] [--shaderpath PATH]
 //           SHADER(.sl|.slo|NAME)
 
 #include "slvm/compiler/compiler.h"
 #include "slvm/compiler/find_shader.h"
 #include "slvm/slo.h"
 #include "slvm/texture/texture_system.h"
+#include "slvm/vm/profile_report.h"
 #include "slvm/vm/shading_grid.h"
 #include "slvm/vm/test_grid.h"
 
@@ -118,7 +120,7 @@ std::string FormatValue(const ValueView& v, int i) {
 
 int main(int argc, char** argv) {
     CLI::App app{"slshade: run a shader on a test grid"};
-    std::string gridSpec = "1x1", shaderName, shaderPath, texturePath;
+    std::string gridSpec = "1x1", shaderName, shaderPath, texturePath, profileReport;
     std::vector<std::string> params, lights, prints;
     int iterations = 0;
     bool profile = false;
@@ -129,6 +131,8 @@ int main(int argc, char** argv) {
     one(app.add_option("--print", prints, "print a global or output variable per point"));
     app.add_option("--iterations", iterations, "rerun N times and report points shaded per second");
     app.add_flag("--profile", profile, "print the execution counters");
+    app.add_option("--profile-report", profileReport,
+                   "write the execution counters as an HTML report, DIR/index.html (counts even without --profile)");
     app.add_option("--texturepath", texturePath, "colon-separated texture search path");
     app.add_option("--shaderpath", shaderPath,
                    "colon-separated shader search path, searched before the standard shaders");
@@ -192,7 +196,7 @@ int main(int argc, char** argv) {
     Profile prof;
     auto runOnce = [&]() -> bool {
         SetupTestGrid(grid, w, h);
-        grid.options.profile = profile ? &prof : nullptr;
+        grid.options.profile = profile || !profileReport.empty() ? &prof : nullptr;
         if (shader->program().type == ShaderType::Surface) grid.SetSurface(&inst);
         if (shader->program().type == ShaderType::Displacement) grid.SetDisplacement(&inst);
         if (shader->program().type == ShaderType::Volume) grid.SetAtmosphere(&inst);
@@ -229,5 +233,12 @@ int main(int argc, char** argv) {
                     secs > 0 ? pts / secs : 0.0);
     }
     if (profile) std::printf("%s", prof.ToText().c_str());
+    if (!profileReport.empty()) {
+        if (!WriteProfileReport(prof, profileReport, &error)) {
+            std::fprintf(stderr, "slshade: --profile-report: %s\n", error.c_str());
+            return 1;
+        }
+        std::fprintf(stderr, "slshade: profile report written to %s/index.html\n", profileReport.c_str());
+    }
     return 0;
 }

@@ -65,5 +65,18 @@ if [ $rc -ne 0 ] && grep -q "bad.sl:1:26: error:" <<<"$out"; then pass=$((pass +
   echo "FAIL compile error: rc=$rc $out"; fail=$((fail + 1)); fi
 "$slshade" "$tmp/missing.sl" >/dev/null 2>&1 && { echo "FAIL missing file accepted"; fail=$((fail + 1)); } || pass=$((pass + 1))
 
+# --profile --profile-report DIR prints the counters and writes the HTML
+# report: the shader's section, its source line annotated (one execution
+# over the 16 points of the 4x4 grid); --profile-report alone counts too.
+printf 'surface rep()\n{\n    Ci = color(u, v, 0);\n    Oi = 1;\n}\n' >"$tmp/rep.sl"
+out=$("$slshade" --grid 4x4 --profile --profile-report "$tmp/rep" "$tmp/rep.sl" 2>/dev/null); rc=$?
+if [ $rc -eq 0 ] && grep -q '^shader rep' <<<"$out" && grep -q '<h2>1\. rep' "$tmp/rep/index.html" &&
+   grep -q '<td class="src">    Ci = color(u, v, 0);</td>' "$tmp/rep/index.html" &&
+   grep -q "<tr id=\"s0-f0-l3\" class=\"ran\">.*<td>100.0%</td><td>16.0</td>" "$tmp/rep/index.html"; then
+  pass=$((pass + 1)); else echo "FAIL --profile --profile-report: rc=$rc $out"; fail=$((fail + 1)); fi
+out=$("$slshade" --grid 4x4 --profile-report "$tmp/rep2" "$tmp/rep.sl" 2>/dev/null); rc=$?
+if [ $rc -eq 0 ] && [ -z "$out" ] && grep -q '<tr id="s0-f0-l3" class="ran">' "$tmp/rep2/index.html"; then
+  pass=$((pass + 1)); else echo "FAIL --profile-report alone: rc=$rc $out"; fail=$((fail + 1)); fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

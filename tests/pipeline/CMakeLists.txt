@@ -40,6 +40,10 @@ gtest_discover_tests(pipeline_occlusion_test DISCOVERY_TIMEOUT 60)
 
 add_test(NAME pipeline.stats_profile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stats_profile.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
+# The HTML profile report in headless Chromium (fails when chromium is missing).
+add_test(NAME pipeline.profile_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/profile_report.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
+set_tests_properties(pipeline.profile_report PROPERTIES TIMEOUT 300)
 
 # OpenImageIO is loaded only by renders that need it. Links no OpenImageIO
 # itself (libtiff and libpng read the TIFF and PNG back), so that
