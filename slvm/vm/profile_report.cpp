@@ -49,26 +49,25 @@ std::string Escape(std::string_view text) {
     return out;
 }
 
-// Source files by name, each read once; a file that cannot be read is null.
+// Source files by path, each read once; a file that cannot be read is null.
 class SourceCache {
 public:
-    const std::vector<std::string>* Lines(const std::string& name) {
-        auto it = files_.find(name);
-        if (it == files_.end()) it = files_.emplace(name, Read(name)).first;
+    const std::vector<std::string>* Lines(const std::string& path) {
+        auto it = files_.find(path);
+        if (it == files_.end()) it = files_.emplace(path, Read(path)).first;
         return it->second ? &*it->second : nullptr;
     }
     // The text of line (1-based) of a file, "" when unknown.
-    std::string Text(const std::string& name, int line) {
-        const std::vector<std::string>* lines = Lines(name);
+    std::string Text(const std::string& path, int line) {
+        const std::vector<std::string>* lines = Lines(path);
         if (!lines || line < 1 || size_t(line) > lines->size()) return "";
         return (*lines)[size_t(line) - 1];
     }
 
 private:
-    static std::optional<std::vector<std::string>> Read(const std::string& name) {
-        std::error_code ec;
-        if (name.empty() || !std::filesystem::is_regular_file(name, ec)) return std::nullopt;
-        std::ifstream in(name, std::ios::binary);
+    static std::optional<std::vector<std::string>> Read(const std::string& path) {
+        if (path.empty()) return std::nullopt;
+        std::ifstream in(path, std::ios::binary);
         if (!in) return std::nullopt;
         std::vector<std::string> lines;
         std::string line;
@@ -93,14 +92,66 @@ std::string Where(const ShaderProfile& s, const Line& line) {
     return (file.empty() ? "?" : file) + ":" + std::to_string(line.line);
 }
 
+// Where to read file f of a shader: its name as recorded (relative to the
+// current directory), else, for a header the preprocessor named as it was
+// written in the #include, beside each other file of the shader. "" when
+// there is no such file.
+std::string SourcePath(const ShaderProfile& s, int f) {
+    namespace fs = std::filesystem;
+    const std::string name = FileName(s, f);
+    std::error_code ec;
+    if (name.empty()) return "";
+    if (fs::is_regular_file(name, ec)) return name;
+    if (fs::path(name).is_absolute()) return "";
+    for (const std::string& other : s.files) {
+        if (other == name) continue;
+        fs::path beside = fs::path(other).parent_path() / name;
+        if (fs::is_regular_file(beside, ec)) return beside.string();
+    }
+    return "";
+}
+
 // One shader of the report, with what every part of the page needs of it.
+// Files that are one file on disk under two names (the main file as given
+// and as the preprocessor resolved it through a symbolic link) count as the
+// first of them: files[f] shows in block sameAs[f].
 struct ShaderEntry {
     const ShaderProfile* shader = nullptr;
     InstructionCounters total;
-    LineCounters lines;
-    std::vector<ProfileHint> hints;
-    std::string id; // anchor of its section
+    std::vector<std::string> paths; // SourcePath of each file
+    std::vector<int> sameAs;        // block of each file
+    LineCounters lines;             // by (block, line)
+    std::vector<ProfileHint> hints; // their lines by block too
+    std::string id;                 // anchor of its section
+    // The block of a file index (itself when out of range).
+    int Block(int f) const { return f >= 0 && size_t(f) < sameAs.size() ? sameAs[size_t(f)] : f; }
+    std::string Path(int f) const { return f >= 0 && size_t(f) < paths.size() ? paths[size_t(f)] : ""; }
 };
+
+ShaderEntry MakeEntry(const ShaderProfile& s, bool withHints) {
+    namespace fs = std::filesystem;
+    ShaderEntry e;
+    e.shader = &s;
+    e.total = s.Total();
+    for (size_t f = 0; f < s.files.size(); ++f) {
+        e.paths.push_back(SourcePath(s, int(f)));
+        int block = int(f);
+        for (size_t g = 0; g < f && block == int(f); ++g) {
+            std::error_code ec;
+            if (!e.paths[f].empty() && !e.paths[g].empty() && fs::equivalent(e.paths[g], e.paths[f], ec))
+                block = e.sameAs[g];
+        }
+        e.sameAs.push_back(block);
+    }
+    std::map<Line, InstructionCounters> byBlock;
+    for (const auto& [line, c] : s.ByLine()) byBlock[{e.Block(line.file), line.line}].Add(c);
+    e.lines.assign(byBlock.begin(), byBlock.end());
+    if (withHints) {
+        e.hints = FindHints(s);
+        for (ProfileHint& h : e.hints) h.where.file = e.Block(h.where.file);
+    }
+    return e;
+}
 
 // The shaders, the most time first (ties keep the profile's order), and the
 // render's shading time: the sum of every shader's own time.
@@ -113,13 +164,8 @@ struct Overview {
 Overview MakeOverview(const Profile& profile, bool withHints) {
     Overview o;
     for (const ShaderProfile& s : profile.shaders) {
-        ShaderEntry e;
-        e.shader = &s;
-        e.total = s.Total();
-        e.lines = s.ByLine();
-        if (withHints) e.hints = FindHints(s);
-        o.renderNanoseconds += e.total.nanoseconds;
-        o.shaders.push_back(std::move(e));
+        o.shaders.push_back(MakeEntry(s, withHints));
+        o.renderNanoseconds += o.shaders.back().total.nanoseconds;
     }
     std::stable_sort(o.shaders.begin(), o.shaders.end(), [](const ShaderEntry& a, const ShaderEntry& b) {
         return a.total.nanoseconds > b.total.nanoseconds;
@@ -158,6 +204,15 @@ std::string Trim(const std::string& text) {
     if (b == std::string::npos) return "";
     size_t e = text.find_last_not_of(" \t");
     return text.substr(b, e - b + 1);
+}
+
+// A source line in a table of lines: trimmed, a long one cut short (the
+// whole line in its tooltip) so that the columns after it stay in sight.
+std::string SourceCell(const std::string& line) {
+    constexpr size_t kLongest = 56;
+    std::string text = Trim(line);
+    if (text.size() <= kLongest) return "<td class=\"src\">" + Escape(text) + "</td>";
+    return "<td class=\"src\" title=\"" + Escape(text) + "\">" + Escape(text.substr(0, kLongest - 3)) + "...</td>";
 }
 
 // A horizontal bar chart: one labelled bar per item, its length
@@ -288,7 +343,8 @@ std::string AnnotatedSource(const ShaderEntry& e, const Overview& o, uint64_t ho
     const ShaderProfile& s = *e.shader;
     std::map<Line, const InstructionCounters*> counted;
     std::vector<int> fileIndices;
-    for (size_t f = 0; f < std::max<size_t>(s.files.size(), 1); ++f) fileIndices.push_back(int(f));
+    for (size_t f = 0; f < std::max<size_t>(s.files.size(), 1); ++f)
+        if (e.Block(int(f)) == int(f)) fileIndices.push_back(int(f));
     for (const auto& [line, c] : e.lines) {
         counted[line] = &c;
         if (std::find(fileIndices.begin(), fileIndices.end(), line.file) == fileIndices.end())
@@ -309,7 +365,7 @@ std::string AnnotatedSource(const ShaderEntry& e, const Overview& o, uint64_t ho
         if (name.empty() && !anyCounted) continue;
         out += "<h4>" + Escape(name.empty() ? "(unknown file)" : name) + (f == 0 ? "" : " <small>(header)</small>") +
                "</h4>\n";
-        const std::vector<std::string>* lines = sources.Lines(name);
+        const std::vector<std::string>* lines = sources.Lines(e.Path(f));
         if (!lines)
             out += "<p class=\"na\">source not available: cannot read " + Escape(name.empty() ? "(no name)" : name) +
                    "; the counted lines follow</p>\n";
@@ -396,8 +452,8 @@ std::string ProfileReportHtml(const Profile& profile) {
             const ShaderProfile& s = *h.entry->shader;
             out += "<tr><td>" + std::to_string(k + 1) + "</td><td class=\"l\"><a href=\"#" + h.entry->id + "\">" +
                    Escape(s.name) + "</a></td><td class=\"l loc\"><a href=\"#" + LineId(*h.entry, h.line) + "\">" +
-                   Escape(Where(s, h.line)) + "</a></td><td class=\"src\">" +
-                   Escape(Trim(sources.Text(FileName(s, h.line.file), h.line.line))) + "</td><td>" +
+                   Escape(Where(s, h.line)) + "</a></td>" + SourceCell(sources.Text(h.entry->Path(h.line.file), h.line.line)) +
+                   "<td>" +
                    Ms(h.c.nanoseconds) + "</td><td>" + Percent(o.Share(h.c.nanoseconds)) + "</td></tr>\n";
         }
         out += "</table>\n";
@@ -456,7 +512,7 @@ std::string ProfileSummary(const Profile& profile, size_t linesPerShader) {
         for (const HotLine& h : Hottest({&e}, linesPerShader)) {
             // The shader's own file is named above its lines; a header is named with each.
             std::string where = h.line.file == 0 ? "line " + std::to_string(h.line.line) : Where(s, h.line);
-            std::string text = Trim(sources.Text(FileName(s, h.line.file), h.line.line));
+            std::string text = Trim(sources.Text(h.entry->Path(h.line.file), h.line.line));
             if (text.size() > 48) text = text.substr(0, 45) + "...";
             char buf[512];
             std::snprintf(buf, sizeof buf, "    %-12s %12s %6s  uniform %6s  SIMD %6s  %s\n", where.c_str(),

@@ -204,6 +204,34 @@ TEST_F(ProfileReportTest, SummaryListsEachShadersHottestLines) {
     EXPECT_EQ(one.find(missingFile), std::string::npos) << one;
 }
 
+// A header recorded by its #include name is read beside the shader; the main
+// file under a second name (a symbolic link the preprocessor resolved) is
+// one block with the first.
+TEST_F(ProfileReportTest, HeadersBesideTheShaderAndOneFileUnderTwoNames) {
+    std::string gamma = (dir / "gamma.sl").string(), link = (dir / "link.sl").string();
+    std::ofstream(gamma) << "surface gamma() {\n  Ci = fancy(u);\n}\n";
+    std::ofstream(dir / "gamma_inc.h") << "float fancy(float x) { return x * x; }\n";
+    fs::create_symlink(gamma, link);
+    Profile p;
+    ShaderProfile& s = p.shaders.emplace_back();
+    s.name = "gamma";
+    s.file = gamma;
+    s.files = {gamma, "gamma_inc.h", link};
+    AddInstruction(s, 2, 2, "mov", "", Counts(1, 0, 16, 16, 3000));
+    AddInstruction(s, 1, 1, "mul", "", Counts(1, 0, 16, 16, 1000));
+    std::string html = ProfileReportHtml(p);
+    // Line 2 of the link shows as line 2 of gamma.sl: 3 of 4 us = 75%.
+    std::string row = Element(html, "<tr id=\"s0-f0-l2\"", "</tr>");
+    EXPECT_NE(row.find("<td>0.003 ms</td><td>75.0%</td><td>1</td>"), std::string::npos) << row;
+    EXPECT_NE(row.find("Ci = fancy(u);"), std::string::npos) << row;
+    EXPECT_EQ(html.find("<h4>" + link), std::string::npos);
+    std::string header = Element(html, "<h4>gamma_inc.h", "</table>");
+    EXPECT_EQ(header.find("source not available"), std::string::npos) << header;
+    EXPECT_NE(header.find("return x * x;"), std::string::npos) << header;
+    EXPECT_NE(Element(html, "<tr id=\"s0-f1-l1\"", "</tr>").find("<td>0.001 ms</td><td>25.0%</td>"),
+              std::string::npos);
+}
+
 TEST_F(ProfileReportTest, WriteCreatesTheDirectoryAndLeavesNoTemporary) {
     fs::path out = dir / "a" / "b";
     std::string error;
