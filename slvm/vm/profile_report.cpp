@@ -1,7 +1,6 @@
 #include "slvm/vm/profile_report.h"
 
 #include "slvm/program.h"
-#include "slvm/vm/profile_hints.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -128,7 +127,7 @@ struct ShaderEntry {
     std::string Path(int f) const { return f >= 0 && size_t(f) < paths.size() ? paths[size_t(f)] : ""; }
 };
 
-ShaderEntry MakeEntry(const ShaderProfile& s, bool withHints) {
+ShaderEntry MakeEntry(const ShaderProfile& s, const HintFinder* findHints) {
     namespace fs = std::filesystem;
     ShaderEntry e;
     e.shader = &s;
@@ -146,8 +145,8 @@ ShaderEntry MakeEntry(const ShaderProfile& s, bool withHints) {
     std::map<Line, InstructionCounters> byBlock;
     for (const auto& [line, c] : s.ByLine()) byBlock[{e.Block(line.file), line.line}].Add(c);
     e.lines.assign(byBlock.begin(), byBlock.end());
-    if (withHints) {
-        e.hints = FindHints(s);
+    if (findHints) {
+        e.hints = (*findHints)(s);
         for (ProfileHint& h : e.hints) h.where.file = e.Block(h.where.file);
     }
     return e;
@@ -161,10 +160,10 @@ struct Overview {
     double Share(uint64_t ns) const { return Ratio(ns, renderNanoseconds); }
 };
 
-Overview MakeOverview(const Profile& profile, bool withHints) {
+Overview MakeOverview(const Profile& profile, const HintFinder* findHints) {
     Overview o;
     for (const ShaderProfile& s : profile.shaders) {
-        o.shaders.push_back(MakeEntry(s, withHints));
+        o.shaders.push_back(MakeEntry(s, findHints));
         o.renderNanoseconds += o.shaders.back().total.nanoseconds;
     }
     std::stable_sort(o.shaders.begin(), o.shaders.end(), [](const ShaderEntry& a, const ShaderEntry& b) {
@@ -420,8 +419,10 @@ std::string ShaderSection(const ShaderEntry& e, size_t rank, const Overview& o, 
 
 } // namespace
 
-std::string ProfileReportHtml(const Profile& profile) {
-    Overview o = MakeOverview(profile, true);
+std::string ProfileReportHtml(const Profile& profile) { return ProfileReportHtml(profile, FindHints); }
+
+std::string ProfileReportHtml(const Profile& profile, const HintFinder& findHints) {
+    Overview o = MakeOverview(profile, &findHints);
     SourceCache sources;
     std::vector<const ShaderEntry*> entries;
     for (const ShaderEntry& e : o.shaders) entries.push_back(&e);
@@ -500,7 +501,7 @@ bool WriteProfileReport(const Profile& profile, const std::string& dir, std::str
 }
 
 std::string ProfileSummary(const Profile& profile, size_t linesPerShader) {
-    Overview o = MakeOverview(profile, false);
+    Overview o = MakeOverview(profile, nullptr);
     SourceCache sources;
     std::string out = "  " + std::to_string(o.shaders.size()) + " shader" + (o.shaders.size() == 1 ? "" : "s") +
                       ", " + Ms(o.renderNanoseconds) + " of shading\n";

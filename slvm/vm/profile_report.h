@@ -5,9 +5,12 @@
 // short summary for the terminal.
 
 #include "slvm/vm/profile.h"
+#include "slvm/vm/profile_hints.h"
 
 #include <cstddef>
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace slvm::vm {
 
@@ -16,6 +19,11 @@ namespace slvm::vm {
 /// read by the names the compiler recorded (relative to the current
 /// directory); a file that cannot be read is reported as such in its block.
 std::string ProfileReportHtml(const Profile& profile);
+
+/// Finds the hints of one shader for the report (FindHints by default).
+using HintFinder = std::function<std::vector<ProfileHint>(const ShaderProfile&)>;
+/// The report page with the hints another finder gives (tests use this).
+std::string ProfileReportHtml(const Profile& profile, const HintFinder& findHints);
 
 /// Writes ProfileReportHtml to dir/index.html, creating dir; through a
 /// temporary file, so a failed write leaves no half page. False, with the

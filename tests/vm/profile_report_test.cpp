@@ -204,6 +204,45 @@ TEST_F(ProfileReportTest, SummaryListsEachShadersHottestLines) {
     EXPECT_EQ(one.find(missingFile), std::string::npos) << one;
 }
 
+// Hints (from a finder standing in for FindHints): each with its kind's
+// title, a link to its line, its text and saving; the line marked in the source.
+TEST_F(ProfileReportTest, HintsAreListedAndTheirLinesMarked) {
+    auto finder = [](const ShaderProfile& s) {
+        std::vector<ProfileHint> hints;
+        if (s.name != "alpha") return hints;
+        ProfileHint& a = hints.emplace_back();
+        a.kind = HintKind::loop_invariant;
+        a.where = {0, 2};
+        a.subject = "u < 0.5";
+        a.text = "move <it> out";
+        a.savedNanoseconds = 250000;
+        ProfileHint& b = hints.emplace_back();
+        b.kind = HintKind::sparse_if;
+        b.where = {1, 7};
+        b.text = "sparse";
+        b.savedNanoseconds = 1500000;
+        return hints;
+    };
+    std::string html = ProfileReportHtml(profile, finder);
+    std::string alpha = Element(html, "<h2>2. alpha", "</section>");
+    std::string list = Element(alpha, "<ul class=\"hints\">", "</ul>");
+    EXPECT_NE(list.find("<b>loop-invariant</b> at <a href=\"#s1-f0-l2\">" + alphaFile + ":2</a> (<code>u &lt; 0.5</code>): "
+                        "move &lt;it&gt; out <i>saves about 0.250 ms</i>"),
+              std::string::npos)
+        << list;
+    EXPECT_NE(list.find("<b>sparse varying if</b> at <a href=\"#s1-f1-l7\">" + missingFile + ":7</a>: sparse "
+                        "<i>saves about 1.500 ms</i>"),
+              std::string::npos)
+        << list;
+    std::string row = Element(html, "<tr id=\"s1-f0-l2\"", "</tr>");
+    EXPECT_NE(row.find("class=\"ran hinted\""), std::string::npos) << row;
+    EXPECT_NE(row.find("title=\"loop-invariant: move &lt;it&gt; out\""), std::string::npos) << row;
+    EXPECT_EQ(Element(html, "<tr id=\"s1-f0-l3\"", "</tr>").find("hinted"), std::string::npos);
+    // beta has none.
+    EXPECT_NE(Element(html, "<h2>1. beta", "</section>").find("no hints"), std::string::npos);
+    EXPECT_EQ(alpha.find("no hints"), std::string::npos);
+}
+
 // A header recorded by its #include name is read beside the shader; the main
 // file under a second name (a symbolic link the preprocessor resolved) is
 // one block with the first.
