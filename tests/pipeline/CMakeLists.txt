@@ -43,6 +43,10 @@ add_test(NAME pipeline.stats_profile
 add_test(NAME pipeline.profile_hints_scene
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/profile_hints_scene.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:slc>
                  $<TARGET_FILE:imgdiff> ${CMAKE_SOURCE_DIR})
+# The HTML profile report in headless Chromium (fails when chromium is missing).
+add_test(NAME pipeline.profile_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/profile_report.sh $<TARGET_FILE:reyes_cmd> ${CMAKE_SOURCE_DIR})
+set_tests_properties(pipeline.profile_report PROPERTIES TIMEOUT 300)
 
 # OpenImageIO is loaded only by renders that need it. Links no OpenImageIO
 # itself (libtiff and libpng read the TIFF and PNG back), so that
