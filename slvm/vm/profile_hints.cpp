@@ -28,9 +28,9 @@ std::string Percent(double x) {
     return buf;
 }
 
-class HintFinder {
+class HintSizer {
 public:
-    explicit HintFinder(const ShaderProfile& s) : s_(s), total_(double(s.Total().nanoseconds)) {}
+    explicit HintSizer(const ShaderProfile& s) : s_(s), total_(double(s.Total().nanoseconds)) {}
 
     std::vector<ProfileHint> Run() {
         // A function expanded at several calls gives one site per copy: one
@@ -227,7 +227,7 @@ private:
 std::vector<ProfileHint> FindHints(const ShaderProfile& shader) {
     if (shader.lines.size() != shader.instructions.size() || shader.ops.size() != shader.instructions.size())
         return {};
-    return HintFinder(shader).Run();
+    return HintSizer(shader).Run();
 }
 
 } // namespace slvm::vm

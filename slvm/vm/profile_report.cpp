@@ -522,6 +522,15 @@ std::string ProfileSummary(const Profile& profile, size_t linesPerShader) {
                           Percent(Ratio(h.c.activePoints, h.c.gridPoints)).c_str(), text.c_str());
             out += buf;
         }
+        std::vector<ProfileHint> hints = FindHints(s);
+        for (size_t k = 0; k < hints.size() && k < linesPerShader; ++k) {
+            const ProfileHint& h = hints[k];
+            std::string where = h.where.file == 0 ? "line " + std::to_string(h.where.line) : Where(s, h.where);
+            out += "    hint " + where + ": " + std::string(GetHintKindInfo(h.kind).title) + " (" + h.subject +
+                   "), saves about " + Ms(h.savedNanoseconds) + "\n";
+        }
+        if (hints.size() > linesPerShader)
+            out += "    ... " + std::to_string(hints.size() - linesPerShader) + " more hints in the report\n";
     }
     return out;
 }

@@ -32,7 +32,8 @@ bool WriteProfileReport(const Profile& profile, const std::string& dir, std::str
 
 /// The terminal summary: each shader by time, with its share of the
 /// render's shading time, then its linesPerShader hottest lines with time,
-/// share, uniform share and SIMD efficiency.
+/// share, uniform share and SIMD efficiency, and as many of its hints
+/// (the largest savings).
 std::string ProfileSummary(const Profile& profile, size_t linesPerShader = 3);
 
 } // namespace slvm::vm

@@ -14,8 +14,11 @@ bad() { echo "FAIL $*"; fail=$((fail + 1)); }
 cd "$src" || exit 1
 for v in cells cells_tuned; do
   sed "s|out/profile-[a-z-]*\.exr|$tmp/$v.exr|" "scenes/profile/$v.rib" >"$tmp/$v.rib"
-  "$reyes" --quiet --profile "$tmp/$v.json" "$tmp/$v.rib" && ok || bad "render of $v failed"
+  "$reyes" --profile "$tmp/$v.json" "$tmp/$v.rib" 2>"$tmp/$v.err" && ok || bad "render of $v failed"
 done
+# The terminal summary names the largest hint under its shader.
+grep -q "^    hint line 37: could be uniform (o), saves about" "$tmp/cells.err" && ok ||
+  bad "summary lacks the hint: $(cat "$tmp/cells.err")"
 python3 - "$tmp/cells.json" <<'PY' && ok || bad "cells: hints"
 import json, sys
 d = json.load(open(sys.argv[1]))
