@@ -2,7 +2,8 @@
 # Screenshots of the shader-profile report (`reyes --profile-report DIR`) for
 # the README: scenes/default.rib gives docs/profile-default.png and the
 # displacement/bump gallery (the RIBs scripts/gallery.sh writes, rendered
-# again in one profiled run) gives docs/profile-gallery.png.
+# again in one profiled run) gives docs/profile-gallery.png, and the hints'
+# demonstration scenes/profile/cells.rib gives docs/profile-cells.png.
 #
 #   bash scripts/profile-screenshots.sh [BUILDDIR]     (default BUILDDIR: build)
 #
@@ -31,6 +32,9 @@ ln -s "$root/scenes" "$work/scenes"
 echo "profile-screenshots: scenes/default.rib"
 (cd "$work" && "$reyes" --quiet --shaderpath shaders --profile-report "$tmp/default" scenes/default.rib)
 
+echo "profile-screenshots: scenes/profile/cells.rib"
+(cd "$work" && "$reyes" --quiet --profile-report "$tmp/cells" scenes/profile/cells.rib)
+
 echo "profile-screenshots: the gallery's RIBs (scripts/gallery.sh)"
 bash "$root/scripts/gallery.sh" "$build" >/dev/null
 # The same frames with the shader path relative and the images in scratch.
@@ -52,8 +56,9 @@ shoot() { # report-dir png
 }
 shoot "$tmp/default" "$root/docs/profile-default.png"
 shoot "$tmp/gallery" "$root/docs/profile-gallery.png"
+shoot "$tmp/cells" "$root/docs/profile-cells.png"
 if [ -n "${PROFILE_KEEP:-}" ]; then
   mkdir -p "$PROFILE_KEEP"
-  cp -r "$tmp/default" "$tmp/gallery" "$PROFILE_KEEP/"
+  cp -r "$tmp/default" "$tmp/gallery" "$tmp/cells" "$PROFILE_KEEP/"
   echo "profile-screenshots: reports kept in $PROFILE_KEEP"
 fi
