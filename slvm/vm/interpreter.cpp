@@ -5,6 +5,7 @@
 #include "slvm/vm/exec.h"
 #include "slvm/vm/lights.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -12,6 +13,22 @@
 namespace slvm::vm {
 
 namespace {
+
+// What reading the clock twice costs (the least of many tries): the
+// profiled loop takes it off each instruction's time, which would
+// otherwise charge cheap instructions about twice what they cost.
+uint64_t ClockPairNanoseconds() {
+    static const uint64_t cost = [] {
+        int64_t best = 1 << 30;
+        for (int k = 0; k < 2000; ++k) {
+            auto a = std::chrono::steady_clock::now();
+            auto b = std::chrono::steady_clock::now();
+            best = std::min<int64_t>(best, std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count());
+        }
+        return uint64_t(std::max<int64_t>(best, 0));
+    }();
+    return cost;
+}
 
 // Whether a varying register holds one value at every active point.
 bool SameAtActive(const ValueView& v, const uint8_t* mask, int n) {
@@ -358,6 +375,8 @@ void Exec::Loop(int begin, int end) {
         masks.Release(mark);
         setTop();
     };
+    uint64_t clockCost = 0;
+    if constexpr (Prof) clockCost = ClockPairNanoseconds();
     while (pc < end) {
         const Instruction& ins = code[pc];
         std::chrono::steady_clock::time_point t0;
@@ -614,7 +633,7 @@ void Exec::Loop(int begin, int end) {
                 uint64_t spent = uint64_t(
                     std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
                         .count());
-                uint64_t nested = grid.nestedNanoseconds - nested0;
+                uint64_t nested = grid.nestedNanoseconds - nested0 + clockCost;
                 c.nanoseconds += spent > nested ? spent - nested : 0;
             }
         } else {
@@ -624,6 +643,7 @@ void Exec::Loop(int begin, int end) {
             (void)activeBefore;
             (void)t0;
             (void)nested0;
+            (void)clockCost;
         }
     }
 }
