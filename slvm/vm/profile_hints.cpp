@@ -10,8 +10,6 @@ namespace slvm::vm {
 
 namespace {
 
-// A hint must save at least this share of its shader's time.
-constexpr double kMinShare = 0.005;
 // A varying if part whose points are at most this share active is sparse.
 constexpr double kSparse = 0.25;
 
@@ -30,7 +28,8 @@ std::string Percent(double x) {
 
 class HintSizer {
 public:
-    explicit HintSizer(const ShaderProfile& s) : s_(s), total_(double(s.Total().nanoseconds)) {}
+    HintSizer(const ShaderProfile& s, double minShare)
+        : s_(s), total_(double(s.Total().nanoseconds)), minShare_(minShare) {}
 
     std::vector<ProfileHint> Run() {
         // A function expanded at several calls gives one site per copy: one
@@ -71,7 +70,7 @@ private:
     }
     void Add(HintKind kind, ShaderProfile::Line where, std::string subject, std::string text, double saved,
              double share) {
-        if (saved <= 0 || saved < kMinShare * total_) return;
+        if (saved <= 0 || saved < minShare_ * total_) return;
         ProfileHint h;
         h.kind = kind;
         h.where = where;
@@ -218,16 +217,17 @@ private:
 
     const ShaderProfile& s_;
     const double total_;
+    const double minShare_;
     std::vector<ProfileHint> hints_;
     std::vector<std::pair<size_t, size_t>> reported_;
 };
 
 } // namespace
 
-std::vector<ProfileHint> FindHints(const ShaderProfile& shader) {
+std::vector<ProfileHint> FindHints(const ShaderProfile& shader, double minShare) {
     if (shader.lines.size() != shader.instructions.size() || shader.ops.size() != shader.instructions.size())
         return {};
-    return HintSizer(shader).Run();
+    return HintSizer(shader, minShare).Run();
 }
 
 } // namespace slvm::vm

@@ -20,7 +20,11 @@ struct ProfileHint {
     double share = 0;               ///< kind's measured share (for uniform_variable: of the line's varying executions that become uniform; sparse_if: active points), 0..1
 };
 
-/// The hints for one shader, the largest saving first.
-std::vector<ProfileHint> FindHints(const ShaderProfile& shader);
+/// The least share of its shader's time a hint must save to be given.
+inline constexpr double kHintMinShare = 0.005;
+
+/// The hints for one shader that save at least minShare of its time, the
+/// largest saving first (tests pass 0: every hint that saves anything).
+std::vector<ProfileHint> FindHints(const ShaderProfile& shader, double minShare = kHintMinShare);
 
 } // namespace slvm::vm

@@ -419,7 +419,9 @@ std::string ShaderSection(const ShaderEntry& e, size_t rank, const Overview& o, 
 
 } // namespace
 
-std::string ProfileReportHtml(const Profile& profile) { return ProfileReportHtml(profile, FindHints); }
+std::string ProfileReportHtml(const Profile& profile) {
+    return ProfileReportHtml(profile, [](const ShaderProfile& s) { return FindHints(s); });
+}
 
 std::string ProfileReportHtml(const Profile& profile, const HintFinder& findHints) {
     Overview o = MakeOverview(profile, &findHints);

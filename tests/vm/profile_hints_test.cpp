@@ -15,7 +15,9 @@ namespace {
 constexpr int kW = 16, kH = 16;
 
 // Profiles one run of a surface shader on a kW x kH grid, with parameter
-// values per point when given, and returns the shader's hints.
+// values per point when given, and returns the shader's hints: all that
+// save anything (the share threshold depends on times, which a loaded
+// machine distorts; what must be absent is absent for structural reasons).
 std::vector<ProfileHint> Hints(const std::string& src, const std::vector<std::pair<std::string, std::vector<float>>>&
                                                            params = {},
                                int lights = 0) {
@@ -41,7 +43,7 @@ std::vector<ProfileHint> Hints(const std::string& src, const std::vector<std::pa
     std::string error;
     EXPECT_TRUE(g.Run(inst, &error)) << error;
     for (const ShaderProfile& s : prof.shaders)
-        if (s.name == "t") return FindHints(s);
+        if (s.name == "t") return FindHints(s, 0);
     ADD_FAILURE() << "no profile of shader t";
     return {};
 }
@@ -240,7 +242,7 @@ TEST(ProfileHints, StandardPlasticHasNoHints) {
     g.SetSurface(&inst);
     std::string error;
     ASSERT_TRUE(g.Run(inst, &error)) << error;
-    for (const ShaderProfile& s : prof.shaders) EXPECT_TRUE(FindHints(s).empty()) << s.name;
+    for (const ShaderProfile& s : prof.shaders) EXPECT_TRUE(FindHints(s, 0).empty()) << s.name;
 }
 
 TEST(ProfileHints, HintSitesSurviveTheSloFormat) {
