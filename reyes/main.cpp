@@ -48,6 +48,7 @@ struct CommandLine {
   std::string shaderPath;
   std::string profile;
   std::string profileReport;  // directory of the HTML report
+  std::vector<float> crop;    // --crop: replaces CropWindow (xmin xmax ymin ymax)
   /// --profile or --profile-report: the interpreter counts its work.
   bool Profiling() const { return !profile.empty() || !profileReport.empty(); }
 };
@@ -163,6 +164,10 @@ int Run(const CommandLine& cmd) {
         settings.cancel = &interrupted;
         settings.progress = cmd.progress && !cmd.quiet;
         if (cmd.Profiling()) settings.profile = &profile;
+        if (cmd.crop.size() == 4) {
+          settings.overrideCrop = true;
+          for (int k = 0; k < 4; ++k) settings.cropWindow[k] = cmd.crop[size_t(k)];
+        }
         reyes::RenderStats stats;
         std::signal(SIGINT, OnInterrupt);
         bool ok = reyes::RenderScene(*scene, settings, sink, &stats);
@@ -232,6 +237,20 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", cmd.quiet, "no warnings, no progress");
   app.add_flag("--progress", cmd.progress, "show bucket progress on stderr");
   app.add_option("--profile", cmd.profile, "write the shader profile (JSON) to this file");
+  app.add_option("--crop", cmd.crop,
+                 "XMIN XMAX YMIN YMAX: render this crop window instead of the scene's CropWindow (NDC, "
+                 "0 <= min < max <= 1); its pixels are those of the whole render, bit for bit")
+      ->expected(4)
+      ->check([](const std::string& v) {
+        try {
+          size_t used = 0;
+          const float f = std::stof(v, &used);
+          if (used != v.size() || !(f >= 0.0f && f <= 1.0f)) return std::string("a crop bound lies in [0, 1]");
+        } catch (const std::exception&) {
+          return std::string("a crop bound is a number in [0, 1]");
+        }
+        return std::string();
+      });
   app.add_option("--profile-report", cmd.profileReport,
                  "write the shader profile as an HTML report, DIR/index.html (implies profiling)");
   app.get_formatter()->column_width(24);
@@ -243,6 +262,11 @@ int main(int argc, char** argv) {
   }
   if (cmd.check && cmd.catrib) {
     std::fprintf(stderr, "reyes: --check and --catrib exclude each other\n");
+    return 2;
+  }
+  if (cmd.crop.size() == 4 && !(cmd.crop[0] < cmd.crop[1] && cmd.crop[2] < cmd.crop[3])) {
+    std::fprintf(stderr, "reyes: --crop %g %g %g %g: the window is empty (XMIN < XMAX and YMIN < YMAX)\n",
+                 double(cmd.crop[0]), double(cmd.crop[1]), double(cmd.crop[2]), double(cmd.crop[3]));
     return 2;
   }
   int threads = cmd.threads > 0 ? cmd.threads : tbb::info::default_concurrency();

@@ -427,7 +427,7 @@ void Seam(const SeamSide& coarseSide, SeamSide fine, double lo, double hi) {
 
 }  // namespace
 
-bool Dicer::Culled(const Bound3& b) const {
+bool Dicer::Culled(const Bound3& b, bool wholeImage) const {
   if (b.IsEmpty() || !std::isfinite(b.min.x + b.min.y + b.min.z + b.max.x + b.max.y + b.max.z))
     return true;
   if (b.max.z < s_.nearClip || b.min.z > s_.farClip) return true;
@@ -451,7 +451,8 @@ bool Dicer::Culled(const Bound3& b) const {
     gx = std::abs(s_.lensX) * coc;
     gy = std::abs(s_.lensY) * coc;
   }
-  const double rx0 = s_.regionX0 - gx, rx1 = s_.regionX1 + gx, ry0 = s_.regionY0 - gy, ry1 = s_.regionY1 + gy;
+  const double rx0 = (wholeImage ? s_.imageX0 : s_.regionX0) - gx, rx1 = (wholeImage ? s_.imageX1 : s_.regionX1) + gx,
+               ry0 = (wholeImage ? s_.imageY0 : s_.regionY0) - gy, ry1 = (wholeImage ? s_.imageY1 : s_.regionY1) + gy;
   int outside[4] = {0, 0, 0, 0};
   for (const Vec3& p : corners) {
     Vec4 h = s_.rasterFromCamera.TransformHPoint(Vec4(p, 1.0));
@@ -603,10 +604,10 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   }
   // Edges with an end on (or near) the screen set the rate: the parts far
   // off screen are culled piece by piece and need no micropolygons.
-  const double slackX = 0.25 * (s_.regionX1 - s_.regionX0), slackY = 0.25 * (s_.regionY1 - s_.regionY0);
+  const double slackX = 0.25 * (s_.imageX1 - s_.imageX0), slackY = 0.25 * (s_.imageY1 - s_.imageY0);
   auto onScreen = [&](size_t a) {
-    return rx[a] >= s_.regionX0 - slackX && rx[a] <= s_.regionX1 + slackX && ry[a] >= s_.regionY0 - slackY &&
-           ry[a] <= s_.regionY1 + slackY;
+    return rx[a] >= s_.imageX0 - slackX && rx[a] <= s_.imageX1 + slackX && ry[a] >= s_.imageY0 - slackY &&
+           ry[a] <= s_.imageY1 + slackY;
   };
   // A raster edge's length, capped (0 when an end cannot be projected):
   // each edge of the test grid once (lengthAlong[0] the edge from vertex k
@@ -842,8 +843,8 @@ bool Dicer::UnderDiced(const Piece& piece, double nu, double nv) {
   double most = 0.0;
   const bool fixedU = piece.prim->FixedRateU() > 0;  // a strip: its width is not diced
   auto edge = [&](size_t a, size_t b, double micropolygons) {
-    if (!ok[a] || !ok[b] || std::max(rx[a], rx[b]) < s_.regionX0 || std::min(rx[a], rx[b]) > s_.regionX1 ||
-        std::max(ry[a], ry[b]) < s_.regionY0 || std::min(ry[a], ry[b]) > s_.regionY1)
+    if (!ok[a] || !ok[b] || std::max(rx[a], rx[b]) < s_.imageX0 || std::min(rx[a], rx[b]) > s_.imageX1 ||
+        std::max(ry[a], ry[b]) < s_.imageY0 || std::min(ry[a], ry[b]) > s_.imageY1)
       return;
     most = std::max(most, std::hypot(rx[b] - rx[a], ry[b] - ry[a]) / micropolygons);
   };
@@ -987,7 +988,11 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     // halved (its halves made here too, in parallel).
     auto measure = [&](size_t i) {
       const Bound3 b = WidenedBound(level[i]);
-      culledAt[i] = Culled(b);
+      // Against the whole image, not the crop window: what a plan splits
+      // and how its leaves meet must not depend on the crop (a farm tile
+      // dices as the whole render does); leaves off the crop are culled
+      // when they are processed.
+      culledAt[i] = Culled(b, true);
       spansAt[i] = !culledAt[i] && SpansEye(b);
       halves[i].clear();
       if (culledAt[i] || spansAt[i]) return;

@@ -71,8 +71,12 @@ struct DiceScreen {
   bool perspective = true;
   double nearClip = 1e-10, farClip = 1e38, eyeEpsilon = 1e-10;
   /// The raster region that may see anything: the crop window widened by the
-  /// filter margin and a pixel.
+  /// filter margin and a pixel. Culling tests against it.
   double regionX0 = 0, regionY0 = 0, regionX1 = 0, regionY1 = 0;
+  /// The same for the whole image, without the crop window: rates are
+  /// measured against it, so a crop (a tile of a farm render) dices every
+  /// primitive it keeps exactly as the whole image does.
+  double imageX0 = 0, imageY0 = 0, imageX1 = 0, imageY1 = 0;
   double maxEdge = 1e4;  ///< longest raster edge a measure believes
   double imagePixels = 1.0;
   int gridSize = 256;
@@ -103,8 +107,9 @@ class Dicer {
   /// field blur here. 1 x the primitive's rate for a piece that stands still
   /// in a frame without depth of field.
   double ShadingRate(const Piece& piece) const;
-  /// Outside the view, the clipping range or a clipping plane.
-  bool Culled(const Bound3& b) const;
+  /// Outside the view (the crop window's region; with wholeImage the whole
+  /// image's), the clipping range or a clipping plane.
+  bool Culled(const Bound3& b, bool wholeImage = false) const;
   bool SpansEye(const Bound3& b) const { return s_.perspective && b.min.z < s_.eyeEpsilon; }
   /// The raster rectangle of a bound in front of the eye, grown by the
   /// circle of confusion of its depth range (depth of field); false if not.

@@ -490,6 +490,10 @@ class Renderer {
     screen.regionY0 = crop.y0 - marginY_ - 1.0;
     screen.regionX1 = crop.x1 + marginX_ + 1.0;
     screen.regionY1 = crop.y1 + marginY_ + 1.0;
+    screen.imageX0 = -marginX_ - 1.0;
+    screen.imageY0 = -marginY_ - 1.0;
+    screen.imageX1 = o.xResolution + marginX_ + 1.0;
+    screen.imageY1 = o.yResolution + marginY_ + 1.0;
     screen.maxEdge = 2.0 * (o.xResolution + o.yResolution);
     screen.imagePixels = double(o.xResolution) * double(o.yResolution);
     screen.gridSize = std::max(1, o.GridSize());
@@ -1481,6 +1485,12 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
                  RenderStats* stats) {
   const Options& o = scene.options;
   hider::FrameOptions frameOptions = ToFrameOptions(o);
+  if (settings.overrideCrop) {
+    frameOptions.cropXMin = settings.cropWindow[0];
+    frameOptions.cropXMax = settings.cropWindow[1];
+    frameOptions.cropYMin = settings.cropWindow[2];
+    frameOptions.cropYMax = settings.cropWindow[3];
+  }
   SetLens(o, scene.spaces, &frameOptions);
   auto library = std::make_unique<ShaderLibrary>(o, sink);
   std::vector<Display> displays;

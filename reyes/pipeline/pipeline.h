@@ -267,6 +267,11 @@ struct RenderSettings {
   /// Pieces a bucket's hide step dices and shades at once, in parallel (at
   /// most kMaxShadeBatch); 1 takes them one at a time (tests compare the two).
   int shadeBatch = 2;
+  /// Replaces the scene's CropWindow (xmin xmax ymin ymax, NDC) when set:
+  /// `reyes --crop`, a tile of a farm render. Its pixels are those of the
+  /// whole render, bit for bit (dicing and splitting ignore the crop).
+  bool overrideCrop = false;
+  float cropWindow[4] = {0, 1, 0, 1};
 };
 
 /// The largest RenderSettings::shadeBatch.

@@ -34,6 +34,11 @@ add_executable(pipeline_motion_test motion_test.cpp)
 target_link_libraries(pipeline_motion_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_motion_test DISCOVERY_TIMEOUT 60)
 
+add_executable(pipeline_tiles_test tiles_test.cpp)
+target_link_libraries(pipeline_tiles_test PRIVATE pipeline_test_render GTest::gtest_main)
+target_compile_definitions(pipeline_tiles_test PRIVATE REYES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(pipeline_tiles_test DISCOVERY_TIMEOUT 60)
+
 add_executable(pipeline_occlusion_test occlusion_test.cpp)
 target_link_libraries(pipeline_occlusion_test PRIVATE pipeline_test_render GTest::gtest_main)
 gtest_discover_tests(pipeline_occlusion_test DISCOVERY_TIMEOUT 60)

@@ -55,6 +55,8 @@ RenderedImage Render(const std::string& rib, const RenderOptions& how) {
         settings.onGrid = how.onGrid;
         settings.occlusionCulling = how.occlusionCulling;
         settings.shadeBatch = how.shadeBatch;
+        settings.overrideCrop = how.overrideCrop;
+        for (int k = 0; k < 4; ++k) settings.cropWindow[k] = how.cropWindow[k];
         settings.onBlock = [&](const hider::PixelBlock& block) {
           for (int y = block.rect.y0; y < block.rect.y1; ++y)
             for (int x = block.rect.x0; x < block.rect.x1; ++x) {

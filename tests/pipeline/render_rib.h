@@ -43,6 +43,8 @@ struct RenderOptions {
   bool writeDisplays = false;                      ///< also write the RIB's Displays (shadow passes)
   bool occlusionCulling = true;                    ///< RenderSettings::occlusionCulling
   int shadeBatch = 2;                              ///< RenderSettings::shadeBatch
+  bool overrideCrop = false;                       ///< RenderSettings::overrideCrop and cropWindow
+  float cropWindow[4] = {0, 1, 0, 1};
 };
 
 /// Renders every world block of `rib` (file name "test.rib") with the
