@@ -79,5 +79,15 @@ out=$("$reyes" --stats "$tmp/nr.rib" 2>&1); rc=$?
 [ $rc -eq 0 ] && grep -qE '^ +Blobby +2 \(first at .*nr.rib:4\)' <<<"$out" && grep -qE '^ +Interior +1 \(first at' <<<"$out" && ok ||
   bad "not rendered --stats: rc=$rc $out"
 
+# --crop renders that window as the image's data window; bad bounds are a
+# usage error (exit 2) that names the option, and nothing is written.
+out=$("$reyes" --quiet --crop 0.25 0.75 0 0.5 "$tmp/r.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && [ -s "$tmp/r.exr" ] && ok || bad "--crop render: rc=$rc out=$out"
+rm -f "$tmp/r.exr"
+for args in "0.5 0.2 0 1" "0 1 0 nan" "0 1e38 0 1" "-0.1 1 0 1" "0 1 0" "0 x 0 1"; do
+  out=$("$reyes" --quiet --crop $args "$tmp/r.rib" 2>&1); rc=$?
+  [ $rc -eq 2 ] && grep -q -- "--crop" <<<"$out" && [ ! -e "$tmp/r.exr" ] && ok || bad "--crop $args: rc=$rc out=$out"
+done
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
