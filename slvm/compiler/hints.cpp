@@ -15,17 +15,7 @@ namespace {
 using Segment = std::vector<Instruction>;
 
 // Instructions that compute data (everything but the structured control).
-bool IsData(Opcode op) {
-    switch (op) {
-    case Opcode::nop_: case Opcode::if_: case Opcode::else_: case Opcode::endif_: case Opcode::loop_:
-    case Opcode::looptest_: case Opcode::loopnext_: case Opcode::endloop_: case Opcode::break_:
-    case Opcode::continue_: case Opcode::fnbegin_: case Opcode::fnreturn_: case Opcode::fnend_:
-    case Opcode::illuminance_: case Opcode::endilluminance_: case Opcode::illuminate_:
-    case Opcode::endilluminate_: case Opcode::solar_: case Opcode::endsolar_:
-        return false;
-    default: return true;
-    }
-}
+bool IsData(Opcode op) { return op != Opcode::nop_ && !IsControl(op); }
 
 bool IsCopy(Opcode op) { return op == Opcode::mov_ || op == Opcode::promote_; }
 

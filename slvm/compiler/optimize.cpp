@@ -22,10 +22,6 @@ bool IsCloser(Opcode op) {
     return op == Opcode::endif_ || op == Opcode::endloop_ || op == Opcode::fnend_ ||
            op == Opcode::endilluminance_ || op == Opcode::endilluminate_ || op == Opcode::endsolar_;
 }
-bool IsControl(Opcode op) {
-    return IsOpener(op) || IsCloser(op) || op == Opcode::else_ || op == Opcode::looptest_ ||
-           op == Opcode::loopnext_ || op == Opcode::break_ || op == Opcode::continue_ || op == Opcode::fnreturn_;
-}
 
 // For each opener, the index of its closer (and else for if); -1 elsewhere.
 struct Matches {
@@ -57,6 +53,11 @@ Matches Match(const Segment& seg) {
 }
 
 } // namespace
+
+bool IsControl(Opcode op) {
+    return IsOpener(op) || IsCloser(op) || op == Opcode::else_ || op == Opcode::looptest_ ||
+           op == Opcode::loopnext_ || op == Opcode::break_ || op == Opcode::continue_ || op == Opcode::fnreturn_;
+}
 
 bool PureComputation(const Program& prog, const Instruction& ins) {
     switch (ins.op) {

@@ -12,6 +12,10 @@ struct OptimizeOptions {
     bool hoist = true;    ///< move uniform computations out of varying regions
 };
 
+/// Whether op is structured control flow (an opener, a closer, else,
+/// looptest, loopnext, break, continue, fnreturn) rather than data.
+bool IsControl(Opcode op);
+
 /// Whether ins computes its one destination from its sources alone (no
 /// output arguments, no lights, no printf): it may move or be computed once.
 bool PureComputation(const Program& prog, const Instruction& ins);
