@@ -33,7 +33,27 @@ inline bool DepthRejectable(const Triangle* tri, float w, float h, const float* 
   return true;
 }
 
+// The order of two points at the same depth: negative when (a, aMatte)
+// comes first. Matte first (its values are zeros), then the n values by
+// their bit patterns; any fixed total order would do, this one has no NaN
+// or signed-zero exceptions.
+inline int TieOrder(const float* a, bool aMatte, const float* b, bool bMatte, int n) {
+  if (aMatte != bMatte) return aMatte ? -1 : 1;
+  if (aMatte) return 0;
+  for (int k = 0; k < n; ++k) {
+    std::uint32_t ua, ub;
+    std::memcpy(&ua, a + k, sizeof ua);
+    std::memcpy(&ub, b + k, sizeof ub);
+    if (ua != ub) return ua < ub ? -1 : 1;
+  }
+  return 0;
+}
+
 }  // namespace
+
+bool Bucket::OpaqueTieWins(std::size_t s, const float* val, bool matte) const {
+  return TieOrder(val, matte, &opaqueData_[s * std::size_t(stride_)], opaqueMatte_[s] != 0, stride_) < 0;
+}
 
 Bucket::Bucket(const Frame& frame) : frame_(frame) {
   xs_ = frame.Sampler().XSamples();
@@ -365,7 +385,7 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
         // Early depth reject: every depth this micropolygon gives a sample
         // is at or behind zReject, and no sample here holds a farther opaque
         // point, so none of them can change (equal depth: the first wins).
-        if (rejectable && zReject >= double(farZ)) {
+        if (rejectable && zReject > double(farZ)) {
           ++rejected;
           continue;
         }
@@ -397,7 +417,14 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           ++hits;
           const float sz = float(bary[0] * td.z[0] + bary[1] * td.z[1] + bary[2] * td.z[2]);
           if (!(sz >= nearClip && sz <= farClip)) continue;
-          if (!(sz < opaqueZ[s])) continue;
+          if (!(sz <= opaqueZ[s])) continue;
+          if (sz == opaqueZ[s]) {
+            // A tie: only an opaque point can take the sample, and only
+            // one that comes first in TieOrder.
+            if (!opaque) continue;
+            if (!constant) shade(val, hit->vert, bary);
+            if (!OpaqueTieWins(s, val, grid.matte)) continue;
+          }
           if (opaque) {
             opaqueZ[s] = sz;
             opaqueMatte_[s] = grid.matte ? 1 : 0;
@@ -483,7 +510,8 @@ void Bucket::InsertPoints(const ShadedGrid& grid) {
         const double dx = double(sampleX_[s]) - double(px), dy = double(sampleY_[s]) - double(py);
         if (!(dx * dx + dy * dy < rr)) continue;
         ++hits;
-        if (!(pz < opaqueZ_[s])) continue;
+        if (!(pz <= opaqueZ_[s])) continue;
+        if (pz == opaqueZ_[s] && !(opaque && OpaqueTieWins(s, val.data(), grid.matte))) continue;
         if (opaque) {
           opaqueZ_[s] = pz;
           opaqueMatte_[s] = grid.matte ? 1 : 0;
@@ -578,8 +606,12 @@ void Bucket::ResolveSamples() {
       const ListNode& node = nodes_[std::size_t(k)];
       if (node.z < oz) entries.push_back({node.z, node.seq, k});
     }
-    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-      return a.z < b.z || (a.z == b.z && a.seq < b.seq);
+    std::sort(entries.begin(), entries.end(), [this](const Entry& a, const Entry& b) {
+      if (a.z != b.z) return a.z < b.z;
+      const ListNode& na = nodes_[std::size_t(a.node)];
+      const ListNode& nb = nodes_[std::size_t(b.node)];
+      const int order = TieOrder(&listData_[na.data], na.matte, &listData_[nb.data], nb.matte, stride_);
+      return order != 0 ? order < 0 : a.seq < b.seq;
     });
     float trans[3] = {1, 1, 1}, color[3] = {0, 0, 0}, alpha[3] = {0, 0, 0};
     float* aov = out + 4;

@@ -42,8 +42,8 @@
 // vertex depth, less a margin covering the rounding of the interpolation
 // (1e-7 of its largest |z|; only for well-shaped triangles, twice the area
 // >= 1e-4 of the squared bound extent, and finite depths), is at or behind
-// the farthest opaque depth its samples already hold: it could win none of
-// them, and ties keep the first inserted. Stats().samplesTested and
+// strictly behind the farthest opaque depth its samples already hold: it
+// could win none of them. Stats().samplesTested and
 // samplesHit count only the samples of chunks not skipped.
 //
 // Motion blur and depth of field. A sample also has a time (stratified over
@@ -68,15 +68,20 @@
 //
 // Visibility. Micropolygons with every opacity channel >= othreshold (and
 // matte ones that are opaque) go to the opaque fast path: per sample, the
-// nearest one wins (first inserted on equal depth). Others append a visible
-// point to the sample's list, kept only if strictly in front of the nearest
-// opaque point. Resolve sorts a sample's list by depth (insertion order on
-// ties), composites front to back (premultiplied colour) until every
+// nearest one wins. Others append a visible point to the sample's list,
+// kept only if strictly in front of the nearest opaque point. Resolve sorts
+// a sample's list by depth, composites front to back (premultiplied colour) until every
 // channel's accumulated opacity reaches othreshold, then the opaque point.
 // Matte points occlude with their opacity but add no colour and no alpha.
 // Alpha is the mean of the three opacity channels; AOVs are weighted by each
 // point's alpha contribution; z is the nearest visible depth among the
 // pixel's own samples (+infinity when none).
+// Exact depth ties between points (two grids meeting along a seam, which
+// one bucket layout inserts in one order and another in the other) are
+// decided by the points' values, never by their order: matte before not,
+// then the stored values' bit patterns, lowest first (TieOrder). So the
+// image does not depend on the bucket size, the crop window or the order
+// grids reach a bucket.
 
 #include <cstdint>
 #include <vector>
@@ -182,8 +187,12 @@ class Bucket {
   /// standing grids in a frame with depth of field (lens only), built once
   /// per Reset when first asked for.
   const BlurBins& Bins(bool moving);
-  /// Records a covered sample s at depth z with values val (stride_ floats).
+  /// Records a covered sample s at depth z (at or nearer than its opaque
+  /// depth) with values val (stride_ floats).
   void Store(std::size_t s, float z, const float* val, bool opaque, bool matte);
+  /// An opaque point at exactly the depth sample s already holds: true when
+  /// it takes the sample's place (see OpaqueTieOrder).
+  bool OpaqueTieWins(std::size_t s, const float* val, bool matte) const;
   const Frame& frame_;
   int bx_ = 0, by_ = 0;
   PixelRect pixels_, samplePixels_;

@@ -443,6 +443,7 @@ void Bucket::MaterializeBlur() {
 }
 
 void Bucket::Store(std::size_t s, float z, const float* val, bool opaque, bool matte) {
+  if (z == opaqueZ_[s] && !(opaque && OpaqueTieWins(s, val, matte))) return;
   if (opaque) {
     opaqueZ_[s] = z;
     opaqueMatte_[s] = matte ? 1 : 0;
@@ -559,7 +560,7 @@ void Bucket::InsertBlurred(const ShadedGrid& grid) {
           ++hits;
           const float sz = float(bary[0] * td.z[0] + bary[1] * td.z[1] + bary[2] * td.z[2]);
           if (!(sz >= nearClip && sz <= farClip)) return;
-          if (!(sz < opaqueZ_[s])) return;
+          if (!(sz <= opaqueZ_[s])) return;
           if (!constant) planes.At(gv, bary, val.data());
           any = true;
           Store(s, sz, val.data(), opaque, grid.matte);
@@ -617,7 +618,7 @@ void Bucket::InsertBlurredPoints(const ShadedGrid& grid) {
       if (!(dx * dx + dy * dy < rr)) return;
       ++hits;
       if (!(cz >= opt.nearClip && cz <= opt.farClip)) return;
-      if (!(cz < opaqueZ_[s])) return;
+      if (!(cz <= opaqueZ_[s])) return;
       any = true;
       Store(s, cz, val.data(), opaque, grid.matte);
     });

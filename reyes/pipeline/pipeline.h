@@ -111,9 +111,9 @@
 // range (shaded once, shared, freed when the last of them is done). So the
 // back of a closed sphere and whatever stands behind a wall are never
 // shaded, and, since a piece is dropped only where it could not have left a
-// visible point, the image is the one an unculled render makes (up to which
-// grid wins an exact depth tie between different grids, decided by their
-// insertion order). RenderSettings::occlusionCulling turns it off (tests).
+// visible point, the image is the one an unculled render makes (an exact
+// depth tie between grids is decided by their values, not by the order
+// they are inserted in: hider/bucket.h). RenderSettings::occlusionCulling turns it off (tests).
 // Parts still spanning the eye plane have no raster bound and are never culled.
 // Dicing and shading thus run inside hide tasks; parallelism comes from the
 // buckets in flight: a bucket waits for the buckets before it whose pieces

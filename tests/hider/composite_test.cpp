@@ -179,4 +179,46 @@ TEST(Composite, SmoothInterpolatesAndConstantTakesTheCentre) {
   }
 }
 
+// Two grids meeting at exactly the same depth (a seam between patches):
+// which one a sample keeps depends on their values, never on the order
+// they arrive in, so a render does not depend on its bucket size or crop.
+// The rule (hider/bucket.h): matte first, then the stored values' bit
+// patterns, lowest first; B's red 0.0 comes before A's red 1.0.
+TEST(Composite, ExactDepthTiesDoNotDependOnOrder) {
+  const float cA[3] = {1.0f, 0.5f, 0.25f}, cB[3] = {0.0f, 1.0f, 0.5f};
+  const float one[3] = {1, 1, 1}, oA[3] = {0.5f, 0.5f, 0.5f}, oB[3] = {0.25f, 0.25f, 0.25f};
+  hider::FrameOptions lens = Options();
+  lens.lensX = lens.lensY = 3.0f;
+  lens.invFocalDistance = 1.0f;  // in focus at the squares' depth: sharp, but the per-sample path
+  for (const hider::FrameOptions& options : {Options(), lens}) {
+    const hider::Frame frame(options);
+    // Opaque: B's values everywhere the two overlap.
+    auto a = Square(1, 1, 12, 12, 1.0f, cA, one);
+    auto b = Square(4, 4, 15, 15, 1.0f, cB, one);
+    const auto ab = hidertest::RenderImage(frame, {a.View(), b.View()});
+    const auto ba = hidertest::RenderImage(frame, {b.View(), a.View()});
+    EXPECT_EQ(ab, ba);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(hidertest::PixelOf(frame, ab, 8, 8, c), cB[c]);
+      EXPECT_EQ(hidertest::PixelOf(frame, ab, 2, 2, c), cA[c]);
+    }
+    // Transparent: composited in the same order, B over A, either way.
+    auto ta = Square(1, 1, 12, 12, 1.0f, cA, oA);
+    auto tb = Square(4, 4, 15, 15, 1.0f, cB, oB);
+    const auto tab = hidertest::RenderImage(frame, {ta.View(), tb.View()});
+    const auto tba = hidertest::RenderImage(frame, {tb.View(), ta.View()});
+    EXPECT_EQ(tab, tba);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(hidertest::PixelOf(frame, tab, 8, 8, c), cB[c] * oB[c] + (1 - oB[c]) * cA[c] * oA[c], 1e-6f);
+    // Matte against a coloured square: the matte wins, a hole either way.
+    auto m = Square(4, 4, 15, 15, 1.0f, cB, one);
+    m.matte = true;
+    const auto am = hidertest::RenderImage(frame, {a.View(), m.View()});
+    const auto ma = hidertest::RenderImage(frame, {m.View(), a.View()});
+    EXPECT_EQ(am, ma);
+    EXPECT_EQ(hidertest::PixelOf(frame, am, 8, 8, 0), 0.0f);
+    EXPECT_EQ(hidertest::PixelOf(frame, am, 8, 8, hider::kChanA), 0.0f);
+  }
+}
+
 }  // namespace

@@ -22,10 +22,10 @@ using pipelinetest::RenderOptions;
 
 constexpr int kWidth = 200, kHeight = 150;
 
-// scenes/default.rib, smaller, with its shader path made absolute, no
-// display, and the given pixel filter.
-std::string Scene(const std::string& filter) {
-  std::ifstream in(std::string(REYES_SOURCE_DIR) + "/scenes/default.rib");
+// A scene of the repository with its shader path made absolute, no display,
+// and, where given, another resolution, pixel filter and bucket size.
+std::string Scene(const std::string& file, const std::string& filter, int width, int height, int bucket = 0) {
+  std::ifstream in(std::string(REYES_SOURCE_DIR) + "/" + file);
   std::ostringstream out;
   std::string line;
   while (std::getline(in, line)) {
@@ -34,11 +34,30 @@ std::string Scene(const std::string& filter) {
       out << "Option \"searchpath\" \"shader\" [\"" << REYES_SOURCE_DIR << "/scenes/gallery/shaders:&\"]\n";
       continue;
     }
-    if (line.rfind("Format ", 0) == 0) line = "Format " + std::to_string(kWidth) + " " + std::to_string(kHeight) + " 1";
-    if (line.rfind("PixelFilter ", 0) == 0) line = "PixelFilter " + filter;
+    if (line.rfind("Format ", 0) == 0) {
+      line = "Format " + std::to_string(width) + " " + std::to_string(height) + " 1";
+      if (bucket > 0) line += "\nOption \"limits\" \"bucketsize\" [" + std::to_string(bucket) + " " + std::to_string(bucket) + "]";
+    }
+    if (line.rfind("PixelFilter ", 0) == 0 && !filter.empty()) line = "PixelFilter " + filter;
     out << line << "\n";
   }
   return out.str();
+}
+
+// scenes/default.rib, smaller, with the given pixel filter.
+std::string Scene(const std::string& filter) { return Scene("scenes/default.rib", filter, kWidth, kHeight); }
+
+// The pixels of a and b in the rectangle r that differ in any bit.
+int Differing(const RenderedImage& a, const RenderedImage& b, const hider::PixelRect& r, int width) {
+  int differ = 0;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const size_t k = size_t(y) * size_t(width) + size_t(x);
+      if (std::memcmp(&a.rgba[k * 4], &b.rgba[k * 4], 4 * sizeof(float)) != 0 ||
+          std::memcmp(&a.depth[k], &b.depth[k], sizeof(float)) != 0)
+        ++differ;
+    }
+  return differ;
 }
 
 void ExpectTilesMatchTheWhole(const std::string& filter, int columns, int rows) {
@@ -57,16 +76,10 @@ void ExpectTilesMatchTheWhole(const std::string& filter, int columns, int rows) 
       const hider::PixelRect r =
           hider::CropWindowPixels(kWidth, kHeight, window[0], window[1], window[2], window[3]);
       ASSERT_FALSE(r.Empty());
-      int differ = 0;
       for (int y = r.y0; y < r.y1; ++y)
-        for (int x = r.x0; x < r.x1; ++x) {
-          ++covered[size_t(y) * kWidth + size_t(x)];
-          const size_t k = size_t(y) * kWidth + size_t(x);
-          if (std::memcmp(&tile.rgba[k * 4], &whole.rgba[k * 4], 4 * sizeof(float)) != 0 ||
-              std::memcmp(&tile.depth[k], &whole.depth[k], sizeof(float)) != 0)
-            ++differ;
-        }
-      EXPECT_EQ(differ, 0) << filter << ", tile " << i << "," << j << " of " << columns << "x" << rows;
+        for (int x = r.x0; x < r.x1; ++x) ++covered[size_t(y) * kWidth + size_t(x)];
+      EXPECT_EQ(Differing(tile, whole, r, kWidth), 0)
+          << filter << ", tile " << i << "," << j << " of " << columns << "x" << rows;
     }
   for (int c : covered) ASSERT_EQ(c, 1) << "the tiles do not partition the image";
 }
@@ -81,6 +94,30 @@ TEST(Tiles, GaussianFilterTilesAreTheWholeRenderBitForBit) {
 
 TEST(Tiles, CatmullRomFilterTilesAreTheWholeRenderBitForBit) {
   ExpectTilesMatchTheWhole("\"catmull-rom\" 3 3", 3, 2);
+}
+
+// The teapot's 32 patches meet along seams where two grids give a sample
+// exactly the same depth; which one wins used to follow the order the grids
+// reached the bucket, which the bucket size and the crop change (4 pixels
+// differed by 1.6e-6 at 640x480 between 16 and 32 pixel buckets). The tie
+// now follows the points' values: every bucket size and tile agrees.
+TEST(Tiles, SeamTiesDoNotDependOnBucketSizeOrTiles) {
+  const int w = 640, h = 480;
+  const RenderedImage b32 = pipelinetest::RenderClean(Scene("scenes/bench/teapot.rib", "", w, h, 32));
+  const RenderedImage b16 = pipelinetest::RenderClean(Scene("scenes/bench/teapot.rib", "", w, h, 16));
+  ASSERT_EQ(b32.width, w);
+  EXPECT_EQ(Differing(b16, b32, {0, 0, w, h}, w), 0);
+  const std::string rib = Scene("scenes/bench/teapot.rib", "", w, h);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      RenderOptions how;
+      how.overrideCrop = true;
+      const float window[4] = {float(i) / 2, float(i + 1) / 2, float(j) / 2, float(j + 1) / 2};
+      for (int k = 0; k < 4; ++k) how.cropWindow[k] = window[k];
+      const RenderedImage tile = pipelinetest::RenderClean(rib, how);
+      EXPECT_EQ(Differing(tile, b32, hider::CropWindowPixels(w, h, window[0], window[1], window[2], window[3]), w), 0)
+          << "tile " << i << "," << j;
+    }
 }
 
 }  // namespace
