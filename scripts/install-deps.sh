@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core                   # labels in the gallery contact sheet
   chromium                            # headless: the profile report's test and screenshots
+  slurm-wlm munge python3             # reyes-farm and the local one-node cluster of its tests
 )
 
 missing=()
