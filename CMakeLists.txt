@@ -83,6 +83,10 @@ add_subdirectory(tools/imgdiff)
 add_subdirectory(shaders)
 
 install(TARGETS reyes_cmd slc slshade_vm imgdiff RUNTIME DESTINATION ${REYES_INSTALL_BIN_DIR})
+# reyes-farm (Python) finds reyes and reyes-merge next to itself: copied into
+# build/bin (again whenever it changes) and installed beside them.
+configure_file(scripts/reyes-farm ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/reyes-farm COPYONLY)
+install(PROGRAMS scripts/reyes-farm DESTINATION ${REYES_INSTALL_BIN_DIR})
 install(TARGETS reyes_oiio LIBRARY DESTINATION ${REYES_INSTALL_MODULE_DIR})
 
 if(REYES_BUILD_TESTS)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The installed renderer: `cmake --install BUILD --prefix DIR` puts reyes,
-# slc, slshade and imgdiff in DIR/bin, the OpenImageIO module in
+# slc, slshade, imgdiff and reyes-farm in DIR/bin, the OpenImageIO module in
 # DIR/lib/reyes and the standard shaders (.sl and .slo) in
 # DIR/share/reyes/shaders, and the installed commands find the module and
 # the shaders relative to themselves: the prefix is moved after the install
@@ -16,7 +16,7 @@ bad() { echo "FAIL $*"; fail=$((fail + 1)); }
 if ! "$cmake" --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" 2>&1; then
   echo "FAIL cmake --install: $(cat "$tmp/install.log")"; exit 1
 fi
-for f in bin/reyes bin/slc bin/slshade bin/imgdiff; do
+for f in bin/reyes bin/slc bin/slshade bin/imgdiff bin/reyes-farm; do
   [ -x "$tmp/prefix/$f" ] && ok || bad "not installed: $f"
 done
 [ -f "$tmp/prefix/lib/reyes/libreyes_oiio.so" ] && ok || bad "not installed: lib/reyes/libreyes_oiio.so"
