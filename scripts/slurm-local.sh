@@ -78,6 +78,9 @@ SlurmdTimeout=300
 InactiveLimit=0
 KillWait=5
 MinJobAge=60
+# Start batch jobs as soon as they are submitted or cores free up (the default
+# may hold them up to 3 s, which a short render would mostly spend waiting).
+SchedulerParameters=batch_sched_delay=0
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=$partition Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
