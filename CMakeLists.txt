@@ -79,10 +79,11 @@ add_subdirectory(reyes)
 add_subdirectory(primitives)
 add_subdirectory(hider)
 add_subdirectory(tools/imgdiff)
+add_subdirectory(tools/merge)
 # The standard shaders, compiled by the slc just built, for the install.
 add_subdirectory(shaders)
 
-install(TARGETS reyes_cmd slc slshade_vm imgdiff RUNTIME DESTINATION ${REYES_INSTALL_BIN_DIR})
+install(TARGETS reyes_cmd slc slshade_vm imgdiff reyes_merge RUNTIME DESTINATION ${REYES_INSTALL_BIN_DIR})
 install(TARGETS reyes_oiio LIBRARY DESTINATION ${REYES_INSTALL_MODULE_DIR})
 
 if(REYES_BUILD_TESTS)

@@ -1324,6 +1324,7 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
       }
       PushBlock(BlockKind::Frame, r);
       if (!r.args.empty()) options_.frameNumber = ArgInt(r, 0);
+      options_.inFrame = true;
       return;
     case RequestId::FrameEnd:
       if (scene_) {

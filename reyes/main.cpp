@@ -13,6 +13,7 @@
 #include <malloc.h>
 #endif
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,10 @@ struct CommandLine {
   std::string profile;
   std::string profileReport;  // directory of the HTML report
   std::vector<float> crop;    // --crop: replaces CropWindow (xmin xmax ymin ymax)
+  std::optional<int> frame;   // --frame: render only the world blocks of FrameBegin N
+  bool listFrames = false;    // --list-frames: print each world block's frame number
+  std::string displaySuffix;  // --display-suffix: NAME.EXT written as NAME.SUFFIX.EXT
+  std::string manifest;       // --manifest: the display files written, after a clean run
   /// --profile or --profile-report: the interpreter counts its work.
   bool Profiling() const { return !profile.empty() || !profileReport.empty(); }
 };
@@ -77,21 +82,25 @@ void PrintSceneStats(const reyes::Scene& scene, int frame) {
                  n.first.FileName().c_str(), n.first.line);
 }
 
-#ifdef REYES_HAVE_PIPELINE
-/// Writes the shader profile as JSON to path (through a temporary file, so a
-/// failed write leaves no half file).
-bool WriteProfileJson(const slvm::vm::Profile& profile, const std::string& path, bool quiet) {
+/// Writes text to path through a temporary file, so a failed write leaves
+/// no half file; on failure says so, naming the option that asked for it.
+bool WriteTextFile(const std::string& text, const std::string& path, const char* option) {
   const std::string temp = path + ".tmp";
   std::FILE* f = std::fopen(temp.c_str(), "wb");
-  const std::string json = profile.ToJson() + "\n";
-  bool ok = f && std::fwrite(json.data(), 1, json.size(), f) == json.size();
+  bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
   if (f && std::fclose(f) != 0) ok = false;
   if (ok && std::rename(temp.c_str(), path.c_str()) != 0) ok = false;
   if (!ok) {
     std::remove(temp.c_str());
-    std::fprintf(stderr, "reyes: error: --profile: cannot write %s\n", path.c_str());
-    return false;
+    std::fprintf(stderr, "reyes: error: %s: cannot write %s\n", option, path.c_str());
   }
+  return ok;
+}
+
+#ifdef REYES_HAVE_PIPELINE
+/// Writes the shader profile as JSON to path.
+bool WriteProfileJson(const slvm::vm::Profile& profile, const std::string& path, bool quiet) {
+  if (!WriteTextFile(profile.ToJson() + "\n", path, "--profile")) return false;
   if (!quiet) std::fprintf(stderr, "reyes: shader profile written to %s\n", path.c_str());
   return true;
 }
@@ -120,6 +129,21 @@ bool WriteProfile(const slvm::vm::Profile& profile, const CommandLine& cmd) {
 }
 #endif
 
+/// Writes the --manifest file: one line per display file written, "the
+/// name the RIB gave<TAB>the file written", through a temporary file.
+bool WriteManifest(const std::vector<std::pair<std::string, std::string>>& files, const std::string& path) {
+  std::string text;
+  for (const auto& [final, written] : files) {
+    if (final.find_first_of("\t\n\r") != std::string::npos || written.find_first_of("\t\n\r") != std::string::npos) {
+      std::fprintf(stderr, "reyes: error: --manifest: the display name \"%s\" holds a tab or a line break\n",
+                   final.c_str());
+      return false;
+    }
+    text += final + "\t" + written + "\n";
+  }
+  return WriteTextFile(text, path, "--manifest");
+}
+
 int Run(const CommandLine& cmd) {
   rib::StderrSink sink(cmd.quiet);
   rib::ParseOptions parseOptions;
@@ -144,9 +168,11 @@ int Run(const CommandLine& cmd) {
 
   reyes::ContextOptions contextOptions;
   contextOptions.defaultSearchPaths["shader"] = shaderDefault;
-  contextOptions.makeTextures = !cmd.check;
+  contextOptions.makeTextures = !cmd.check && !cmd.listFrames;
 
   int worlds = 0;
+  int frameWorlds = 0;  // --frame: world blocks of the frame asked for
+  std::vector<std::pair<std::string, std::string>> displayFiles;  // for --manifest
   int failedRenders = 0;
   int notRendered = 0;  // requests parsed but not rendered, over every world block
 #ifdef REYES_HAVE_PIPELINE
@@ -157,6 +183,13 @@ int Run(const CommandLine& cmd) {
       [&](std::shared_ptr<const reyes::Scene> scene) {
         ++worlds;
         for (const reyes::NotRendered& n : scene->notRendered) notRendered += n.count;
+        if (cmd.listFrames) {
+          if (scene->options.inFrame) std::printf("%d\n", scene->options.frameNumber);
+          else std::printf("-\n");
+          return;
+        }
+        if (cmd.frame && !(scene->options.inFrame && scene->options.frameNumber == *cmd.frame)) return;
+        ++frameWorlds;
         if (cmd.stats) PrintSceneStats(*scene, worlds);
 #ifdef REYES_HAVE_PIPELINE
         if (cmd.check || interrupted.load()) return;
@@ -168,11 +201,13 @@ int Run(const CommandLine& cmd) {
           settings.overrideCrop = true;
           for (int k = 0; k < 4; ++k) settings.cropWindow[k] = cmd.crop[size_t(k)];
         }
+        settings.displaySuffix = cmd.displaySuffix;
         reyes::RenderStats stats;
         std::signal(SIGINT, OnInterrupt);
         bool ok = reyes::RenderScene(*scene, settings, sink, &stats);
         std::signal(SIGINT, SIG_DFL);
         if (!ok) ++failedRenders;
+        displayFiles.insert(displayFiles.end(), stats.displayFiles.begin(), stats.displayFiles.end());
         if (cmd.stats) {
           std::fprintf(stderr, "reyes: world %d rendered:\n%s", worlds,
                        reyes::FormatRenderStats(stats).c_str());
@@ -186,6 +221,15 @@ int Run(const CommandLine& cmd) {
     if (cmd.strict && sink.ErrorCount() > 0) break;
   }
 
+  if (cmd.listFrames) {
+    std::fflush(stdout);
+    return sink.ErrorCount() > 0 ? 1 : 0;
+  }
+  if (cmd.frame && frameWorlds == 0) {
+    std::fprintf(stderr, "reyes: error: --frame %d: the stream has no world block inside FrameBegin %d\n", *cmd.frame,
+                 *cmd.frame);
+    return 1;
+  }
   if (cmd.check) {
     if (!cmd.quiet)
       std::fprintf(
@@ -206,7 +250,9 @@ int Run(const CommandLine& cmd) {
   if (cmd.Profiling() && !WriteProfile(profile, cmd)) return 1;
 #endif
   if (interrupted.load()) return 130;
-  return sink.ErrorCount() > 0 || failedRenders > 0 ? 1 : 0;
+  if (sink.ErrorCount() > 0 || failedRenders > 0) return 1;
+  if (!cmd.manifest.empty() && !WriteManifest(displayFiles, cmd.manifest)) return 1;
+  return 0;
 }
 
 }  // namespace
@@ -251,6 +297,20 @@ int main(int argc, char** argv) {
         }
         return std::string();
       });
+  app.add_option("--frame", cmd.frame,
+                 "render only the world blocks inside FrameBegin N (the others are read, not rendered)");
+  app.add_flag("--list-frames", cmd.listFrames,
+               "read only; print each world block's FrameBegin number (- outside any frame), one per line");
+  app.add_option("--display-suffix", cmd.displaySuffix,
+                 "write each display file NAME.EXT as NAME.SUFFIX.EXT (a farm tile beside the final name)")
+      ->check([](const std::string& v) {
+        if (v.empty() || v.find_first_of("/\t\n\r") != std::string::npos)
+          return std::string("a suffix is a non-empty file name part, without '/', tab or line break");
+        return std::string();
+      });
+  app.add_option("--manifest", cmd.manifest,
+                 "after a render without error, write FILE: per display file written, the RIB's name, a tab, "
+                 "the file written");
   app.add_option("--profile-report", cmd.profileReport,
                  "write the shader profile as an HTML report, DIR/index.html (implies profiling)");
   app.get_formatter()->column_width(24);
@@ -262,6 +322,10 @@ int main(int argc, char** argv) {
   }
   if (cmd.check && cmd.catrib) {
     std::fprintf(stderr, "reyes: --check and --catrib exclude each other\n");
+    return 2;
+  }
+  if (cmd.listFrames && (cmd.check || cmd.catrib)) {
+    std::fprintf(stderr, "reyes: --list-frames excludes --check and --catrib\n");
     return 2;
   }
   if (cmd.crop.size() == 4 && !(cmd.crop[0] < cmd.crop[1] && cmd.crop[2] < cmd.crop[3])) {

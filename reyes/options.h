@@ -125,6 +125,7 @@ struct Options {
   float relativeDetail = 1.0f;  ///< RelativeDetail
   std::string errorHandler = "print";  ///< ErrorHandler
   int frameNumber = 0;       ///< FrameBegin's number
+  bool inFrame = false;      ///< inside FrameBegin/FrameEnd (frameNumber is its number)
 
   UserParams user;  ///< generic Option storage (searchpath, limits, ...)
 

@@ -1481,6 +1481,17 @@ bool Renderer::Run(RenderStats* stats) {
 
 }  // namespace
 
+std::string DisplayFileName(const std::string& name, const std::string& suffix) {
+  if (suffix.empty()) return name;
+  // The extension is what follows the last '.' of the last path component
+  // (a leading '.' names a hidden file, not an extension).
+  const size_t slash = name.find_last_of('/');
+  const size_t base = slash == std::string::npos ? 0 : slash + 1;
+  const size_t dot = name.find_last_of('.');
+  if (dot == std::string::npos || dot <= base) return name + "." + suffix;
+  return name.substr(0, dot) + "." + suffix + name.substr(dot);
+}
+
 bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::DiagnosticSink& sink,
                  RenderStats* stats) {
   const Options& o = scene.options;
@@ -1547,17 +1558,20 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
     return false;
   }
   std::vector<hider::DisplaySpec> specs;
+  std::vector<size_t> specFrom;  // per spec: its display
   if (settings.writeDisplays) {
     for (size_t i = 0; i < displays.size(); ++i) {
       const Display& d = displays[i];
       if (modes[i].empty()) continue;
       hider::DisplaySpec spec = ToDisplaySpec(d, o);
+      spec.name = DisplayFileName(d.name, settings.displaySuffix);
       spec.mode = modes[i];
       SetDepthMapMatrices(scene.spaces, &spec);
       try {
         hider::CreateDisplay(spec);
         hider::SelectChannels(*frame, spec.mode);
         specs.push_back(spec);
+        specFrom.push_back(i);
       } catch (const std::exception& e) {
         sink.Error(d.loc.file ? d.loc : scene.worldBegin,
                    "Display \"" + d.name + "\": " + e.what() + "; this display is skipped");
@@ -1569,7 +1583,10 @@ bool RenderScene(const Scene& scene, const RenderSettings& settings, rib::Diagno
     hider::Hider hider(frameOptions, specs);
     hider.Open();
     Renderer renderer(scene, settings, sink, hider, std::move(library));
-    return renderer.Run(stats);
+    if (!renderer.Run(stats)) return false;
+    if (stats)
+      for (size_t k = 0; k < specs.size(); ++k) stats->displayFiles.emplace_back(displays[specFrom[k]].name, specs[k].name);
+    return true;
   } catch (const std::exception& e) {
     sink.Error(scene.worldBegin, std::string("cannot render: ") + e.what());
     return false;

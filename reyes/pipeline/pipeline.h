@@ -198,6 +198,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hider/frame.h"
 #include "reyes/core/grid.h"
@@ -209,6 +211,9 @@ namespace reyes {
 
 /// Counters of one render (--stats).
 struct RenderStats {
+  /// The display files a successful render wrote: (the name the RIB gave,
+  /// the file written, which differs under RenderSettings::displaySuffix).
+  std::vector<std::pair<std::string, std::string>> displayFiles;
   uint64_t primitives = 0;       ///< scene primitives that made geometry
   uint64_t splits = 0;           ///< split operations (size, mesh and eye splits)
   uint64_t eyeSplits = 0;        ///< splits made because a piece spanned the eye plane
@@ -272,7 +277,14 @@ struct RenderSettings {
   /// whole render, bit for bit (dicing and splitting ignore the crop).
   bool overrideCrop = false;
   float cropWindow[4] = {0, 1, 0, 1};
+  /// Non-empty: each display file NAME.EXT is written as NAME.SUFFIX.EXT
+  /// (NAME.SUFFIX without an extension): `reyes --display-suffix`, a farm
+  /// tile written beside the frame's final name (DisplayFileName).
+  std::string displaySuffix;
 };
+
+/// The file a display named `name` writes under RenderSettings::displaySuffix.
+std::string DisplayFileName(const std::string& name, const std::string& suffix);
 
 /// The largest RenderSettings::shadeBatch.
 inline constexpr int kMaxShadeBatch = 4;

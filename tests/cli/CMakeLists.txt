@@ -11,3 +11,4 @@ add_test(NAME cli.progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress.sh 
 add_test(NAME cli.install
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:reyes_cmd>)
+add_test(NAME cli.tiles_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiles_merge.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:reyes_merge> ${CMAKE_SOURCE_DIR})

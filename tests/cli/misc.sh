@@ -89,5 +89,24 @@ for args in "0.5 0.2 0 1" "0 1 0 nan" "0 1e38 0 1" "-0.1 1 0 1" "0 1 0" "0 x 0 1
   [ $rc -eq 2 ] && grep -q -- "--crop" <<<"$out" && [ ! -e "$tmp/r.exr" ] && ok || bad "--crop $args: rc=$rc out=$out"
 done
 
+# --display-suffix writes NAME.SUFFIX.EXT, --manifest lists it (the RIB's
+# name, a tab, the file written); a bad suffix is a usage error; a failed
+# render writes no manifest; --frame of a frame the stream lacks is an error.
+out=$("$reyes" --quiet --display-suffix t7 --manifest "$tmp/m.txt" "$tmp/r.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && [ -s "$tmp/r.t7.exr" ] && [ ! -e "$tmp/r.exr" ] && [ "$(cat "$tmp/m.txt")" = "$(printf '%s\t%s' "$tmp/r.exr" "$tmp/r.t7.exr")" ] &&
+  ok || bad "--display-suffix/--manifest: rc=$rc out=$out $(cat "$tmp/m.txt" 2>&1)"
+for suffix in "" "a/b"; do
+  out=$("$reyes" --quiet --display-suffix "$suffix" "$tmp/r.rib" 2>&1); rc=$?
+  [ $rc -eq 2 ] && grep -q -- "--display-suffix" <<<"$out" && ok || bad "--display-suffix '$suffix': rc=$rc out=$out"
+done
+printf 'Display "%s/f.exr" "openexr" "rgba"\nFormat 8 8 1\nWorldBegin\nSurface "nosuchshader"\nSphere 1 -1 1 360\nAttributeEnd\nWorldEnd\n' "$tmp" >"$tmp/f.rib"
+out=$("$reyes" --quiet --manifest "$tmp/fm.txt" "$tmp/f.rib" 2>&1); rc=$?
+[ $rc -eq 1 ] && [ ! -e "$tmp/fm.txt" ] && ok || bad "--manifest after an error: rc=$rc out=$out"
+out=$("$reyes" --quiet --frame 3 "$tmp/r.rib" 2>&1); rc=$?
+[ $rc -eq 1 ] && grep -q -- "--frame 3: the stream has no world block inside FrameBegin 3" <<<"$out" && ok ||
+  bad "--frame of a missing frame: rc=$rc out=$out"
+out=$("$reyes" --list-frames "$tmp/r.rib" 2>&1); rc=$?
+[ $rc -eq 0 ] && [ "$out" = "-" ] && ok || bad "--list-frames outside any frame: rc=$rc out=$out"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
