@@ -123,8 +123,9 @@ class Dicer {
   /// `stack`, each to be planned on its own, sharing its budget; false when
   /// the piece is not an aggregate.
   bool SplitAggregate(const Piece& piece, std::vector<Piece>& stack);
-  /// A piece placed on screen over `range`: its dice counts (true), or false
-  /// when it was split instead (its parts pushed onto `stack`).
+  /// A piece placed on screen over `range` (buckets of the whole image's
+  /// grid, not the crop's): its dice counts (true), or false when it was
+  /// split instead (its parts pushed onto `stack`).
   bool Rates(const Piece& piece, const BucketRange& range, bool spansEye, std::vector<Piece>& stack, int* nu,
              int* nv);
 

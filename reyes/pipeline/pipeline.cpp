@@ -548,6 +548,10 @@ class Renderer {
   /// bucket, later than k (then `piece` is moved from).
   bool Place(Piece& piece, const Bound3& b, int k, BucketRange* range, double* x0, double* y0, double* x1, double* y1);
   BucketRange RangeOf(double x0, double y0, double x1, double y1) const;
+  /// The same range in the whole image's bucket grid (buckets from pixel
+  /// 0, 0, whatever the crop): what dicing decisions count, so that a tile
+  /// of a farm render dices as the whole render does.
+  BucketRange WholeImageRangeOf(double x0, double y0, double x1, double y1) const;
   /// Dices, displaces, shades and projects a piece (thread-safe).
   ShadedPiece DiceShade(ReadyPiece& ready);
   /// Hands a shaded piece to the buckets of its range after bucket k and
@@ -838,20 +842,36 @@ void Renderer::BindShaders(const Primitive& rec, RecordInfo& info) {
 
 
 
-BucketRange Renderer::RangeOf(double x0, double y0, double x1, double y1) const {
+namespace {
+
+// The buckets (of size b, nx by ny from raster origin ox, oy) that the raster
+// bound [x0, x1] x [y0, y1] widened by the filter margin reaches.
+BucketRange BucketsReached(double x0, double y0, double x1, double y1, double ox, double oy, int nx, int ny,
+                           double b, int marginX, int marginY) {
   BucketRange r;
-  if (!(x1 >= x0) || !(y1 >= y0) || bucketsX_ == 0 || bucketsY_ == 0) return r;
+  if (!(x1 >= x0) || !(y1 >= y0) || nx == 0 || ny == 0) return r;
   auto clampIndex = [](double v, int n) {
     if (v < 0.0) return -1;
     if (v > n) return n;
     return static_cast<int>(v);
   };
-  const double b = bucketSize_;
-  r.bx0 = std::max(0, clampIndex(std::floor((x0 - cropX0_ - marginX_) / b), bucketsX_));
-  r.by0 = std::max(0, clampIndex(std::floor((y0 - cropY0_ - marginY_) / b), bucketsY_));
-  r.bx1 = std::min(bucketsX_ - 1, clampIndex(std::floor((x1 - cropX0_ + marginX_) / b), bucketsX_));
-  r.by1 = std::min(bucketsY_ - 1, clampIndex(std::floor((y1 - cropY0_ + marginY_) / b), bucketsY_));
+  r.bx0 = std::max(0, clampIndex(std::floor((x0 - ox - marginX) / b), nx));
+  r.by0 = std::max(0, clampIndex(std::floor((y0 - oy - marginY) / b), ny));
+  r.bx1 = std::min(nx - 1, clampIndex(std::floor((x1 - ox + marginX) / b), nx));
+  r.by1 = std::min(ny - 1, clampIndex(std::floor((y1 - oy + marginY) / b), ny));
   return r;
+}
+
+}  // namespace
+
+BucketRange Renderer::RangeOf(double x0, double y0, double x1, double y1) const {
+  return BucketsReached(x0, y0, x1, y1, cropX0_, cropY0_, bucketsX_, bucketsY_, bucketSize_, marginX_, marginY_);
+}
+
+BucketRange Renderer::WholeImageRangeOf(double x0, double y0, double x1, double y1) const {
+  const hider::FrameOptions& f = frame_.Options();
+  const int nx = (f.xResolution + bucketSize_ - 1) / bucketSize_, ny = (f.yResolution + bucketSize_ - 1) / bucketSize_;
+  return BucketsReached(x0, y0, x1, y1, 0.0, 0.0, nx, ny, bucketSize_, marginX_, marginY_);
 }
 
 
@@ -914,7 +934,12 @@ void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   // projection has no bound: every bucket from here on may see it.
   if (spansEye && !ClipAtEye(piece, &range)) return;
   int nu = 0, nv = 0;
-  if (!dicer_->Rates(piece, range, spansEye, stack, &nu, &nv)) return;
+  // Rates counts buckets of the whole image (a piece spanning the eye: all
+  // of them), never of the crop.
+  const hider::FrameOptions& f = frame_.Options();
+  const BucketRange whole =
+      spansEye ? WholeImageRangeOf(0.0, 0.0, f.xResolution, f.yResolution) : WholeImageRangeOf(x0, y0, x1, y1);
+  if (!dicer_->Rates(piece, whole, spansEye, stack, &nu, &nv)) return;
   MakeReady(std::move(piece), nu, nv, range, b, x0, y0, x1, y1, k);
 }
 

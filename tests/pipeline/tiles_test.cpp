@@ -60,11 +60,12 @@ int Differing(const RenderedImage& a, const RenderedImage& b, const hider::Pixel
   return differ;
 }
 
-void ExpectTilesMatchTheWhole(const std::string& filter, int columns, int rows) {
-  const std::string rib = Scene(filter);
-  const RenderedImage whole = pipelinetest::RenderClean(rib);
-  ASSERT_EQ(whole.width, kWidth);
-  std::vector<int> covered(size_t(kWidth) * kHeight, 0);
+// Renders rib (w x h) as C x R tiles and expects each tile to hold the
+// pixels of `whole` bit for bit, and the tiles to partition the image.
+void ExpectTilesMatch(const std::string& rib, const RenderedImage& whole, int w, int h, int columns, int rows,
+                      const std::string& label) {
+  ASSERT_EQ(whole.width, w);
+  std::vector<int> covered(size_t(w) * size_t(h), 0);
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < columns; ++i) {
       RenderOptions how;
@@ -73,15 +74,26 @@ void ExpectTilesMatchTheWhole(const std::string& filter, int columns, int rows) 
                                float(j + 1) / float(rows)};
       for (int k = 0; k < 4; ++k) how.cropWindow[k] = window[k];
       const RenderedImage tile = pipelinetest::RenderClean(rib, how);
-      const hider::PixelRect r =
-          hider::CropWindowPixels(kWidth, kHeight, window[0], window[1], window[2], window[3]);
+      const hider::PixelRect r = hider::CropWindowPixels(w, h, window[0], window[1], window[2], window[3]);
       ASSERT_FALSE(r.Empty());
       for (int y = r.y0; y < r.y1; ++y)
-        for (int x = r.x0; x < r.x1; ++x) ++covered[size_t(y) * kWidth + size_t(x)];
-      EXPECT_EQ(Differing(tile, whole, r, kWidth), 0)
-          << filter << ", tile " << i << "," << j << " of " << columns << "x" << rows;
+        for (int x = r.x0; x < r.x1; ++x) ++covered[size_t(y) * size_t(w) + size_t(x)];
+      EXPECT_EQ(Differing(tile, whole, r, w), 0)
+          << label << ", tile " << i << "," << j << " of " << columns << "x" << rows;
     }
   for (int c : covered) ASSERT_EQ(c, 1) << "the tiles do not partition the image";
+}
+
+void ExpectTilesMatchTheWhole(const std::string& filter, int columns, int rows) {
+  const std::string rib = Scene(filter);
+  ExpectTilesMatch(rib, pipelinetest::RenderClean(rib), kWidth, kHeight, columns, rows, filter);
+}
+
+// Scene `file` at w x h (bucket size `bucket`, 0: the default) in C x R
+// tiles against its whole render.
+void ExpectSceneTilesMatchTheWhole(const std::string& file, int w, int h, int bucket, int columns, int rows) {
+  const std::string rib = Scene(file, "", w, h, bucket);
+  ExpectTilesMatch(rib, pipelinetest::RenderClean(rib), w, h, columns, rows, file);
 }
 
 TEST(Tiles, BoxFilterTilesAreTheWholeRenderBitForBit) { ExpectTilesMatchTheWhole("\"box\" 1 1", 3, 2); }
@@ -107,17 +119,20 @@ TEST(Tiles, SeamTiesDoNotDependOnBucketSizeOrTiles) {
   const RenderedImage b16 = pipelinetest::RenderClean(Scene("scenes/bench/teapot.rib", "", w, h, 16));
   ASSERT_EQ(b32.width, w);
   EXPECT_EQ(Differing(b16, b32, {0, 0, w, h}, w), 0);
-  const std::string rib = Scene("scenes/bench/teapot.rib", "", w, h);
-  for (int j = 0; j < 2; ++j)
-    for (int i = 0; i < 2; ++i) {
-      RenderOptions how;
-      how.overrideCrop = true;
-      const float window[4] = {float(i) / 2, float(i + 1) / 2, float(j) / 2, float(j + 1) / 2};
-      for (int k = 0; k < 4; ++k) how.cropWindow[k] = window[k];
-      const RenderedImage tile = pipelinetest::RenderClean(rib, how);
-      EXPECT_EQ(Differing(tile, b32, hider::CropWindowPixels(w, h, window[0], window[1], window[2], window[3]), w), 0)
-          << "tile " << i << "," << j;
-    }
+  ExpectTilesMatch(Scene("scenes/bench/teapot.rib", "", w, h), b32, w, h, 2, 2, "teapot");
+}
+
+// Curves: long hairs are halved along their length by the buckets they
+// span, counted in the whole image's bucket grid, so a tile cuts them as
+// the whole render does (16-pixel buckets: most hairs span several).
+TEST(Tiles, CurvesTilesAreTheWholeRenderBitForBit) {
+  ExpectSceneTilesMatchTheWhole("scenes/hair.rib", 320, 240, 16, 3, 2);
+}
+
+// Motion blur (a moving sphere, a turning bar, deformation): the
+// per-sample path's times and bins are the same in a tile.
+TEST(Tiles, MotionBlurTilesAreTheWholeRenderBitForBit) {
+  ExpectSceneTilesMatchTheWhole("scenes/bench/motion.rib", 160, 120, 0, 2, 2);
 }
 
 }  // namespace
