@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,13 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   std::string error;
-  if (!reyesmerge::MergeTiles(tiles, output, &error)) {
+  bool merged = false;
+  try {
+    merged = reyesmerge::MergeTiles(tiles, output, &error);
+  } catch (const std::exception& e) {  // a header claiming more pixels than memory holds
+    error = std::string("cannot hold the images: ") + e.what();
+  }
+  if (!merged) {
     std::fprintf(stderr, "reyes-merge: error: %s; %s not written\n", error.c_str(), output.c_str());
     return 1;
   }
