@@ -79,10 +79,11 @@ add_subdirectory(reyes)
 add_subdirectory(primitives)
 add_subdirectory(hider)
 add_subdirectory(tools/imgdiff)
+add_subdirectory(tools/merge)
 # The standard shaders, compiled by the slc just built, for the install.
 add_subdirectory(shaders)
 
-install(TARGETS reyes_cmd slc slshade_vm imgdiff RUNTIME DESTINATION ${REYES_INSTALL_BIN_DIR})
+install(TARGETS reyes_cmd slc slshade_vm imgdiff reyes_merge RUNTIME DESTINATION ${REYES_INSTALL_BIN_DIR})
 # reyes-farm (Python) finds reyes and reyes-merge next to itself: copied into
 # build/bin (again whenever it changes) and installed beside them.
 configure_file(scripts/reyes-farm ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/reyes-farm COPYONLY)
