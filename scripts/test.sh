@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's second command: the whole test suite. Builds twice: an
 # optimised gcc build whose tests run first, then a clang ASan+UBSan build
-# that runs the same tests again plus bounded libFuzzer runs of the parsers.
+# that runs the same tests again (but the farm's, whose Python and Slurm gain
+# nothing from sanitizers) plus bounded libFuzzer runs of the parsers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -11,7 +12,20 @@ bash scripts/install-deps.sh
 echo "== gcc RelWithDebInfo build"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
+# The farm tests (label farm) render through a local one-node Slurm cluster,
+# started here and stopped when the gcc tests are done (or the script fails);
+# one that was already up is left running.
+started=0
+if ! bash scripts/slurm-local.sh status >/dev/null; then
+  bash scripts/slurm-local.sh start
+  started=1
+  trap 'bash scripts/slurm-local.sh stop' EXIT
+fi
+REYES_FARM_REQUIRED=1 ctest --test-dir build --output-on-failure -j"$jobs"
+if [ $started -eq 1 ]; then
+  bash scripts/slurm-local.sh stop
+  trap - EXIT
+fi
 
 echo "== clang ASan+UBSan build, with fuzz targets"
 CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug \
@@ -24,4 +38,4 @@ cmake --build build-asan -j"$jobs"
 # new-delete type mismatch inside libOpenImageIO; that one check is off.
 ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/slvm/lsan_mcpp.supp":print_suppressions=0 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE farm
