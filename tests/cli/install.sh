@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The installed renderer: `cmake --install BUILD --prefix DIR` puts reyes,
-# slc, slshade, imgdiff and reyes-farm in DIR/bin, the OpenImageIO module in
-# DIR/lib/reyes and the standard shaders (.sl and .slo) in
+# slc, slshade, imgdiff, reyes-merge and reyes-farm in DIR/bin, the
+# OpenImageIO module in DIR/lib/reyes and the standard shaders (.sl and .slo) in
 # DIR/share/reyes/shaders, and the installed commands find the module and
 # the shaders relative to themselves: the prefix is moved after the install
 # and used from a directory outside the source tree.
@@ -16,7 +16,7 @@ bad() { echo "FAIL $*"; fail=$((fail + 1)); }
 if ! "$cmake" --install "$build" --prefix "$tmp/prefix" >"$tmp/install.log" 2>&1; then
   echo "FAIL cmake --install: $(cat "$tmp/install.log")"; exit 1
 fi
-for f in bin/reyes bin/slc bin/slshade bin/imgdiff bin/reyes-farm; do
+for f in bin/reyes bin/slc bin/slshade bin/imgdiff bin/reyes-merge bin/reyes-farm; do
   [ -x "$tmp/prefix/$f" ] && ok || bad "not installed: $f"
 done
 [ -f "$tmp/prefix/lib/reyes/libreyes_oiio.so" ] && ok || bad "not installed: lib/reyes/libreyes_oiio.so"
@@ -34,6 +34,13 @@ mv "$tmp/prefix" "$tmp/moved"
 p=$tmp/moved
 mkdir "$tmp/work"; cd "$tmp/work" || exit 1
 shaders=$p/share/reyes/shaders
+
+# reyes-farm runs the reyes and reyes-merge beside it, not those of the PATH:
+# the moved prefix's reyes lists the RIB's frames.
+printf 'FrameBegin 1\nWorldBegin\nWorldEnd\nFrameEnd\n' >frames.rib
+out=$(PATH=/usr/bin:/bin "$p/bin/reyes-farm" --tiles 2x1 --frames 9 frames.rib 2>&1); rc=$?
+[ $rc -eq 2 ] && grep -q "frames.rib has no FrameBegin 9 (its frames: 1)" <<<"$out" && ok ||
+  bad "installed reyes-farm: rc=$rc $out"
 
 # The installed compiled shaders are readable by the installed slc.
 out=$("$p/bin/slc" --info "$shaders/plastic.slo" 2>&1)
