@@ -2,6 +2,8 @@
 # A frame rendered by reyes-farm as 1x1, 2x2 and 3x2 tiles and merged is the
 # frame one reyes process renders, bit for bit, with box, gaussian and
 # catmull-rom pixel filters, for the beauty image, an AOV (N) and depth (z).
+# Not every filter with every tiling: the cluster starts about one wave of
+# tasks a second, and tests/cli/tiles_merge.sh covers the tiles' pixels.
 #   tiles.sh BINDIR SOURCEDIR
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -9,22 +11,21 @@ need_cluster
 
 displays=('Display "img/beauty.exr" "openexr" "rgba"' 'Display "+img/n.exr" "openexr" "N"'
   'Display "+img/z.exr" "openexr" "z"')
+filters="box gaussian catmull-rom"
+for filter in $filters; do make_scene "$tmp/$filter.rib" "$filter" "${displays[@]}"; done
 runs=()
 # Every submission first, in the background, so the cluster's cores stay busy
 # while the references render.
-for filter in box gaussian catmull-rom; do
-  make_scene "$tmp/$filter.rib" "$filter" "${displays[@]}"
-  for tiles in 1x1 2x2 3x2; do
-    d=$tmp/$filter-$tiles
-    mkdir -p "$d/img"
-    (cd "$d" && exec "$bin/reyes-farm" --tiles "$tiles" --wait --workdir "$d/work" "$tmp/$filter.rib" \
-      >"$d/farm.out" 2>&1) &
-    runs+=("$!:$filter-$tiles")
-  done
+for case in box-1x1 box-2x2 gaussian-3x2 catmull-rom-3x2; do
+  filter=${case%-*} tiles=${case##*-} d=$tmp/$case
+  mkdir -p "$d/img"
+  (cd "$d" && exec "$bin/reyes-farm" --tiles "$tiles" --wait --workdir "$d/work" "$tmp/$filter.rib" \
+    >"$d/farm.out" 2>&1) &
+  runs+=("$!:$case")
 done
 # The references: one process, the whole frame, rendered in a directory of
 # its own (the scene's Display names are relative).
-for filter in box gaussian catmull-rom; do
+for filter in $filters; do
   mkdir -p "$tmp/ref-$filter/img"
   (cd "$tmp/ref-$filter" && "$bin/reyes" --quiet "$tmp/$filter.rib") || bad "reference render, $filter"
 done
