@@ -51,6 +51,7 @@ struct CommandLine {
   std::string profileReport;  // directory of the HTML report
   std::vector<float> crop;    // --crop: replaces CropWindow (xmin xmax ymin ymax)
   std::optional<int> frame;   // --frame: render only the world blocks of FrameBegin N
+  std::vector<int> tile;      // --tile: COLUMNS ROWS COLUMN ROW of the scene's crop window
   bool listFrames = false;    // --list-frames: print each world block's frame number
   std::string displaySuffix;  // --display-suffix: NAME.EXT written as NAME.SUFFIX.EXT
   std::string manifest;       // --manifest: the display files written, after a clean run
@@ -144,6 +145,37 @@ bool WriteManifest(const std::vector<std::pair<std::string, std::string>>& files
   return WriteTextFile(text, path, "--manifest");
 }
 
+#ifdef REYES_HAVE_PIPELINE
+/// --tile C R I J: column I of C and row J of R of the scene's own crop
+/// window, split in whole pixels (column I spans pixels x0 + floor(I W / C)
+/// up to x0 + floor((I + 1) W / C)), set as the render's crop window. The
+/// NDC bound of pixel edge p is p / xres: the display's pixel rule,
+/// ceil(xres * bound - 1/2), gives p back whatever the float rounding, so
+/// the tiles partition the crop window's pixels exactly. False (an error
+/// printed) when the tile holds no pixel.
+bool TileWindow(const reyes::Scene& scene, const std::vector<int>& tile, reyes::RenderSettings* settings) {
+  const reyes::Options& o = scene.options;
+  const hider::PixelRect crop =
+      hider::CropWindowPixels(o.xResolution, o.yResolution, float(o.cropWindow.xMin), float(o.cropWindow.xMax),
+                              float(o.cropWindow.yMin), float(o.cropWindow.yMax));
+  const long long w = crop.Width(), h = crop.Height();
+  const int x0 = crop.x0 + int(w * tile[2] / tile[0]), x1 = crop.x0 + int(w * (tile[2] + 1) / tile[0]);
+  const int y0 = crop.y0 + int(h * tile[3] / tile[1]), y1 = crop.y0 + int(h * (tile[3] + 1) / tile[1]);
+  if (!(x0 < x1 && y0 < y1)) {
+    std::fprintf(stderr,
+                 "reyes: error: --tile %d %d %d %d: the crop window's %lldx%lld pixels leave this tile empty\n",
+                 tile[0], tile[1], tile[2], tile[3], w, h);
+    return false;
+  }
+  settings->overrideCrop = true;
+  settings->cropWindow[0] = float(x0) / float(o.xResolution);
+  settings->cropWindow[1] = float(x1) / float(o.xResolution);
+  settings->cropWindow[2] = float(y0) / float(o.yResolution);
+  settings->cropWindow[3] = float(y1) / float(o.yResolution);
+  return true;
+}
+#endif
+
 int Run(const CommandLine& cmd) {
   rib::StderrSink sink(cmd.quiet);
   rib::ParseOptions parseOptions;
@@ -200,6 +232,10 @@ int Run(const CommandLine& cmd) {
         if (cmd.crop.size() == 4) {
           settings.overrideCrop = true;
           for (int k = 0; k < 4; ++k) settings.cropWindow[k] = cmd.crop[size_t(k)];
+        }
+        if (cmd.tile.size() == 4 && !TileWindow(*scene, cmd.tile, &settings)) {
+          ++failedRenders;
+          return;
         }
         settings.displaySuffix = cmd.displaySuffix;
         reyes::RenderStats stats;
@@ -297,6 +333,11 @@ int main(int argc, char** argv) {
         }
         return std::string();
       });
+  app.add_option("--tile", cmd.tile,
+                 "COLUMNS ROWS COLUMN ROW: render this tile of the scene's crop window split in whole pixels "
+                 "(0-based COLUMN, ROW from the top left); merged, the tiles are the whole render bit for bit")
+      ->expected(4)
+      ->check(CLI::Range(0, 1 << 20));
   app.add_option("--frame", cmd.frame,
                  "render only the world blocks inside FrameBegin N (the others are read, not rendered)");
   app.add_flag("--list-frames", cmd.listFrames,
@@ -326,6 +367,16 @@ int main(int argc, char** argv) {
   }
   if (cmd.listFrames && (cmd.check || cmd.catrib)) {
     std::fprintf(stderr, "reyes: --list-frames excludes --check and --catrib\n");
+    return 2;
+  }
+  if (cmd.tile.size() == 4 &&
+      !(cmd.tile[0] >= 1 && cmd.tile[1] >= 1 && cmd.tile[2] < cmd.tile[0] && cmd.tile[3] < cmd.tile[1])) {
+    std::fprintf(stderr, "reyes: --tile %d %d %d %d: COLUMNS and ROWS are at least 1, COLUMN < COLUMNS, ROW < ROWS\n",
+                 cmd.tile[0], cmd.tile[1], cmd.tile[2], cmd.tile[3]);
+    return 2;
+  }
+  if (cmd.tile.size() == 4 && cmd.crop.size() == 4) {
+    std::fprintf(stderr, "reyes: --tile and --crop exclude each other\n");
     return 2;
   }
   if (cmd.crop.size() == 4 && !(cmd.crop[0] < cmd.crop[1] && cmd.crop[2] < cmd.crop[3])) {

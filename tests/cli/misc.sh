@@ -105,6 +105,16 @@ out=$("$reyes" --quiet --manifest "$tmp/fm.txt" "$tmp/f.rib" 2>&1); rc=$?
 out=$("$reyes" --quiet --frame 3 "$tmp/r.rib" 2>&1); rc=$?
 [ $rc -eq 1 ] && grep -q -- "--frame 3: the stream has no world block inside FrameBegin 3" <<<"$out" && ok ||
   bad "--frame of a missing frame: rc=$rc out=$out"
+# --tile: bad indices and a tile left without pixels are errors, with nothing written.
+for args in "2 2 2 0" "0 1 0 0" "2 2 0 -1" "2 2 0"; do
+  out=$("$reyes" --quiet --tile $args "$tmp/r.rib" 2>&1); rc=$?
+  [ $rc -eq 2 ] && grep -q -- "--tile" <<<"$out" && [ ! -e "$tmp/r.exr" ] && ok || bad "--tile $args: rc=$rc out=$out"
+done
+out=$("$reyes" --quiet --tile 64 1 40 0 "$tmp/r.rib" 2>&1); rc=$?
+[ $rc -eq 1 ] && grep -q -- "--tile 64 1 40 0: the crop window's 32x24 pixels leave this tile empty" <<<"$out" &&
+  [ ! -e "$tmp/r.exr" ] && ok || bad "--tile of no pixels: rc=$rc out=$out"
+out=$("$reyes" --quiet --tile 2 2 0 0 --crop 0 1 0 1 "$tmp/r.rib" 2>&1); rc=$?
+[ $rc -eq 2 ] && ok || bad "--tile with --crop: rc=$rc out=$out"
 out=$("$reyes" --list-frames "$tmp/r.rib" 2>&1); rc=$?
 [ $rc -eq 0 ] && [ "$out" = "-" ] && ok || bad "--list-frames outside any frame: rc=$rc out=$out"
 

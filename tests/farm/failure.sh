@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A tile that cannot be rendered: its task runs reyes twice, then fails;
 # reyes-farm --wait exits non-zero naming the task and its log, the merge
-# names the missing tile, and no final image is written.
+# names the missing tile, and no final image is written. And a tile whose
+# first attempt fails is rendered by the second.
 #   failure.sh BINDIR SOURCEDIR
 set -u
 source "$(dirname "$0")/lib.sh"
@@ -31,4 +32,28 @@ log=$work/task-1.log
 grep -q "merge: error: tile 1,0 (task 1, .*see $log" "$work/merge.log" && ok || bad "merge log: $(cat "$work/merge.log")"
 # Nothing under the final names: the merge wrote nothing.
 [ ! -e "$tmp/img/beauty.exr" ] && [ ! -e "$tmp/img/n.exr" ] && ok || bad "a final image exists: $(ls "$tmp/img")"
+# A task whose first attempt fails and whose second succeeds: the retry
+# renders the tile, the run succeeds, and the image is one process's. The
+# tasks run a reyes (reyes-farm --reyes) that fails the first time each
+# tile asks (a stand-in for a node that lost its mount for a moment).
+cat >"$tmp/flaky-reyes" <<EOF
+#!/bin/sh
+case " \$* " in *" --list-frames "*) exec "$bin/reyes" "\$@" ;; esac
+marker="$tmp/flaky-\$(echo "\$*" | cksum | cut -d' ' -f1)"
+if [ ! -e "\$marker" ]; then : >"\$marker"; echo "flaky-reyes: failing once" >&2; exit 3; fi
+exec "$bin/reyes" "\$@"
+EOF
+chmod +x "$tmp/flaky-reyes"
+mkdir -p "$tmp/retry/img" "$tmp/retry-ref/img"
+make_scene "$tmp/r.rib" gaussian 'Display "img/beauty.exr" "openexr" "rgba"'
+(cd "$tmp/retry-ref" && "$bin/reyes" --quiet "$tmp/r.rib") || bad "reference render for the retry"
+(cd "$tmp/retry" && "$bin/reyes-farm" --reyes "$tmp/flaky-reyes" --tiles 2x1 --wait "$tmp/r.rib" \
+  >"$tmp/retry.out" 2>&1); rc=$?
+[ $rc -eq 0 ] && ok || bad "a task that fails once: reyes-farm --wait exited $rc: $(cat "$tmp/retry.out")"
+for t in 0 1; do
+  log=$tmp/r.farm/task-$t.log
+  grep -q "attempt 1 failed (exit 3); running it once more" "$log" && grep -q "flaky-reyes: failing once" "$log" &&
+    ! grep -q "attempt 2 failed" "$log" && ok || bad "task $t's log after a retry: $(cat "$log")"
+done
+same_image "$tmp/retry-ref/img/beauty.exr" "$tmp/retry/img/beauty.exr" "after a retry"
 finish

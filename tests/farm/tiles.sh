@@ -13,10 +13,14 @@ displays=('Display "img/beauty.exr" "openexr" "rgba"' 'Display "+img/n.exr" "ope
   'Display "+img/z.exr" "openexr" "z"')
 filters="box gaussian catmull-rom"
 for filter in $filters; do make_scene "$tmp/$filter.rib" "$filter" "${displays[@]}"; done
+# The RIB's own CropWindow: the tiles split it (reyes --tile), and the merge
+# is its render, not the whole frame's.
+sed '/^Format/a CropWindow 0.1 0.85 0.2 0.9' "$tmp/gaussian.rib" >"$tmp/cropwindow.rib"
+filters="$filters cropwindow"
 runs=()
 # Every submission first, in the background, so the cluster's cores stay busy
 # while the references render.
-for case in box-1x1 box-2x2 gaussian-3x2 catmull-rom-3x2; do
+for case in box-1x1 box-2x2 gaussian-3x2 catmull-rom-3x2 cropwindow-3x2; do
   filter=${case%-*} tiles=${case##*-} d=$tmp/$case
   mkdir -p "$d/img"
   (cd "$d" && exec "$bin/reyes-farm" --tiles "$tiles" --wait --workdir "$d/work" "$tmp/$filter.rib" \
