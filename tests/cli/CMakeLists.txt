@@ -12,3 +12,5 @@ add_test(NAME cli.install
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:reyes_cmd>)
 add_test(NAME cli.tiles_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiles_merge.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:reyes_merge> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.later_releases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/later_releases.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:imgdiff>)
