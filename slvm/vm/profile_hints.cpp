@@ -70,7 +70,10 @@ private:
     }
     void Add(HintKind kind, ShaderProfile::Line where, std::string subject, std::string text, double saved,
              double share) {
-        if (saved <= 0 || saved < minShare_ * total_) return;
+        // minShare 0 lists every site the counts size (its measured saving
+        // may round to nothing on a fast machine); otherwise a hint must
+        // save that share of the shader's time.
+        if (minShare_ > 0 && (saved <= 0 || saved < minShare_ * total_)) return;
         ProfileHint h;
         h.kind = kind;
         h.where = where;

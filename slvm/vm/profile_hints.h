@@ -23,8 +23,9 @@ struct ProfileHint {
 /// The least share of its shader's time a hint must save to be given.
 inline constexpr double kHintMinShare = 0.005;
 
-/// The hints for one shader that save at least minShare of its time, the
-/// largest saving first (tests pass 0: every hint that saves anything).
+/// The hints for one shader that save at least minShare of its time (0:
+/// every site its counts size, whatever time was measured), the
+/// largest saving first.
 std::vector<ProfileHint> FindHints(const ShaderProfile& shader, double minShare = kHintMinShare);
 
 } // namespace slvm::vm

@@ -11,6 +11,12 @@ add_test(NAME cli.progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress.sh 
 add_test(NAME cli.install
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:reyes_cmd>)
-add_test(NAME cli.tiles_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiles_merge.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:reyes_merge> ${CMAKE_SOURCE_DIR})
+# Under the sanitizers (renders about 6x slower) two of the five filter and
+# tiling cases run: the merge's code is the same for every case.
+if(REYES_SANITIZE)
+  set(TILES_MERGE_CASES quick)
+endif()
+add_test(NAME cli.tiles_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiles_merge.sh $<TARGET_FILE:reyes_cmd>
+                                      $<TARGET_FILE:reyes_merge> ${CMAKE_SOURCE_DIR} ${TILES_MERGE_CASES})
 add_test(NAME cli.later_releases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/later_releases.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:imgdiff>)

@@ -7,7 +7,7 @@
 # overlapping or foreign tile is an error naming it, and nothing is written
 # under the merged name.
 set -u
-reyes=$1 merge=$2 root=$3
+reyes=$1 merge=$2 root=$3 quick=${4:-}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 pass=0 fail=0
 ok() { pass=$((pass + 1)); }
@@ -57,7 +57,10 @@ render_tiles() {
   done
 }
 
-for case in '"box" 1 1:3 2' '"gaussian" 2 2:1 1' '"gaussian" 2 2:2 2' '"gaussian" 2 2:3 2' '"catmull-rom" 3 3:2 2'; do
+cases=('"box" 1 1:3 2' '"gaussian" 2 2:1 1' '"gaussian" 2 2:2 2' '"gaussian" 2 2:3 2' '"catmull-rom" 3 3:2 2')
+# quick (the sanitizer build): two cases, the errors below need gaussian 2x2.
+[ "$quick" = quick ] && cases=('"box" 1 1:3 2' '"gaussian" 2 2:2 2')
+for case in "${cases[@]}"; do
   filter=${case%%:*} tiles=${case#*:}
   d="$tmp/$(tr -dc 'a-z0-9' <<<"$case")"; mkdir -p "$d/whole" "$d/tiles"
   scene "$filter" "$d/whole" >"$d/whole.rib"

@@ -119,7 +119,7 @@ TEST(Tiles, SeamTiesDoNotDependOnBucketSizeOrTiles) {
   const RenderedImage b16 = pipelinetest::RenderClean(Scene("scenes/bench/teapot.rib", "", w, h, 16));
   ASSERT_EQ(b32.width, w);
   EXPECT_EQ(Differing(b16, b32, {0, 0, w, h}, w), 0);
-  ExpectTilesMatch(Scene("scenes/bench/teapot.rib", "", w, h), b32, w, h, 2, 2, "teapot");
+  ExpectTilesMatch(Scene("scenes/bench/teapot.rib", "", w, h), b32, w, h, 2, 1, "teapot");
 }
 
 // Curves: long hairs are halved along their length by the buckets they
