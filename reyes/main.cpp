@@ -83,6 +83,25 @@ void PrintSceneStats(const reyes::Scene& scene, int frame) {
                  n.first.FileName().c_str(), n.first.line);
 }
 
+/// Hands requests on to `next` until the FrameEnd after the world block of
+/// the frame asked for (when `active`; `worlds` counts that frame's world
+/// blocks), and drops every request after it.
+class FrameCut : public rib::Target {
+ public:
+  FrameCut(rib::Target& next, bool active, const int& worlds) : next_(next), active_(active), worlds_(worlds) {}
+  void Handle(const rib::Request& r) override {
+    if (done_) return;
+    next_.Handle(r);
+    if (active_ && worlds_ > 0 && r.id == rib::RequestId::FrameEnd) done_ = true;
+  }
+
+ private:
+  rib::Target& next_;
+  const bool active_;
+  const int& worlds_;
+  bool done_ = false;
+};
+
 /// Writes text to path through a temporary file, so a failed write leaves
 /// no half file; on failure says so, naming the option that asked for it.
 bool WriteTextFile(const std::string& text, const std::string& path, const char* option) {
@@ -251,7 +270,12 @@ int Run(const CommandLine& cmd) {
 #endif
       },
       contextOptions);
-  rib::Parser parser(context, sink, parseOptions);
+  // --frame N: the requests after FrameEnd N are not this frame's (a
+  // MakeShadow there serves the frame after it, reading what this frame's
+  // tiles have not merged yet): once frame N's world block is rendered, its
+  // FrameEnd is the last request handled.
+  FrameCut cut(context, cmd.frame.has_value(), frameWorlds);
+  rib::Parser parser(cut, sink, parseOptions);
   for (const std::string& file : cmd.files) {
     parser.ParseFile(file);
     if (cmd.strict && sink.ErrorCount() > 0) break;

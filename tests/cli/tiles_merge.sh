@@ -110,6 +110,22 @@ for n in 1 2; do
     bad "--frame $n rendered frame $other too"
 done
 
+# A depth map pass (scenes/shadows.rib's frame 1, a "zfile" display named
+# .z, TIFF inside) merges too, its camera matrices kept; and --frame 1 stops
+# at FrameEnd 1: the MakeShadow after it, which serves frame 2 and reads
+# the merged depth map, is not run by frame 1's tiles.
+sed -e 's/Format 512 512 1/Format 96 96 1/' "$root/scenes/shadows.rib" >"$tmp/shadows.rib"
+mkdir -p "$tmp/zwhole" "$tmp/ztiles"
+(cd "$tmp/zwhole" && "$reyes" --quiet --frame 1 "$tmp/shadows.rib") || bad "depth pass, whole"
+for i in 0 1; do
+  (cd "$tmp/ztiles" && "$reyes" --quiet --frame 1 --tile 2 1 $i 0 --display-suffix t$i "$tmp/shadows.rib") ||
+    bad "depth pass, tile $i"
+done
+[ ! -e "$tmp/ztiles/shadows.shad" ] && ok || bad "--frame 1 ran the MakeShadow after FrameEnd 1"
+"$merge" -o "$tmp/ztiles/shadows-light.z" "$tmp/ztiles/shadows-light.t0.z" "$tmp/ztiles/shadows-light.t1.z" ||
+  bad "merging the depth map's tiles"
+same_image "$tmp/zwhole/shadows-light.z" "$tmp/ztiles/shadows-light.z" && ok || bad "the merged depth map differs"
+
 # Errors: the tile at fault is named and nothing is written.
 t=$tmp/gaussian2222/tiles
 out=$("$merge" -o "$tmp/bad.exr" "$t/img.tile0.exr" "$t/img.tile1.exr" "$t/img.tile2.exr" "$t/img.tile9.exr" 2>&1); rc=$?

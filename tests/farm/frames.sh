@@ -51,20 +51,20 @@ grep -q -- "--threads 2 --frame 1 " "$tmp/all/work/task-0.log" && ok || bad "all
 # --in-order: a two-pass RIB (scenes/shadows.rib, smaller: a depth map seen
 # from the light, MakeShadow between the frames, then the beauty frame that
 # reads the shadow map) renders as one process renders it: frame 2's task
-# starts only once frame 1's has written its depth map, and every frame
-# (tiled or not) follows the one before it.
+# starts only once frame 1's tiles are merged into its depth map (a zfile
+# display, tiled and merged like any other).
 sed -e 's/Format 512 512 1/Format 128 128 1/' -e 's/Format 480 360 1/Format 160 120 1/' \
   "$root/scenes/shadows.rib" >"$tmp/shadows.rib"
 mkdir -p "$tmp/shadows-ref" "$tmp/shadows-farm"
 (cd "$tmp/shadows-ref" && "$bin/reyes" --quiet --shaderpath "$root/shaders" "$tmp/shadows.rib") ||
   bad "reference render of the two passes"
-(cd "$tmp/shadows-farm" && "$bin/reyes-farm" --in-order --wait "$tmp/shadows.rib" >"$tmp/shadows.out" 2>&1); rc=$?
+(cd "$tmp/shadows-farm" && "$bin/reyes-farm" --in-order --tiles 2x1 --wait "$tmp/shadows.rib" >"$tmp/shadows.out" 2>&1); rc=$?
 [ $rc -eq 0 ] && ok || bad "--in-order: reyes-farm --wait exited $rc: $(cat "$tmp/shadows.out")"
-[ "$(grep -c "job array [0-9]*: frame [12], 1 task(s)" "$tmp/shadows.out")" -eq 2 ] && ok ||
+[ "$(grep -c "job array [0-9]*: frame [12], 2 task(s)" "$tmp/shadows.out")" -eq 2 ] && ok ||
   bad "--in-order: one job array per frame expected: $(cat "$tmp/shadows.out")"
 same_image "$tmp/shadows-ref/shadows.exr" "$tmp/shadows-farm/shadows.exr" "--in-order shadows.exr"
-# Frame 2 started after frame 1 ended.
-end1=$(sed -n 's/^end=//p' "$tmp/shadows.farm/task-0.status") start2=$(sed -n 's/^start=//p' "$tmp/shadows.farm/task-1.status")
+# Frame 2's tiles started after frame 1's merge ended.
+end1=$(sed -n 's/^end=//p' "$tmp/shadows.farm/merge-1.status") start2=$(sed -n 's/^start=//p' "$tmp/shadows.farm/task-2.status")
 awk -v a="$end1" -v b="$start2" 'BEGIN{exit !(a != "" && b != "" && b >= a)}' && ok ||
   bad "--in-order: frame 2 started at $start2, before frame 1 ended at $end1"
 finish

@@ -16,6 +16,7 @@ struct Tile {
   std::string path;
   OIIO::ImageSpec spec;
   std::vector<unsigned char> pixels;  // native channel formats, rows top down
+  std::string format;                 // the file format, as OpenImageIO names it
 };
 
 std::string Rect(const OIIO::ImageSpec& s) {
@@ -36,6 +37,7 @@ bool ReadTile(const std::string& path, Tile* tile, std::string* error) {
   }
   tile->path = path;
   tile->spec = in->spec();
+  tile->format = in->format_name();
   const OIIO::ImageSpec& s = tile->spec;
   if (s.deep || s.depth != 1 || in->seek_subimage(1, 0)) {
     *error = "tile " + path + ": not a flat 2D image of one part (deep, volume or several subimages)";
@@ -62,6 +64,17 @@ std::string Mismatch(const OIIO::ImageSpec& a, const OIIO::ImageSpec& b) {
   return "";
 }
 
+// The matrices a depth map carries (hider/display.h) must agree too.
+bool SameMatrices(const OIIO::ImageSpec& a, const OIIO::ImageSpec& b) {
+  for (const char* name : {"worldtocamera", "worldtoscreen"}) {
+    const OIIO::ParamValue* pa = a.find_attribute(name);
+    const OIIO::ParamValue* pb = b.find_attribute(name);
+    if (!pa != !pb) return false;
+    if (pa && (pa->type() != pb->type() || pa->get_string() != pb->get_string())) return false;
+  }
+  return true;
+}
+
 bool Overlap(const OIIO::ImageSpec& a, const OIIO::ImageSpec& b) {
   return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 }
@@ -77,7 +90,9 @@ bool MergeTiles(const std::vector<std::string>& tiles, const std::string& output
   for (size_t k = 0; k < tiles.size(); ++k) {
     if (!ReadTile(tiles[k], &read[k], error)) return false;
     if (k == 0) continue;
-    const std::string why = Mismatch(read[0].spec, read[k].spec);
+    std::string why = Mismatch(read[0].spec, read[k].spec);
+    if (why.empty() && read[k].format != read[0].format) why = "another file format";
+    if (why.empty() && !SameMatrices(read[0].spec, read[k].spec)) why = "another camera (depth map matrices)";
     if (!why.empty()) {
       *error = "tile " + tiles[k] + " is not a crop of the same image as " + tiles[0] + ": " + why;
       return false;
@@ -121,9 +136,11 @@ bool MergeTiles(const std::vector<std::string>& tiles, const std::string& output
                   &t.pixels[size_t(y) * row], row);
   }
 
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(output);
+  // The tiles' own format, whatever the name says (a depth map "NAME.z" is
+  // TIFF, as the renderer wrote it).
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(read[0].format);
   if (!out) {
-    *error = output + ": no image format for this name: " + OIIO::geterror();
+    *error = output + ": cannot write " + read[0].format + ": " + OIIO::geterror();
     return false;
   }
   const std::string temp = hider::TemporaryPathFor(output);
