@@ -13,6 +13,7 @@
 // most sqrt(B) / 16 pixels^2; the tests allow 5 of it (SampleTolerance).
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <string>
@@ -341,7 +342,10 @@ TEST(Points, PerspectiveKeepsDisksRound) {
 
 TEST(Points, ManyPointsSplitIntoChunks) {
   // 50,000 tiny points over the image (several chunks of 4096): every one
-  // is drawn once (coverage), and the grids held at once stay bounded.
+  // is drawn once (coverage), and the grids held at once stay bounded. One
+  // worker: how many buckets are in flight at once (and so the peak held)
+  // would otherwise follow the machine's load (it reached n under ctest -j2).
+  const tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
   const int n = 50000;
   const double w = 0.5 / kPixelsPerUnit;  // half a pixel
   std::string P;
