@@ -418,11 +418,17 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           const float sz = float(bary[0] * td.z[0] + bary[1] * td.z[1] + bary[2] * td.z[2]);
           if (!(sz >= nearClip && sz <= farClip)) continue;
           if (!(sz <= opaqueZ[s])) continue;
+          // On a tie the point is shaded into val to be compared; it is
+          // then copied, not shaded a second time.
+          bool shadedInVal = false;
           if (sz == opaqueZ[s]) {
             // A tie: only an opaque point can take the sample, and only
             // one that comes first in TieOrder.
             if (!opaque) continue;
-            if (!constant) shade(val, hit->vert, bary);
+            if (!constant) {
+              shade(val, hit->vert, bary);
+              shadedInVal = true;
+            }
             if (!OpaqueTieWins(s, val, grid.matte)) continue;
           }
           if (opaque) {
@@ -436,6 +442,8 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
                 // Ci Oi without AOVs: a copy of a known size.
                 if (stride_ == 6) std::memcpy(dst, val, 6 * sizeof(float));
                 else std::memcpy(dst, val, std::size_t(stride_) * sizeof(float));
+              } else if (shadedInVal) {
+                std::memcpy(dst, val, std::size_t(stride_) * sizeof(float));
               } else {
                 shade(dst, hit->vert, bary);
               }
