@@ -1,4 +1,5 @@
 #include "hider/display.h"
+#include "hider/display_types.h"
 
 #include <unistd.h>
 
@@ -465,19 +466,25 @@ std::vector<OutputChannel> SelectChannels(const Frame& frame, std::string_view m
 }
 
 std::unique_ptr<Display> CreateDisplay(const DisplaySpec& spec) {
-  const std::string type = Lower(spec.type);
-  if (type == "openexr" || type == "exr") return std::make_unique<ExrDisplay>(spec);
-  if (type == "tiff" || type == "file") return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Tiff, spec.name, false);
-  if (type == "png") return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Png, spec.name, false);
-  if (type == "framebuffer") {
-    const std::string path = EndsWith(Lower(spec.name), ".png") ? spec.name : spec.name + ".png";
-    return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Png, path, true);
-  }
-  if (type == "zfile" || type == "shadow") {
-    DisplaySpec depth = spec;
-    depth.mode = "z";
-    depth.depthQuantize = QuantizeSpec{0, 0, 0, 0.0f};
-    return std::make_unique<BufferedDisplay>(depth, BufferedDisplay::Format::Tiff, spec.name, false, true);
+  const std::optional<DisplayFormat> format = FindDisplayType(Lower(spec.type));
+  if (format) {
+    switch (*format) {
+      case DisplayFormat::Exr: return std::make_unique<ExrDisplay>(spec);
+      case DisplayFormat::Tiff:
+        return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Tiff, spec.name, false);
+      case DisplayFormat::Png:
+        return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Png, spec.name, false);
+      case DisplayFormat::Framebuffer: {
+        const std::string path = EndsWith(Lower(spec.name), ".png") ? spec.name : spec.name + ".png";
+        return std::make_unique<BufferedDisplay>(spec, BufferedDisplay::Format::Png, path, true);
+      }
+      case DisplayFormat::DepthMap: {
+        DisplaySpec depth = spec;
+        depth.mode = "z";
+        depth.depthQuantize = QuantizeSpec{0, 0, 0, 0.0f};
+        return std::make_unique<BufferedDisplay>(depth, BufferedDisplay::Format::Tiff, spec.name, false, true);
+      }
+    }
   }
   throw std::invalid_argument("display: unknown type \"" + spec.type + "\"");
 }

@@ -5,7 +5,7 @@
 // renames it to the final name only when Close succeeds, so an abandoned or
 // failed render never leaves a half-written file under the final name.
 //
-// Drivers ("type" of RiDisplay):
+// Drivers ("type" of RiDisplay; display_types.def is the list):
 //   "openexr", "exr"  tiled OpenEXR (tile = bucket size, random tile order),
 //                     each bucket written as it arrives; half by default,
 //                     float with "string type" "float"; Z is always float.

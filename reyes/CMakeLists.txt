@@ -10,6 +10,7 @@ target_link_libraries(reyes_core PUBLIC glm::glm)
 add_library(reyes_state
   attributes.cpp
   camera.cpp
+  conditional.cpp
   context.cpp
   known_options.cpp
   make_texture.cpp

@@ -1,6 +1,7 @@
 #include "reyes/context.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cmath>
 #include <numbers>
@@ -8,7 +9,9 @@
 #include <utility>
 #include <vector>
 
+#include "hider/display_types.h"
 #include "primitives/trim.h"
+#include "reyes/conditional.h"
 #include "reyes/camera.h"
 #include "reyes/known_options.h"
 #include "reyes/make_texture.h"
@@ -270,14 +273,31 @@ class Context::Impl {
     if (!IsRendered(id)) CountNotRendered(Name(id), loc, rendered);
   }
   /// Counts a request the next render parses but does not render, under `what`.
-  void CountNotRendered(const std::string& what, const rib::Location& loc, const std::string& rendered = "") {
+  void CountNotRendered(const std::string& what, const rib::Location& loc,
+                        const std::string& rendered = "", bool laterRelease = false) {
     for (NotRendered& n : skipped_)
       if (n.what == what) {
         ++n.count;
         return;
       }
-    skipped_.push_back({what, 1, loc, rendered});
+    skipped_.push_back({what, 1, loc, rendered, laterRelease});
   }
+  /// Skips a request of a later RenderMan release, with one warning per
+  /// request name per render, and counts it among those not rendered.
+  void SkipLaterRelease(const Request& r) {
+    const std::string consequence(rib::LaterReleaseConsequence(r.id));
+    WarnOncePerRender(r, Name(r.id) + ": a request of a later RenderMan release; skipped, " +
+                             consequence);
+    CountNotRendered(Name(r.id), r.loc, consequence, true);
+  }
+  /// IfBegin, ElseIf, Else, IfEnd and the requests of a branch not taken:
+  /// true when `r` is consumed here.
+  bool Conditional(const Request& r);
+  /// The truth of an IfBegin/ElseIf expression; false with a warning when
+  /// it cannot be evaluated.
+  bool Condition(const Request& r);
+  /// Display: the file display standing in for a type no driver has.
+  void FallBackToFileDisplay(const Request& r, Display* d);
   static RequestPtr Share(const Request& r, const RequestPtr* shared) {
     return shared ? *shared : std::make_shared<const Request>(r);
   }
@@ -344,6 +364,22 @@ class Context::Impl {
   std::set<std::string> warnedThisRender_;
   std::vector<NotRendered> skipped_;  ///< since the last WorldEnd
   ShaderSignatures signatures_;
+  /// The open IfBegin blocks, outermost first.
+  struct Branch {
+    rib::Location loc;          ///< the IfBegin
+    bool enclosingKept = true;  ///< the block around this one is kept
+    bool taken = false;         ///< a branch of this block was kept
+    bool kept = true;           ///< the requests now read are kept
+    bool sawElse = false;
+  };
+  std::vector<Branch> branches_;
+
+ public:
+  /// Reports the IfBegin blocks the stream never closed.
+  void Finish() {
+    for (const Branch& b : branches_) sink_.Error(b.loc, "IfBegin has no IfEnd");
+    branches_.clear();
+  }
 };
 
 void Context::Impl::Handle(const Request& r, const RequestPtr* shared) {
@@ -357,6 +393,7 @@ void Context::Impl::Handle(const Request& r, const RequestPtr* shared) {
                  std::to_string(r.args.size()));
     return;
   }
+  if (Conditional(r)) return;
   if (recording_ && Record(r, shared)) return;
   if (motion_) {
     if (r.id == RequestId::MotionEnd) {
@@ -372,6 +409,80 @@ void Context::Impl::Handle(const Request& r, const RequestPtr* shared) {
     FinishMotion();
   }
   Dispatch(r, shared);
+}
+
+bool Context::Impl::Conditional(const Request& r) {
+  const bool kept = branches_.empty() || branches_.back().kept;
+  switch (r.id) {
+    case RequestId::IfBegin: {
+      Branch b;
+      b.loc = r.loc;
+      b.enclosingKept = kept;
+      b.taken = kept && Condition(r);
+      b.kept = b.taken;
+      branches_.push_back(b);
+      return true;
+    }
+    case RequestId::ElseIf:
+    case RequestId::Else: {
+      if (branches_.empty()) {
+        Error(r, Name(r.id) + " without IfBegin");
+        return true;
+      }
+      Branch& b = branches_.back();
+      if (b.sawElse) {
+        Error(r, Name(r.id) + " after Else (the IfBegin at " + Where(b.loc) + ")");
+        b.kept = false;
+        return true;
+      }
+      if (r.id == RequestId::Else) b.sawElse = true;
+      const bool candidate = b.enclosingKept && !b.taken;
+      b.kept = candidate && (r.id == RequestId::Else || Condition(r));
+      b.taken = b.taken || b.kept;
+      return true;
+    }
+    case RequestId::IfEnd:
+      if (branches_.empty())
+        Error(r, "IfEnd without IfBegin");
+      else
+        branches_.pop_back();
+      return true;
+    default: return !kept;
+  }
+}
+
+bool Context::Impl::Condition(const Request& r) {
+  const std::string expression = ArgString(r, 0);
+  const UserParams& user = options_.user;
+  const int frame = options_.frameNumber;
+  auto lookup = [&](std::string_view name) {
+    ConditionValue v;
+    if (name == "Frame") {
+      v.defined = true;
+      v.number = frame;
+      return v;
+    }
+    std::string_view key = name.substr(0, 5) == "user:" ? name.substr(5) : name;
+    const rib::Parameter* p = user.Find("user", key);
+    if (!p) return v;
+    v.defined = true;
+    if (p->decl.type == rib::DataType::String) {
+      v.isString = true;
+      v.text = p->strings.empty() ? std::string() : p->strings[0];
+    } else if (p->decl.type == rib::DataType::Integer) {
+      v.number = p->ints.empty() ? 0 : p->ints[0];
+    } else {
+      v.number = p->floats.empty() ? 0 : p->floats[0];
+    }
+    return v;
+  };
+  bool result = false;
+  std::string error;
+  if (EvaluateCondition(expression, lookup, &result, &error)) return result;
+  WarnOncePerRender(r, Name(r.id) + " \"" + expression + "\": " + error +
+                           "; taken as false (this renderer evaluates comparisons of Option "
+                           "\"user\" values, defined(), !, && and ||)");
+  return false;
 }
 
 bool Context::Impl::Record(const Request& r, const RequestPtr* shared) {
@@ -650,7 +761,8 @@ void Context::Impl::WorldEnd(const Request& r) {
   if (std::isfinite(o.fStop) && o.projection != ProjectionKind::Perspective)
     CountNotRendered("DepthOfField with an orthographic camera", o.depthOfFieldLoc,
                      "a thin lens needs a perspective projection; everything is in focus");
-  for (const NotRendered& n : skipped_) sink_.Warning(n.first, n.Message());
+  for (const NotRendered& n : skipped_)
+    if (!n.laterRelease) sink_.Warning(n.first, n.Message());
   scene_->notRendered = std::move(skipped_);
   skipped_.clear();
   std::shared_ptr<const Scene> finished = std::move(scene_);
@@ -1079,6 +1191,7 @@ void Context::Impl::HandleOption(const Request& r) {
         if (it != declared_.end()) d.declared.insert(*it);
         start = end + 1;
       }
+      FallBackToFileDisplay(r, &d);
       if (!add) o.displays.clear();
       o.displays.push_back(std::move(d));
       return;
@@ -1264,6 +1377,18 @@ void Context::Impl::HandleAttribute(const Request& r) {
   }
 }
 
+void Context::Impl::FallBackToFileDisplay(const Request& r, Display* d) {
+  std::string type = d->type;
+  for (char& ch : type) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (hider::FindDisplayType(type)) return;
+  const hider::FileDisplay file = hider::FallbackFileDisplay(d->name);
+  WarnOncePerRender(r, "Display \"" + d->name + "\": the display type \"" + d->type +
+                           "\" is not one of this renderer's; the image is written as " +
+                           file.formatName + " to " + file.name);
+  d->type = file.type;
+  d->name = file.name;
+}
+
 rib::ParamList Context::Impl::KnownParams(const Request& r) {
   const std::string category = ArgString(r, 0);
   const std::string what = Name(r.id) + " \"" + category + "\"";
@@ -1287,6 +1412,10 @@ rib::ParamList Context::Impl::KnownParams(const Request& r) {
 }
 
 void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
+  if (rib::IsLaterRelease(r.id)) {
+    SkipLaterRelease(r);
+    return;
+  }
   if (IsGeometry(r.id)) {
     AddPrimitive({Share(r, shared)}, {}, r);
     return;
@@ -1458,10 +1587,7 @@ void Context::Impl::Dispatch(const Request& r, const RequestPtr* shared) {
     case RequestId::MakeShadow:
       if (contextOptions_.makeTextures) MakeTextureRequest(r, sink_);
       return;
-    case RequestId::MakeBump:
-    case RequestId::Resource:
-    case RequestId::ResourceBegin:
-    case RequestId::ResourceEnd: WarnOnce(r, Name(r.id) + " is not implemented yet"); return;
+    case RequestId::MakeBump: WarnOnce(r, Name(r.id) + " is not implemented yet"); return;
     default: WarnOnce(r, Name(r.id) + " is not implemented yet"); return;
   }
 }
@@ -1479,6 +1605,7 @@ std::optional<Matrix4> Context::CameraFromSpace(std::string_view space) const {
   return impl_->CameraFromSpace(space);
 }
 bool Context::InWorld() const { return impl_->InWorld(); }
+void Context::Finish() { impl_->Finish(); }
 int Context::BlockDepth() const { return impl_->BlockDepth(); }
 
 }  // namespace reyes

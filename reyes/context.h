@@ -57,6 +57,9 @@ class Context : public rib::Target {
   bool InWorld() const;
   /// Open Frame/World/Attribute/Transform/Solid blocks.
   int BlockDepth() const;
+  /// At the end of the stream: reports what it left open that nothing else
+  /// closes (an IfBegin without IfEnd).
+  void Finish();
 
  private:
   class Impl;

@@ -280,6 +280,7 @@ int Run(const CommandLine& cmd) {
     parser.ParseFile(file);
     if (cmd.strict && sink.ErrorCount() > 0) break;
   }
+  context.Finish();
 
   if (cmd.listFrames) {
     std::fflush(stdout);

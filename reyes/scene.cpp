@@ -34,6 +34,9 @@ std::string SceneSummary(const Scene& scene) {
 }
 
 std::string NotRendered::Message() const {
+  if (laterRelease)
+    return what + ": a request of a later RenderMan release; " + std::to_string(count) +
+           " skipped" + (rendered.empty() ? std::string() : ", " + rendered);
   return what + " is not rendered yet; " + std::to_string(count) + " skipped" +
          (rendered.empty() ? std::string() : " (" + rendered + ")");
 }

@@ -50,6 +50,9 @@ struct NotRendered {
   int count = 0;         ///< how many of them the world block had
   rib::Location first;   ///< where the first was read
   std::string rendered;  ///< what is rendered instead, or "" (nothing)
+  /// A request of a later RenderMan release: the Context warned at the
+  /// first, so WorldEnd does not warn again.
+  bool laterRelease = false;
 
   /// "NuPatch is not rendered yet; 12 skipped", with what renders instead.
   std::string Message() const;

@@ -46,7 +46,26 @@ bool ParseStorage(std::string_view w, StorageClass* s) {
   return true;
 }
 
-bool ParseType(std::string_view w, DataType* t) {
+// The types of later releases, each read as the type of this renderer that
+// holds the same values, with the note a warning gives.
+struct LaterType {
+  std::string_view name;
+  DataType type;
+  std::string_view note;
+};
+constexpr LaterType kLaterTypes[] = {
+    {"mpoint", DataType::Matrix, "the type \"mpoint\" (a Blobby element's matrix) is read as a matrix"},
+    {"bool", DataType::Integer, "the type \"bool\" is read as an integer"},
+    {"shader", DataType::String, "the type \"shader\" (a co-shader) is read as a string, its handle"},
+};
+
+bool ParseType(std::string_view w, DataType* t, std::string* note) {
+  for (const LaterType& later : kLaterTypes)
+    if (w == later.name) {
+      *t = later.type;
+      if (note) *note = later.note;
+      return true;
+    }
   if (w == "float")
     *t = DataType::Float;
   else if (w == "integer" || w == "int")
@@ -185,7 +204,7 @@ constexpr Predeclared kPredeclared[] = {
 }  // namespace
 
 bool ParseDeclaration(std::string_view text, Declaration* decl, std::string* name,
-                      std::string* error) {
+                      std::string* error, std::string* note) {
   Declaration d;
   std::string_view rest = text;
   std::string_view word = NextWord(rest);
@@ -194,7 +213,20 @@ bool ParseDeclaration(std::string_view text, Declaration* decl, std::string* nam
     return false;
   }
   if (ParseStorage(word, &d.storage)) word = NextWord(rest);
-  if (!ParseType(word, &d.type)) {
+  if (word == "reference") {
+    // RIS: "reference color Kd" connects Kd to a pattern's output, written as
+    // the string "pattern:output".
+    word = NextWord(rest);
+    DataType referenced;
+    if (!ParseType(word, &referenced, nullptr)) {
+      *error = word.empty() ? "declaration has no type" : "unknown type '" + std::string(word) + "'";
+      return false;
+    }
+    d.type = DataType::String;
+    if (note)
+      *note = "the type \"reference " + std::string(word) +
+              "\" (a connection to a pattern's output) is read as a string";
+  } else if (!ParseType(word, &d.type, note)) {
     *error = word.empty() ? "declaration has no type" : "unknown type '" + std::string(word) + "'";
     return false;
   }
@@ -242,6 +274,27 @@ bool ParseDeclaration(std::string_view text, Declaration* decl, std::string* nam
   return true;
 }
 
+bool ConvertLegacyValue(std::string_view request, std::string_view category,
+                        std::string_view parameter, std::string_view value, int* converted) {
+  struct Row {
+    std::string_view request, category, parameter, value;
+    int converted;
+  };
+  static constexpr Row kRows[] = {
+#define LEGACY_VALUE(request, category, parameter, value, converted) \
+  {#request, category, parameter, value, converted},
+#include "rib/legacy_values.def"
+#undef LEGACY_VALUE
+  };
+  for (const Row& row : kRows)
+    if (row.request == request && row.category == category && row.parameter == parameter &&
+        row.value == value) {
+      *converted = row.converted;
+      return true;
+    }
+  return false;
+}
+
 Declarations::Declarations() {
   // Parse the standard table once; each dictionary starts as a copy of it.
   static const std::map<std::string, Declaration, std::less<>> standard = [] {
@@ -249,7 +302,7 @@ Declarations::Declarations() {
     for (const Predeclared& p : kPredeclared) {
       Declaration d;
       std::string error;
-      if (ParseDeclaration(p.decl, &d, nullptr, &error)) table.emplace(p.name, d);
+      if (ParseDeclaration(p.decl, &d, nullptr, &error, nullptr)) table.emplace(p.name, d);
     }
     return table;
   }();
@@ -257,7 +310,7 @@ Declarations::Declarations() {
 }
 
 bool Declarations::Declare(std::string_view name, std::string_view declaration,
-                           std::string* error) {
+                           std::string* error, std::string* note) {
   std::string_view trimmed = name;
   while (!trimmed.empty() && IsBlank(trimmed.front())) trimmed.remove_prefix(1);
   while (!trimmed.empty() && IsBlank(trimmed.back())) trimmed.remove_suffix(1);
@@ -266,7 +319,7 @@ bool Declarations::Declare(std::string_view name, std::string_view declaration,
     return false;
   }
   Declaration d;
-  if (!ParseDeclaration(declaration, &d, nullptr, error)) return false;
+  if (!ParseDeclaration(declaration, &d, nullptr, error, note)) return false;
   auto it = table_.find(trimmed);
   if (it == table_.end()) {
     table_.emplace(std::string(trimmed), d);
@@ -282,7 +335,7 @@ const Declaration* Declarations::Find(std::string_view name) const {
 }
 
 bool Declarations::Resolve(std::string_view token, Declaration* decl, std::string* name,
-                           std::string* error, bool* undeclared) const {
+                           std::string* error, bool* undeclared, std::string* note) const {
   if (undeclared) *undeclared = false;
   bool inlineDecl = false;
   for (char c : token)
@@ -301,7 +354,7 @@ bool Declarations::Resolve(std::string_view token, Declaration* decl, std::strin
     if (!stillInline)
       token = trimmed;
     else
-      return ParseDeclaration(trimmed, decl, name, error);
+      return ParseDeclaration(trimmed, decl, name, error, note);
   }
   const Declaration* d = Find(token);
   if (!d) {

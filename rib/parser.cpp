@@ -106,6 +106,12 @@ const char* LetterName(char letter) {
   return "a value";
 }
 
+std::string FormatFloat(float f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", static_cast<double>(f));
+  return std::string("number ") + buf;
+}
+
 bool IntegralFloat(float f, int* out) {
   if (!(f >= -2147483648.0f && f < 2147483648.0f) || std::floor(f) != f) return false;
   *out = static_cast<int>(f);
@@ -758,15 +764,20 @@ bool Parser::ReadUndeclaredValue(Parameter& p) {
 }
 
 bool Parser::ParseParams() {
+  // Option, Attribute and Hider read the values of their names by what was
+  // written, so that a name given another type than its declaration (by
+  // older or newer files) is converted or dropped, not an error.
+  const bool byWritten = req_.id == RequestId::Option || req_.id == RequestId::Attribute ||
+                         req_.id == RequestId::Hider;
   while (Tok().kind == TokenKind::String) {
     nameScratch_.assign(Tok().text.data(), Tok().text.size());
     int line = Tok().line;
     Advance();
     Parameter& p = NewParam();
     p.declared = true;
-    std::string error;
+    std::string error, note;
     bool undeclared = false;
-    if (!decls_.Resolve(nameScratch_, &p.decl, &p.name, &error, &undeclared)) {
+    if (!decls_.Resolve(nameScratch_, &p.decl, &p.name, &error, &undeclared, &note)) {
       if (undeclared && KeepsUndeclaredParameters(req_.id)) {
         if (!ReadUndeclaredValue(p)) return false;
         continue;
@@ -777,10 +788,73 @@ bool Parser::ParseParams() {
       if (!SkipValue()) return false;
       continue;
     }
+    if (!note.empty())
+      WarnOncePerRender(note, lex_->Loc(line),
+                        std::string(RequestName(req_.id)) + ": parameter " + Quote(p.name) + ": " + note);
     if (p.decl.type == DataType::Color) p.decl.colorSamples = colorSamples_;
+    if (byWritten) {
+      if (!ReadWrittenValue(p, line)) return false;
+      continue;
+    }
     if (!ReadParamValue(p)) return false;
   }
   return ExpectEndOfRequest();
+}
+
+bool Parser::ReadWrittenValue(Parameter& p, int line) {
+  const Declaration decl = p.decl;
+  if (!ReadUndeclaredValue(p)) return false;
+  const bool strings = p.decl.type == DataType::String;
+  const bool empty = p.floats.empty() && p.strings.empty();
+  const std::string category = req_.args.empty() || req_.args[0].strings.empty()
+                                   ? std::string()
+                                   : req_.args[0].strings[0];
+  const std::string what = std::string(RequestName(req_.id)) + " \"" + category +
+                           "\": parameter " + Quote(p.name);
+  p.declared = true;
+  // A documented older spelling of a name this renderer declares integer
+  // (written bare, or inline as "string transmission") becomes its value.
+  const Declaration* own = decls_.Find(p.name);
+  int converted = 0;
+  if (strings && p.strings.size() == 1 && own && own->type == DataType::Integer &&
+      ConvertLegacyValue(RequestName(req_.id), category, p.name, p.strings[0], &converted)) {
+    p.decl = *own;
+    p.strings.clear();
+    p.ints.assign(1, converted);
+    return true;
+  }
+  if (!empty && strings && decl.type != DataType::String) {
+    req_.params.pop_back();
+    WarnOncePerRender(what, lex_->Loc(line),
+                      what + " is declared \"" + decl.ToString() +
+                          "\" but given strings; ignored");
+    return true;
+  }
+  if (!empty && !strings && decl.type == DataType::String) {
+    req_.params.pop_back();
+    WarnOncePerRender(what, lex_->Loc(line),
+                      what + " is declared \"" + decl.ToString() + "\" but given numbers; ignored");
+    return true;
+  }
+  p.decl = decl;
+  if (decl.type != DataType::Integer) return true;
+  p.ints.reserve(p.floats.size());
+  for (float f : p.floats) {
+    int asInt = 0;
+    if (!IntegralFloat(f, &asInt)) {
+      Fail(line, std::string(RequestName(req_.id)) + ": parameter " + Quote(p.name) +
+                     ": expected an integer, found " + FormatFloat(f));
+      return false;
+    }
+    p.ints.push_back(asInt);
+  }
+  p.floats.clear();
+  return true;
+}
+
+void Parser::WarnOncePerRender(const std::string& key, const Location& loc,
+                               const std::string& message) {
+  if (warned_.insert(key).second) diag_.Warning(loc, message);
 }
 
 void Parser::EmitStructure(std::string_view text, int line) {
@@ -826,11 +900,12 @@ void Parser::Execute(const Request& r) {
 }
 
 bool Parser::ApplyDeclare(const Request& r) {
-  std::string error;
-  if (!decls_.Declare(r.S(0), r.S(1), &error)) {
+  std::string error, note;
+  if (!decls_.Declare(r.S(0), r.S(1), &error, &note)) {
     Fail(r.loc, "Declare " + Quote(r.S(0)) + ": " + error);
     return false;
   }
+  if (!note.empty()) WarnOncePerRender(note, r.loc, "Declare " + Quote(r.S(0)) + ": " + note);
   return true;
 }
 
@@ -899,8 +974,11 @@ void Parser::Dispatch(const Request& r) {
     case RequestId::SolidBegin:
       basis_.push_back(basis_.back());
       break;
-    case RequestId::FrameEnd:
     case RequestId::WorldEnd:
+      warned_.clear();  // the next render warns again
+      if (basis_.size() > 1) basis_.pop_back();
+      break;
+    case RequestId::FrameEnd:
     case RequestId::AttributeEnd:
     case RequestId::SolidEnd:
       if (basis_.size() > 1) basis_.pop_back();

@@ -13,7 +13,15 @@
 // Parameter values are ints, strings or floats after their declaration. An
 // undeclared parameter of a shader request, Option, Attribute or Hider is
 // kept untyped (Parameter::declared false) for the target to type from the
-// shader or to ignore; on any other request it is an error.
+// shader or to ignore; on any other request it is an error. A declared
+// parameter of Option, Attribute or Hider given strings for numbers or
+// numbers for a string (older and newer files type some names otherwise) is
+// converted where legacy_values.def documents the older spelling
+// (Attribute "visibility" "transmission" "opaque" is 1), else dropped with a
+// warning; the request goes through. The types of later releases in a
+// declaration ("mpoint", "bool", "shader", "reference color") are read as the
+// type holding the same values, with a warning. These warnings are given once
+// per kind until the next WorldEnd.
 // Value counts are checked per storage class against what the primitive
 // needs, with the Basis steps of the current attribute block.
 //
@@ -25,6 +33,7 @@
 
 #include <cstddef>
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -101,6 +110,8 @@ class Parser {
   bool ParseParams();
   bool ReadParamValue(Parameter& p);
   bool ReadUndeclaredValue(Parameter& p);
+  bool ReadWrittenValue(Parameter& p, int line);
+  void WarnOncePerRender(const std::string& key, const Location& loc, const std::string& message);
   bool ReadFloats(std::vector<float>* out);
   bool ReadInts(std::vector<int>* out, int argNumber, const std::string* paramName);
   bool ReadStrings(std::vector<std::string>* out);
@@ -149,6 +160,7 @@ class Parser {
   size_t pendingPos_ = 0;
   std::string nameScratch_;
   std::vector<std::pair<std::string, int>> structure_;
+  std::set<std::string> warned_;  ///< warnings given since the last WorldEnd
 
   // Inline archives: the ones defined and the one being recorded.
   std::map<std::string, std::shared_ptr<const std::vector<Request>>, std::less<>> archives_;

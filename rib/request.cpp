@@ -9,11 +9,16 @@ namespace {
 struct RequestInfo {
   std::string_view name;
   std::string_view signature;
+  bool later = false;              ///< a row of later_requests.def
+  std::string_view consequence;    ///< what the render does without it
 };
 
 constexpr std::array<RequestInfo, static_cast<size_t>(RequestId::Count)> kRequests = {{
-#define RI_REQUEST(name, signature) {#name, signature},
+#define RI_REQUEST(name, signature) {#name, signature, false, ""},
+#define RI_LATER_REQUEST(name, signature, consequence) {#name, signature, true, consequence},
 #include "rib/requests.def"
+#include "rib/later_requests.def"
+#undef RI_LATER_REQUEST
 #undef RI_REQUEST
 }};
 
@@ -33,6 +38,14 @@ bool FindRequest(std::string_view name, RequestId* id) {
     }
   }
   return false;
+}
+
+bool IsLaterRelease(RequestId id) {
+  return id < RequestId::Count && kRequests[static_cast<size_t>(id)].later;
+}
+
+std::string_view LaterReleaseConsequence(RequestId id) {
+  return IsLaterRelease(id) ? kRequests[static_cast<size_t>(id)].consequence : std::string_view();
 }
 
 bool IsShaderRequest(RequestId id) {

@@ -11,10 +11,13 @@
 
 namespace rib {
 
-/// Identifies a request; generated from requests.def.
+/// Identifies a request; generated from requests.def, then later_requests.def.
 enum class RequestId : uint16_t {
 #define RI_REQUEST(name, signature) name,
+#define RI_LATER_REQUEST(name, signature, consequence) name,
 #include "rib/requests.def"
+#include "rib/later_requests.def"
+#undef RI_LATER_REQUEST
 #undef RI_REQUEST
   Count
 };
@@ -25,6 +28,12 @@ std::string_view RequestName(RequestId id);
 std::string_view RequestSignature(RequestId id);
 /// Looks a request up by its RIB name; false if there is none of that name.
 bool FindRequest(std::string_view name, RequestId* id);
+/// A request of a RenderMan release after RI 3.2 that the renderer parses
+/// and skips (later_requests.def).
+bool IsLaterRelease(RequestId id);
+/// What a render does without a later-release request ("surfaces keep their
+/// Surface shader"); empty for the others.
+std::string_view LaterReleaseConsequence(RequestId id);
 /// The requests that bind a shader by name (Surface, Displacement, LightSource,
 /// AreaLightSource, Atmosphere, Interior, Exterior, Imager): the shader's own
 /// parameter list types their undeclared parameters.

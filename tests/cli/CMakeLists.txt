@@ -18,3 +18,5 @@ if(REYES_SANITIZE)
 endif()
 add_test(NAME cli.tiles_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiles_merge.sh $<TARGET_FILE:reyes_cmd>
                                       $<TARGET_FILE:reyes_merge> ${CMAKE_SOURCE_DIR} ${TILES_MERGE_CASES})
+add_test(NAME cli.later_releases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/later_releases.sh $<TARGET_FILE:reyes_cmd> $<TARGET_FILE:imgdiff>)

@@ -13,6 +13,7 @@ add_executable(reyes_state_test
   options_test.cpp
   rib_integration_test.cpp
   shader_params_test.cpp
+  later_releases_test.cpp
   not_rendered_test.cpp
   unknown_options_test.cpp
 )

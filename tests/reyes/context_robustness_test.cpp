@@ -55,7 +55,10 @@ TEST(ContextRobustness, RandomRequestsNeverCrash) {
       if (pick(rng) % 3 == 0) r.params.push_back(testing::FloatParam("fov", {45}));
       h.context.Handle(r);
     }
-    // Whatever came before, a well-formed scene still renders into a Scene.
+    // Whatever came before, a well-formed scene still renders into a Scene
+    // once the stream has ended (Finish closes the IfBegin blocks left open:
+    // a branch not taken would hold the rest of the stream).
+    h.context.Finish();
     size_t before = h.scenes.size();
     h.context.Handle(testing::Make("WorldEnd"));
     h.context.Handle(testing::Make("FrameEnd"));

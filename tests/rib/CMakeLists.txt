@@ -6,6 +6,7 @@ add_executable(rib_tests
   counts_test.cpp
   archive_test.cpp
   writer_test.cpp
+  later_types_test.cpp
 )
 target_link_libraries(rib_tests PRIVATE rib GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(rib_tests PRIVATE REYES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

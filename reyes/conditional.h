@@ -1,0 +1,37 @@
+#pragma once
+// Conditional RIB (RenderMan 16's IfBegin/ElseIf/Else/IfEnd): the subset of
+// its expression language this renderer evaluates. An expression compares
+// variables and literals:
+//   $user:NAME or $NAME   the value of Option "user" NAME (a string or the
+//                         first number); $Frame is the frame number
+//   'text', "text", 1.5   literals
+//   == != < > <= >=       comparisons (strings compare as text, numbers as
+//                         numbers; a string and a number are unequal)
+//   defined(NAME)         whether the variable has a value
+//   ! && || ( )           logic; a bare value is true when non-zero/non-empty
+// Anything else (regular-expression match =~, functions other than
+// defined(), arithmetic) is an error the caller reports.
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace reyes {
+
+/// The value of a variable of a condition, or undefined.
+struct ConditionValue {
+  bool defined = false;
+  bool isString = false;
+  std::string text;    ///< when isString
+  double number = 0;   ///< otherwise
+};
+
+/// Looks a variable up by its name without the '$' ("user:pass", "Frame").
+using ConditionLookup = std::function<ConditionValue(std::string_view name)>;
+
+/// Evaluates `expression`; false with `error` set when it is malformed or
+/// uses what this subset does not have (then `result` is untouched).
+bool EvaluateCondition(std::string_view expression, const ConditionLookup& lookup, bool* result,
+                       std::string* error);
+
+}  // namespace reyes
