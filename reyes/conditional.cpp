@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdlib>
+#include <regex>
 
 namespace reyes {
 namespace {
@@ -94,8 +95,8 @@ class ConditionReader {
         op = candidate;
         break;
       }
+    if (op.empty() && Accept("=~")) return Match(lhs, out);
     if (op.empty()) {
-      if (text_.substr(pos_, 2) == "=~") return Fail("the match operator '=~' is not supported");
       *out = lhs.isString ? !lhs.text.empty() : lhs.defined && lhs.number != 0;
       return true;
     }
@@ -117,6 +118,29 @@ class ConditionReader {
     else if (op == ">") *out = order > 0;
     else if (op == "<=") *out = order <= 0;
     else *out = order >= 0;
+    return true;
+  }
+  /// lhs =~ 'pattern': whether the POSIX extended regular expression matches
+  /// part of the string (as Perl's and the shell's =~ do).
+  bool Match(const ConditionValue& lhs, bool* out) {
+    ConditionValue pattern;
+    bool rhsLogic = false, ignored = false;
+    if (!Operand(&pattern, &ignored, &rhsLogic)) return false;
+    if (rhsLogic || !pattern.isString) return Fail("'=~' needs a string pattern on its right");
+    // Bounded, so that no value or pattern runs std::regex's recursion out.
+    constexpr size_t kMaxLength = 1024;
+    if (pattern.text.size() > kMaxLength || lhs.text.size() > kMaxLength)
+      return Fail("'=~' takes strings and patterns of at most 1024 characters");
+    if (!lhs.isString) {
+      *out = false;  // an undefined variable or a number matches no pattern
+      return true;
+    }
+    try {
+      const std::regex re(pattern.text, std::regex::extended);
+      *out = std::regex_search(lhs.text, re);
+    } catch (const std::regex_error&) {
+      return Fail("bad regular expression '" + pattern.text + "'");
+    }
     return true;
   }
   /// A value, or (isLogic) a parenthesised expression or defined() whose

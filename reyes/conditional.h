@@ -2,15 +2,20 @@
 // Conditional RIB (RenderMan 16's IfBegin/ElseIf/Else/IfEnd): the subset of
 // its expression language this renderer evaluates. An expression compares
 // variables and literals:
-//   $user:NAME or $NAME   the value of Option "user" NAME (a string or the
-//                         first number); $Frame is the frame number
+//   $user:NAME or $NAME   Attribute "user" NAME of the current attributes when
+//                         it is set, else Option "user" NAME (a string or the
+//                         first number); $Attribute:user:NAME and
+//                         $Option:user:NAME name one of the two; $Frame is the
+//                         frame number
 //   'text', "text", 1.5   literals
 //   == != < > <= >=       comparisons (strings compare as text, numbers as
 //                         numbers; a string and a number are unequal)
+//   =~ 'pattern'          a POSIX extended regular expression that matches
+//                         part of the string (a number matches nothing)
 //   defined(NAME)         whether the variable has a value
 //   ! && || ( )           logic; a bare value is true when non-zero/non-empty
-// Anything else (regular-expression match =~, functions other than
-// defined(), arithmetic) is an error the caller reports.
+// Anything else (functions other than defined(), arithmetic) is an error
+// the caller reports.
 
 #include <functional>
 #include <string>

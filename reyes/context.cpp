@@ -462,8 +462,19 @@ bool Context::Impl::Condition(const Request& r) {
       v.number = frame;
       return v;
     }
+    // $Attribute:user:NAME, $Option:user:NAME, or $user:NAME / $NAME: the
+    // attribute when the current attributes set it, else the option.
+    bool attribute = true, option = true;
+    if (name.substr(0, 10) == "Attribute:") {
+      name.remove_prefix(10);
+      option = false;
+    } else if (name.substr(0, 7) == "Option:") {
+      name.remove_prefix(7);
+      attribute = false;
+    }
     std::string_view key = name.substr(0, 5) == "user:" ? name.substr(5) : name;
-    const rib::Parameter* p = user.Find("user", key);
+    const rib::Parameter* p = attribute ? CurrentAttributes().user.Find("user", key) : nullptr;
+    if (!p && option) p = user.Find("user", key);
     if (!p) return v;
     v.defined = true;
     if (p->decl.type == rib::DataType::String) {
@@ -480,8 +491,8 @@ bool Context::Impl::Condition(const Request& r) {
   std::string error;
   if (EvaluateCondition(expression, lookup, &result, &error)) return result;
   WarnOncePerRender(r, Name(r.id) + " \"" + expression + "\": " + error +
-                           "; taken as false (this renderer evaluates comparisons of Option "
-                           "\"user\" values, defined(), !, && and ||)");
+                           "; taken as false (this renderer evaluates comparisons and =~ "
+                           "matches of Attribute and Option \"user\" values, defined(), !, && and ||)");
   return false;
 }
 

@@ -123,16 +123,44 @@ TEST(ConditionalRib, NestedBlocksInsideABranchNotTakenAreSkippedWhole) {
 TEST(ConditionalRib, AnExpressionItCannotEvaluateWarnsOnceAndIsFalse) {
   Parsed p;
   Outcome o = RunScene(p, "",
-                  "IfBegin \"$user:shot =~ 'sh01'\"\nColor [0.1 0 0]\nElse\nColor [0.6 0 0]\nIfEnd\n"  // 2-6
-                  "IfBegin \"$user:shot =~ 'sh01'\"\nColor [0.1 0 0]\nIfEnd\n"                         // 7-9
+                  "IfBegin \"concat($user:shot, 'x') == 'sh01x'\"\nColor [0.1 0 0]\nElse\nColor [0.6 0 0]\nIfEnd\n"  // 2-6
+                  "IfBegin \"concat($user:shot, 'x') == 'sh01x'\"\nColor [0.1 0 0]\nIfEnd\n"                         // 7-9
                   "Sphere 1 -1 1 360\n");
   EXPECT_EQ(p.sink.ErrorCount(), 0) << p.All();
-  EXPECT_EQ(p.At(2, "warning", "IfBegin \"$user:shot =~ 'sh01'\": the match operator '=~' is not "
+  EXPECT_EQ(p.At(2, "warning", "IfBegin \"concat($user:shot, 'x') == 'sh01x'\": the function 'concat' is not "
                                "supported; taken as false"),
             1)
       << p.All();
   EXPECT_EQ(p.sink.WarningCount(), 1) << p.All();
   EXPECT_FLOAT_EQ(o.red, 0.6f);
+}
+
+// $user:NAME reads Attribute "user" NAME of the current attributes when it is
+// set (so a condition can follow the attribute block it sits in), else
+// Option "user" NAME; $Attribute:user:NAME and $Option:user:NAME name one.
+TEST(ConditionalRib, AttributeUserComesBeforeOptionUser) {
+  const std::string options = "Option \"user\" \"string shot\" [\"sq010_sh020\"] \"string look\" [\"day\"]\n";
+  struct Case {
+    std::string world;
+    float red;
+  };
+  const std::string branch = "Color [0.1 0 0]\nElse\nColor [0.6 0 0]\nIfEnd\nSphere 1 -1 1 360\n";
+  for (const Case& c : std::vector<Case>{
+           {"IfBegin \"$user:shot =~ '^sq010_'\"\n" + branch, 0.1f},
+           {"IfBegin \"$user:shot =~ 'sh(01|03)0$'\"\n" + branch, 0.6f},
+           {"Attribute \"user\" \"string look\" [\"night\"]\nIfBegin \"$user:look == 'night'\"\n" + branch, 0.1f},
+           {"Attribute \"user\" \"string look\" [\"night\"]\nIfBegin \"$Option:user:look == 'day'\"\n" + branch,
+            0.1f},
+           {"IfBegin \"$Attribute:user:look == 'day'\"\n" + branch, 0.6f},  // no such attribute
+           {"AttributeBegin\nAttribute \"user\" \"string look\" [\"night\"]\nAttributeEnd\n"
+            "IfBegin \"$user:look == 'day'\"\n" + branch, 0.1f},  // the attribute ended with its block
+       }) {
+    Parsed p;
+    Outcome o = RunScene(p, options, c.world);
+    EXPECT_EQ(p.sink.ErrorCount(), 0) << c.world << p.All();
+    EXPECT_EQ(p.sink.WarningCount(), 0) << c.world << p.All();
+    EXPECT_FLOAT_EQ(o.red, c.red) << c.world;
+  }
 }
 
 TEST(ConditionalRib, UnbalancedBlocksAreErrorsAtTheirLines) {
@@ -191,6 +219,13 @@ TEST(Condition, EvaluatesComparisonsAndLogic) {
            {"'b' < 'c'", true},
            {"1.5 > 1", true},
            {"true && !false", true},
+           {"$user:pass =~ 'b.*'", true},
+           {"$user:pass =~ 'eau'", true},  // a match anywhere in the string
+           {"$user:pass =~ '^eau'", false},
+           {"$user:pass =~ '^(shadow|beauty)$' && $user:level == 2", true},
+           {"!($user:pass =~ 'x')", true},
+           {"$user:level =~ '2'", false},    // a number matches no pattern
+           {"$user:nothing =~ '.*'", false},  // nor does an undefined variable
        }) {
     bool result = !c.expected;
     std::string error;
@@ -200,7 +235,7 @@ TEST(Condition, EvaluatesComparisonsAndLogic) {
 }
 
 TEST(Condition, WhatItDoesNotHaveIsAnError) {
-  for (const char* text : {"$user:pass =~ 'b.*'", "concat($user:pass, 'x') == 'beautyx'",
+  for (const char* text : {"$user:pass =~ '(b'", "$user:pass =~ 1", "$user:pass =~", "concat($user:pass, 'x') == 'beautyx'",
                            "$user:level + 1 == 3", "($user:level == 2", "'open", "",
                            "$ == 1", "$user:pass ==", "== 1"}) {
     bool result = true;
