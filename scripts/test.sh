@@ -36,6 +36,13 @@ cmake --build build-asan -j"$jobs"
 # OpenImageIO 2.4's own TextureSystem::destroy (a system library) frees its
 # implementation object through a base-sized delete, which ASan reports as a
 # new-delete type mismatch inside libOpenImageIO; that one check is off.
-ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0 UBSAN_OPTIONS=print_stacktrace=1 \
+# Debian 12's clang 14 runtime intercepts __tls_get_addr and takes a dynamic
+# TLS block that starts 16 bytes into a page for a glibc 2.19 header, reading
+# the words before it as the block's bounds; the block of OpenImageIO, which
+# a render loads with dlopen (oiio/loader.h), lands there now and then, and
+# LeakSanitizer's tracer then crashes at exit after every test has passed
+# ("Tracer caught signal 11", OiioModule.LoadedOnlyByARenderThatReadsAMap).
+# The interceptor is off (later runtimes no longer make that guess).
+ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions="$PWD/tests/slvm/lsan_mcpp.supp":print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE farm

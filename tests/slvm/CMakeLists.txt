@@ -29,7 +29,7 @@ if(REYES_FUZZ)
             ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   set_tests_properties(fuzz_slc PROPERTIES
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mcpp.supp;ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/asan_mcpp.supp")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mcpp.supp;ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0:intercept_tls_get_addr=0:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/asan_mcpp.supp")
 else()
   add_executable(fuzz_slc fuzz_slc.cpp fuzz_replay_main.cpp)
   target_link_libraries(fuzz_slc PRIVATE slvm_compiler)
