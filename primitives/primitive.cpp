@@ -42,6 +42,7 @@ constexpr Family kFamilies[] = {
     {rib::RequestId::PointsPolygons, &PointsPolygons::Create},
     {rib::RequestId::PointsGeneralPolygons, &PointsGeneralPolygons::Create},
     {rib::RequestId::SubdivisionMesh, &SubdivisionMesh::Create},
+    {rib::RequestId::HierarchicalSubdivisionMesh, &SubdivisionMesh::Create},
     {rib::RequestId::Points, &Points::Create},
     {rib::RequestId::Curves, &Curves::Create},
 };

@@ -590,7 +590,11 @@ void ReadTags(const rib::Request& r, const std::string& name, int vertices, int 
     for (const TagInfo& k : kTags)
       if (tag == k.name) info = &k;
     if (!info) {
-      sink.Warning(r.loc, name + ": unknown tag \"" + tag + "\"; ignored");
+      if (tag == "vertexedit" || tag == "edgeedit" || tag == "faceedit")
+        sink.Warning(r.loc, name + ": hierarchical edit tag \"" + tag +
+                                "\" is not applied; the mesh renders as if it were not given");
+      else
+        sink.Warning(r.loc, name + ": unknown tag \"" + tag + "\"; ignored");
       continue;
     }
     const bool floatsOk = info->floats == TagFloats::None        ? nf == 0
@@ -696,7 +700,7 @@ bool IsFaceVarying(const PrimVar& var) {
 std::unique_ptr<Primitive> SubdivisionMesh::Create(const rib::Request& request,
                                                    const PrimitiveSetup& setup,
                                                    rib::DiagnosticSink& sink) {
-  std::string name = "SubdivisionMesh";
+  std::string name(rib::RequestName(request.id));
   if (request.args.size() < 3 || request.args[0].strings.empty()) {
     sink.Error(request.loc, name + ": needs a scheme, nvertices and vertices");
     return nullptr;

@@ -161,6 +161,7 @@ bool IsGeometric(RequestId id) {
     case RequestId::PatchMesh:
     case RequestId::NuPatch:
     case RequestId::SubdivisionMesh:
+    case RequestId::HierarchicalSubdivisionMesh:
     case RequestId::Sphere:
     case RequestId::Cone:
     case RequestId::Cylinder:
@@ -200,9 +201,11 @@ bool ComputeStorageCounts(const Request& r, int uStep, int vStep, StorageCounts*
       return true;
     }
     case RequestId::PointsPolygons:
-    case RequestId::SubdivisionMesh: {
-      const std::vector<int>& nverts = r.args[r.id == RequestId::SubdivisionMesh ? 1 : 0].ints;
-      const std::vector<int>& verts = r.args[r.id == RequestId::SubdivisionMesh ? 2 : 1].ints;
+    case RequestId::SubdivisionMesh:
+    case RequestId::HierarchicalSubdivisionMesh: {
+      const bool subdivision = r.id != RequestId::PointsPolygons;
+      const std::vector<int>& nverts = r.args[subdivision ? 1 : 0].ints;
+      const std::vector<int>& verts = r.args[subdivision ? 2 : 1].ints;
       if (!PositionCount(r, true, &positions, error)) return false;
       int64_t total = 0;
       if (!Sum(nverts, 1, "nvertices", &total, error)) return false;
@@ -212,7 +215,7 @@ bool ComputeStorageCounts(const Request& r, int uStep, int vStep, StorageCounts*
         return false;
       }
       if (!CheckIndices(verts, &positions, error)) return false;
-      if (r.id == RequestId::SubdivisionMesh && r.args.size() > 3) {
+      if (subdivision && r.args.size() > 3) {
         const std::vector<std::string>& tags = r.args[3].strings;
         const std::vector<int>& nargs = r.args[4].ints;
         // PRMan's form adds stringargs after floatargs, and nargs then

@@ -74,6 +74,29 @@ TEST(LaterRequests, MissingArgumentsAreAnErrorAtTheLine) {
   EXPECT_EQ(r.requests.size(), 2u);
 }
 
+// PRMan 13's HierarchicalSubdivisionMesh is a request of its own (not a
+// later one skipped): it needs the tags' string arguments, and its nargs
+// holds three counts a tag, checked like SubdivisionMesh's.
+TEST(HierarchicalSubdivisionMesh, ParsesWithStringArgumentsAndChecksItsNargs) {
+  const std::string mesh = "HierarchicalSubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] ";
+  const std::string P = " \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]\n";
+  ParseResult good = Parse(mesh + "[\"crease\" \"vertexedit\"] [2 1 0  3 3 3] [0 1  1 2 0] [3  0 0.25 0] "
+                                  "[\"P\" \"value\" \"add\"]" + P);
+  EXPECT_EQ(good.errors, 0) << All(good);
+  ASSERT_EQ(good.requests.size(), 1u);
+  EXPECT_EQ(good.requests[0].id, RequestId::HierarchicalSubdivisionMesh);
+  EXPECT_FALSE(IsLaterRelease(RequestId::HierarchicalSubdivisionMesh));
+  ASSERT_EQ(good.requests[0].args.size(), 8u);
+  EXPECT_EQ(good.requests[0].args[7].strings, (std::vector<std::string>{"P", "value", "add"}));
+
+  ParseResult pairs = Parse("Sphere 1 -1 1 360\n" + mesh + "[\"crease\"] [2 1] [0 1] [3] []" + P);
+  EXPECT_EQ(Count(pairs, "test.rib:2: error: HierarchicalSubdivisionMesh"), 1) << All(pairs);
+  EXPECT_EQ(Count(pairs, "nargs has 2 entries, expected 3 per tag (3)"), 1) << All(pairs);
+
+  ParseResult noStrings = Parse(mesh + "[\"crease\"] [2 1 0] [0 1] [3]" + P);
+  EXPECT_EQ(noStrings.errors, 1) << All(noStrings);
+}
+
 TEST(LaterTypes, MpointIsAMatrixWithOneWarningPerRender) {
   ParseResult r = Parse(
       "Declare \"xf\" \"constant mpoint\"\n"

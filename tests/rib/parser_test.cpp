@@ -41,6 +41,9 @@ const std::map<RequestId, std::string>& SampleOverrides() {
       {RequestId::SubdivisionMesh,
        "SubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [\"creasemethod\"] [0 0 1] [] [] [\"chaikin\"] "
        "\"P\" [0 0 0 1 0 0 1 1 0 0 1 0]"},
+      {RequestId::HierarchicalSubdivisionMesh,
+       "HierarchicalSubdivisionMesh \"catmull-clark\" [4] [0 1 2 3] [\"creasemethod\"] [0 0 1] [] [] "
+       "[\"chaikin\"] \"P\" [0 0 0 1 0 0 1 1 0 0 1 0]"},
       {RequestId::Points, "Points \"P\" [0 0 0 1 1 1] \"width\" [0.1 0.2]"},
       {RequestId::Volume, "Volume \"box\" [-1 1 -1 1 -1 1] [4 4 4] \"Kd\" [0.5]"},
       {RequestId::Curves,
