@@ -2,6 +2,8 @@
 add_library(reyes_pipeline
   aov.cpp
   dicing.cpp
+  frame_setup.cpp
+  grid_cull.cpp
   pipeline.cpp
   shade.cpp
   shading.cpp

@@ -25,6 +25,8 @@
 #include "primitives/primitive.h"
 #include "reyes/pipeline/aov.h"
 #include "reyes/pipeline/dicing.h"
+#include "reyes/pipeline/frame_setup.h"
+#include "reyes/pipeline/grid_cull.h"
 #include "reyes/pipeline/piece.h"
 #include "reyes/pipeline/shade.h"
 #include "reyes/pipeline/shading.h"
@@ -33,7 +35,6 @@ namespace reyes {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
 
 /// Forwards diagnostics from any thread to a sink, one at a time.
 /// Drops every diagnostic.
@@ -95,293 +96,6 @@ void AddTime(std::atomic<int64_t>& counter, Clock::time_point since) {
   counter += std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - since).count();
 }
 
-/// Largest factor by which the upper 3x3 of m stretches a vector (its
-/// spectral norm: the root of the largest eigenvalue of A^T A, by power
-/// iteration; exact for similarity transforms), never below the truth by
-/// more than a rounding error.
-double MaxStretch(const Matrix4& m) {
-  double ata[3][3];
-  double frobenius = 0.0;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      ata[r][c] = 0.0;
-      for (int k = 0; k < 3; ++k) ata[r][c] += m(r, k) * m(c, k);
-      frobenius += m(r, c) * m(r, c);
-    }
-  if (!(frobenius > 0.0) || !std::isfinite(frobenius)) return std::sqrt(std::max(0.0, frobenius));
-  double v[3] = {1.0, 0.7, 0.4}, lambda = 0.0;
-  for (int it = 0; it < 100; ++it) {
-    double w[3];
-    for (int r = 0; r < 3; ++r) w[r] = ata[r][0] * v[0] + ata[r][1] * v[1] + ata[r][2] * v[2];
-    const double len = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-    if (!(len > 0.0)) break;
-    for (int r = 0; r < 3; ++r) v[r] = w[r] / len;
-    lambda = len;
-  }
-  // Power iteration approaches the largest eigenvalue from below: a tiny
-  // margin keeps the bound conservative; the Frobenius norm caps it.
-  return std::min(std::sqrt(frobenius), std::sqrt(lambda) * (1.0 + 1e-6));
-}
-
-
-
-
-
-hider::DisplaySpec ToDisplaySpec(const Display& d, const Options& options) {
-  hider::DisplaySpec spec;
-  spec.name = d.name;
-  std::string type = d.type;
-  for (char& ch : type) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  spec.type = type;
-  spec.mode = d.mode.empty() ? "rgba" : d.mode;
-  for (const rib::Parameter& p : d.params)
-    if (p.name == "type" && !p.strings.empty() && p.strings[0] == "float") spec.floatPixels = true;
-  auto quantize = [&](std::string_view key, hider::QuantizeSpec* out) {
-    auto it = options.quantize.find(key);
-    if (it == options.quantize.end()) return;
-    out->one = it->second.one;
-    out->min = it->second.min;
-    out->max = it->second.max;
-    out->ditherAmplitude = it->second.ditherAmplitude;
-  };
-  quantize("rgba", &spec.colorQuantize);
-  quantize("z", &spec.depthQuantize);
-  return spec;
-}
-
-/// The matrices a "zfile"/"shadow" display stores: world to camera, and
-/// world to screen normalised so that the image spans [-1,1] (y up).
-void SetDepthMapMatrices(const SpaceTable& spaces, hider::DisplaySpec* spec) {
-  const Matrix4 normalFromNdc(2, 0, 0, 0, 0, -2, 0, 0, 0, 0, 1, 0, -1, 1, 0, 1);
-  const Matrix4 screen = spaces.cameraFromWorld * spaces.screenFromCamera * spaces.ndcFromScreen * normalFromNdc;
-  for (int k = 0; k < 16; ++k) {
-    spec->worldToCamera[size_t(k)] = static_cast<float>(spaces.cameraFromWorld.Rows()[size_t(k)]);
-    spec->worldToScreen[size_t(k)] = static_cast<float>(screen.Rows()[size_t(k)]);
-  }
-}
-
-hider::FrameOptions ToFrameOptions(const Options& o) {
-  hider::FrameOptions f;
-  f.xResolution = o.xResolution;
-  f.yResolution = o.yResolution;
-  f.cropXMin = static_cast<float>(o.cropWindow.xMin);
-  f.cropXMax = static_cast<float>(o.cropWindow.xMax);
-  f.cropYMin = static_cast<float>(o.cropWindow.yMin);
-  f.cropYMax = static_cast<float>(o.cropWindow.yMax);
-  f.xSamples = std::max(1, ClampToInt(std::round(o.xSamples)));
-  f.ySamples = std::max(1, ClampToInt(std::round(o.ySamples)));
-  f.filter.name = o.pixelFilter;
-  f.filter.xWidth = o.filterXWidth;
-  f.filter.yWidth = o.filterYWidth;
-  f.nearClip = o.nearClip;
-  f.farClip = o.farClip;
-  Color threshold = o.OpacityThreshold();
-  for (int c = 0; c < 3; ++c) f.opacityThreshold[c] = threshold[c];
-  std::array<int, 2> bucket = o.BucketSize();
-  f.bucketSize = std::max(1, std::max(bucket[0], bucket[1]));
-  f.gain = o.gain;
-  f.gamma = o.gamma;
-  return f;
-}
-
-
-/// The micropolygons of a shaded grid to leave out of the image (nu * nv
-/// flags, u fastest), and how many.
-struct DroppedMicropolygons {
-  std::vector<uint8_t> drop;
-  uint64_t count = 0;
-};
-
-/// Sides 1 on a grid that partly faces away: flags the micropolygons whose
-/// four vertices face away from the eye.
-void DropBackfacing(const Grid& grid, bool perspective, DroppedMicropolygons& out) {
-  const size_t n = static_cast<size_t>(grid.VertexCount());
-  const std::vector<float>& normal = grid.Ng.size() >= 3 * n ? grid.Ng : grid.N;
-  if (normal.size() < 3 * n || grid.P.size() < 3 * n) return;
-  std::vector<uint8_t> away(n);
-  for (size_t k = 0; k < n; ++k) {
-    float d = perspective ? normal[k] * grid.P[k] + normal[n + k] * grid.P[n + k] +
-                                normal[2 * n + k] * grid.P[2 * n + k]
-                          : normal[2 * n + k];
-    away[k] = d > 0.0f;
-  }
-  const int row = grid.nu + 1;
-  out.drop.resize(static_cast<size_t>(grid.nu) * static_cast<size_t>(grid.nv), 0);
-  for (int j = 0; j < grid.nv; ++j)
-    for (int i = 0; i < grid.nu; ++i) {
-      uint8_t& d = out.drop[static_cast<size_t>(j * grid.nu + i)];
-      if (!d && away[j * row + i] && away[j * row + i + 1] && away[(j + 1) * row + i] &&
-          away[(j + 1) * row + i + 1]) {
-        d = 1;
-        ++out.count;
-      }
-    }
-}
-
-/// Flags the micropolygons of an nu x nv grid that touch a vertex flagged
-/// in `bad` ((nu+1)*(nv+1) flags).
-void DropTouching(const std::vector<uint8_t>& bad, int nu, int nv, DroppedMicropolygons& out) {
-  const int row = nu + 1;
-  out.drop.resize(static_cast<size_t>(nu) * static_cast<size_t>(nv), 0);
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      uint8_t& d = out.drop[static_cast<size_t>(j * nu + i)];
-      if (!d && (bad[static_cast<size_t>(j * row + i)] || bad[static_cast<size_t>(j * row + i + 1)] ||
-                 bad[static_cast<size_t>((j + 1) * row + i)] || bad[static_cast<size_t>((j + 1) * row + i + 1)])) {
-        d = 1;
-        ++out.count;
-      }
-    }
-}
-
-/// A grid spanning the eye plane: flags the micropolygons with a vertex on or
-/// behind it (z <= eyeEpsilon), which cannot be projected.
-void DropBehindEye(const Grid& grid, double eyeEpsilon, DroppedMicropolygons& out) {
-  const size_t n = static_cast<size_t>(grid.VertexCount());
-  if (grid.P.size() < 3 * n) return;
-  std::vector<uint8_t> behind(n);
-  for (size_t k = 0; k < n; ++k) behind[k] = !(grid.P[2 * n + k] > eyeEpsilon);
-  DropTouching(behind, grid.nu, grid.nv, out);
-}
-
-/// Whether each vertex of a moving grid reaches the eye plane (depth <=
-/// eyeEpsilon) at one of its motion keys; empty when none does.
-std::vector<uint8_t> KeysBehindEye(const hider::ShadedGridStorage& shaded, double eyeEpsilon) {
-  const size_t n = shaded.x.size(), keys = shaded.keyTimes.size();
-  std::vector<uint8_t> behind;
-  if (keys < 2 || shaded.keyZ.size() != keys * n) return behind;
-  for (size_t q = 1; q < keys; ++q)
-    for (size_t k = 0; k < n; ++k)
-      if (!(shaded.keyZ[q * n + k] > eyeEpsilon)) {
-        behind.resize(n, 0);
-        behind[k] = 1;
-      }
-  return behind;
-}
-
-/// Flags the micropolygons with a vertex whose colour, opacity or raster
-/// position is NaN or infinite (a shader that divided by zero, took the log
-/// of 0, ...): such samples would poison every pixel their filter reaches.
-/// Returns the number of such vertices.
-uint64_t DropNonFinite(const hider::ShadedGridStorage& shaded, DroppedMicropolygons& out) {
-  const size_t n = shaded.x.size();
-  std::vector<uint8_t> bad(n, 0);
-  uint64_t points = 0;
-  for (size_t k = 0; k < n; ++k) {
-    float sum = shaded.x[k] + shaded.y[k] + shaded.z[k];
-    for (int c = 0; c < 3; ++c) sum += shaded.ci[c][k] + shaded.oi[c][k];
-    // A sum of finite floats may overflow to infinity: check one by one then.
-    if (!std::isfinite(sum)) {
-      bool finite = std::isfinite(shaded.x[k]) && std::isfinite(shaded.y[k]) && std::isfinite(shaded.z[k]);
-      for (int c = 0; c < 3; ++c) finite = finite && std::isfinite(shaded.ci[c][k]) && std::isfinite(shaded.oi[c][k]);
-      if (!finite) {
-        bad[k] = 1;
-        ++points;
-      }
-    }
-  }
-  if (points == 0) return 0;
-  DropTouching(bad, shaded.nu, shaded.nv, out);
-  return points;
-}
-
-/// The runs of kept micropolygons of each row as one-row grids (copies of
-/// the same vertices, so they stay watertight); a single empty grid when
-/// every micropolygon is dropped.
-std::vector<std::shared_ptr<const hider::ShadedGridStorage>> KeptRuns(const hider::ShadedGridStorage& shaded,
-                                                                      const DroppedMicropolygons& dropped) {
-  std::vector<std::shared_ptr<const hider::ShadedGridStorage>> runs;
-  const int nu = shaded.nu, nv = shaded.nv, row = nu + 1;
-  const size_t n = shaded.x.size();
-  auto dropped_ = [&](int i, int j) { return dropped.drop[static_cast<size_t>(j * nu + i)] != 0; };
-  for (int j = 0; j < nv; ++j) {
-    int i = 0;
-    while (i < nu) {
-      if (dropped_(i, j)) {
-        ++i;
-        continue;
-      }
-      int end = i;
-      while (end < nu && !dropped_(end, j)) ++end;
-      auto part = std::make_shared<hider::ShadedGridStorage>();
-      part->Resize(end - i, 1);
-      for (size_t a = 0; a < shaded.aovData.size(); ++a) part->AddAov(shaded.aovData[a].first, shaded.aovComponents[a]);
-      part->matte = shaded.matte;
-      part->interpolation = shaded.interpolation;
-      const bool masked = shaded.mask && shaded.maskU.size() == n && shaded.maskV.size() == n;
-      if (masked) {
-        part->mask = shaded.mask;
-        part->maskU.resize(part->x.size());
-        part->maskV.resize(part->x.size());
-      }
-      const int width = end - i + 1;
-      const size_t keys = shaded.keyTimes.size();
-      if (keys >= 2) {
-        part->keyTimes = shaded.keyTimes;
-        part->keyX.resize(keys * part->x.size());
-        part->keyY.resize(keys * part->x.size());
-        part->keyZ.resize(keys * part->x.size());
-      }
-      for (int r = 0; r < 2; ++r)
-        for (int c = 0; c < width; ++c) {
-          const size_t from = static_cast<size_t>((j + r) * row + i + c);
-          const size_t to = static_cast<size_t>(r * width + c);
-          part->x[to] = shaded.x[from];
-          part->y[to] = shaded.y[from];
-          part->z[to] = shaded.z[from];
-          for (size_t q = 0; q < keys && keys >= 2; ++q) {
-            part->keyX[q * part->x.size() + to] = shaded.keyX[q * n + from];
-            part->keyY[q * part->x.size() + to] = shaded.keyY[q * n + from];
-            part->keyZ[q * part->x.size() + to] = shaded.keyZ[q * n + from];
-          }
-          if (masked) {
-            part->maskU[to] = shaded.maskU[from];
-            part->maskV[to] = shaded.maskV[from];
-          }
-          for (int ch = 0; ch < 3; ++ch) {
-            part->ci[ch][to] = shaded.ci[ch][from];
-            part->oi[ch][to] = shaded.oi[ch][from];
-          }
-          for (size_t a = 0; a < shaded.aovData.size(); ++a)
-            for (int ch = 0; ch < shaded.aovComponents[a]; ++ch)
-              part->aovData[a].second[ch * 2 * width + to] = shaded.aovData[a].second[ch * n + from];
-        }
-      runs.push_back(std::move(part));
-      i = end;
-    }
-  }
-  if (runs.empty()) runs.push_back(std::make_shared<hider::ShadedGridStorage>());  // all dropped
-  return runs;
-}
-
-/// A points grid: the disks that cannot be drawn get radius 0 (cover
-/// nothing): behind the eye plane (perspective, z <= eyeEpsilon, at shutter
-/// open or at a motion key), or with a
-/// non-finite position, radius, colour or opacity. Returns how many had a
-/// non-finite value.
-uint64_t DropPoints(const Grid& grid, double eyeEpsilon, bool perspective, hider::ShadedGridStorage& shaded) {
-  const size_t n = shaded.x.size();
-  uint64_t bad = 0;
-  const std::vector<uint8_t> movesBehind = perspective ? KeysBehindEye(shaded, eyeEpsilon) : std::vector<uint8_t>();
-  for (size_t k = 0; k < n && k < shaded.radius.size(); ++k) {
-    if (perspective && grid.P.size() >= 3 * n &&
-        (!(grid.P[2 * n + k] > eyeEpsilon) || (!movesBehind.empty() && movesBehind[k]))) {
-      shaded.radius[k] = 0.0f;
-      continue;
-    }
-    bool finite = std::isfinite(shaded.x[k]) && std::isfinite(shaded.y[k]) && std::isfinite(shaded.z[k]) &&
-                  std::isfinite(shaded.radius[k]);
-    for (int c = 0; c < 3; ++c) finite = finite && std::isfinite(shaded.ci[c][k]) && std::isfinite(shaded.oi[c][k]);
-    if (!finite) {
-      shaded.radius[k] = 0.0f;
-      ++bad;
-    }
-  }
-  return bad;
-}
-
-
-
 /// The primitive of the lowest-numbered job that met a problem: the place a
 /// once-per-render warning names, the same for any thread count.
 class FirstJob {
@@ -401,62 +115,7 @@ class FirstJob {
   rib::Location loc_;
 };
 
-/// The raster bound of the vertices of a projected grid that lie in front of
-/// the eye plane (z > eyeEpsilon); an empty bound when none does.
-void FrontRasterBound(const Grid& grid, const hider::ShadedGridStorage& shaded, double eyeEpsilon, float* x0,
-                      float* y0, float* x1, float* y1) {
-  const size_t n = static_cast<size_t>(grid.VertexCount());
-  *x0 = *y0 = INFINITY;
-  *x1 = *y1 = -INFINITY;
-  for (size_t k = 0; k < n; ++k) {
-    if (!(grid.P[2 * n + k] > eyeEpsilon)) continue;
-    *x0 = std::min(*x0, shaded.x[k]);
-    *y0 = std::min(*y0, shaded.y[k]);
-    *x1 = std::max(*x1, shaded.x[k]);
-    *y1 = std::max(*y1, shaded.y[k]);
-  }
-}
-
-/// Depth of field: grows the raster bound of a projected grid by the
-/// largest circle of confusion of its vertices in front of the eye (at
-/// every motion key).
-void GrowByLens(const hider::FrameOptions& fo, const hider::ShadedGridStorage& shaded, double eyeEpsilon,
-                float* x0, float* y0, float* x1, float* y1) {
-  double coc = 0.0;
-  auto reach = [&](const std::vector<float>& z) {
-    for (float d : z)
-      if (d > eyeEpsilon) coc = std::max(coc, std::abs(double(fo.invFocalDistance) - 1.0 / d));
-  };
-  reach(shaded.z);
-  reach(shaded.keyZ);
-  *x0 -= static_cast<float>(std::abs(fo.lensX) * coc);
-  *x1 += static_cast<float>(std::abs(fo.lensX) * coc);
-  *y0 -= static_cast<float>(std::abs(fo.lensY) * coc);
-  *y1 += static_cast<float>(std::abs(fo.lensY) * coc);
-}
-
 /// One render: the scheduler and its shared state.
-/// DepthOfField with a perspective camera: the thin lens of radius
-/// focallength / (2 fstop) at the eye. A lens point L (camera units, in the
-/// plane z = 0) sees a point at depth z where the pinhole sees it plus
-/// L * (1/focaldistance - 1/z) in units of x/z (the ray from L through the
-/// point meets the focal plane there; the image distance cancels), which
-/// the projection's raster scale turns into pixels.
-void SetLens(const Options& o, const SpaceTable& spaces, hider::FrameOptions* f) {
-  if (!(std::isfinite(o.fStop) && o.fStop > 0.0f && o.focalLength > 0.0f && o.focalDistance > 0.0f)) return;
-  if (o.projection != ProjectionKind::Perspective) return;
-  const Matrix4 m = spaces.RasterFromCamera();
-  const Vec3 centre = m.TransformPoint(Vec3(0.0, 0.0, 1.0));
-  const Vec3 right = m.TransformPoint(Vec3(1.0, 0.0, 1.0));
-  const Vec3 up = m.TransformPoint(Vec3(0.0, 1.0, 1.0));
-  const double radius = double(o.focalLength) / (2.0 * double(o.fStop));
-  f->lensX = static_cast<float>(radius * (right.x - centre.x));
-  f->lensY = static_cast<float>(radius * (up.y - centre.y));
-  f->invFocalDistance = static_cast<float>(1.0 / double(o.focalDistance));
-  if (!std::isfinite(f->lensX) || !std::isfinite(f->lensY) || !std::isfinite(f->invFocalDistance))
-    f->lensX = f->lensY = f->invFocalDistance = 0.0f;
-}
-
 class Renderer {
  public:
   Renderer(const Scene& scene, const RenderSettings& settings, rib::DiagnosticSink& sink,
@@ -840,8 +499,6 @@ void Renderer::BindShaders(const Primitive& rec, RecordInfo& info) {
   if (info.runShaders) ps.AddFields(info.fields);
 }
 
-
-
 namespace {
 
 // The buckets (of size b, nx by ny from raster origin ox, oy) that the raster
@@ -874,8 +531,6 @@ BucketRange Renderer::WholeImageRangeOf(double x0, double y0, double x1, double 
   return BucketsReached(x0, y0, x1, y1, 0.0, 0.0, nx, ny, bucketSize_, marginX_, marginY_);
 }
 
-
-
 bool Renderer::Place(Piece& piece, const Bound3& b, int k, BucketRange* range, double* x0, double* y0, double* x1,
                      double* y1) {
   if (!dicer_->RasterBound(b, x0, y0, x1, y1)) {
@@ -906,9 +561,6 @@ bool Renderer::ClipAtEye(Piece& piece, BucketRange* range) {
   ++counts_.culled;
   return false;
 }
-
-
-
 
 void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
   const Bound3 b = dicer_->WidenedBound(piece);
