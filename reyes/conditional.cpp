@@ -1,8 +1,9 @@
 #include "reyes/conditional.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <regex>
+#include <regex.h>
 
 namespace reyes {
 namespace {
@@ -121,26 +122,47 @@ class ConditionReader {
     return true;
   }
   /// lhs =~ 'pattern': whether the POSIX extended regular expression matches
-  /// part of the string (as Perl's and the shell's =~ do).
+  /// part of the string (as Perl's and the shell's =~ do). The C library's
+  /// regcomp/regexec, whose matcher takes time polynomial in the lengths
+  /// (a backtracking one, as std::regex's, takes exponential time on
+  /// '(a*)*b' against a run of a's); back-references, which no matcher
+  /// bounds, are refused.
   bool Match(const ConditionValue& lhs, bool* out) {
     ConditionValue pattern;
     bool rhsLogic = false, ignored = false;
     if (!Operand(&pattern, &ignored, &rhsLogic)) return false;
     if (rhsLogic || !pattern.isString) return Fail("'=~' needs a string pattern on its right");
-    // Bounded, so that no value or pattern runs std::regex's recursion out.
     constexpr size_t kMaxLength = 1024;
     if (pattern.text.size() > kMaxLength || lhs.text.size() > kMaxLength)
       return Fail("'=~' takes strings and patterns of at most 1024 characters");
-    if (!lhs.isString) {
-      *out = false;  // an undefined variable or a number matches no pattern
-      return true;
+    for (size_t i = 0; i + 1 < pattern.text.size(); ++i)
+      if (pattern.text[i] == '\\' && std::isdigit(static_cast<unsigned char>(pattern.text[i + 1])))
+        return Fail("'=~' patterns have no back-references ('" + pattern.text.substr(i, 2) + "')");
+    // Counted repetitions are expanded when compiled ('((a{1,100}){1,100}){1,100}'
+    // took 1.2 GB): their counts, multiplied, are bounded.
+    double expansion = 1.0;
+    for (size_t i = 0; i < pattern.text.size(); ++i) {
+      if (pattern.text[i] == '\\') {
+        ++i;
+        continue;
+      }
+      if (pattern.text[i] != '{') continue;
+      double count = 0.0;
+      size_t k = i + 1;
+      for (; k < pattern.text.size() && (std::isdigit(static_cast<unsigned char>(pattern.text[k])) || pattern.text[k] == ','); ++k)
+        if (pattern.text[k] == ',') count = 0.0;
+        else count = std::min(1e6, count * 10.0 + (pattern.text[k] - '0'));
+      expansion *= std::max(1.0, count);
+      if (expansion > 1024.0) return Fail("'=~' pattern repeats too much (its counts multiply past 1024)");
     }
-    try {
-      const std::regex re(pattern.text, std::regex::extended);
-      *out = std::regex_search(lhs.text, re);
-    } catch (const std::regex_error&) {
+    if (pattern.text.find('\0') != std::string::npos || lhs.text.find('\0') != std::string::npos)
+      return Fail("'=~' takes no NUL character");
+    regex_t re;
+    if (regcomp(&re, pattern.text.c_str(), REG_EXTENDED | REG_NOSUB) != 0)
       return Fail("bad regular expression '" + pattern.text + "'");
-    }
+    // An undefined variable or a number matches no pattern.
+    *out = lhs.isString && regexec(&re, lhs.text.c_str(), 0, nullptr, 0) == 0;
+    regfree(&re);
     return true;
   }
   /// A value, or (isLogic) a parenthesised expression or defined() whose

@@ -226,6 +226,8 @@ TEST(Condition, EvaluatesComparisonsAndLogic) {
            {"!($user:pass =~ 'x')", true},
            {"$user:level =~ '2'", false},    // a number matches no pattern
            {"$user:nothing =~ '.*'", false},  // nor does an undefined variable
+           {"$user:pass =~ '^b[a-z]{5}$'", true},
+           {"$user:pass =~ '^b[a-z]{4}$'", false},
        }) {
     bool result = !c.expected;
     std::string error;
@@ -235,7 +237,8 @@ TEST(Condition, EvaluatesComparisonsAndLogic) {
 }
 
 TEST(Condition, WhatItDoesNotHaveIsAnError) {
-  for (const char* text : {"$user:pass =~ '(b'", "$user:pass =~ 1", "$user:pass =~", "concat($user:pass, 'x') == 'beautyx'",
+  for (const char* text : {"$user:pass =~ '(b'", "$user:pass =~ 1", "$user:pass =~", "$user:pass =~ '(b)\\1'",
+                           "$user:pass =~ '((a{1,100}){1,100}){1,100}'", "$user:pass =~ 'a{2000}'", "concat($user:pass, 'x') == 'beautyx'",
                            "$user:level + 1 == 3", "($user:level == 2", "'open", "",
                            "$ == 1", "$user:pass ==", "== 1"}) {
     bool result = true;
@@ -250,6 +253,33 @@ TEST(Condition, WhatItDoesNotHaveIsAnError) {
   std::string error;
   EXPECT_FALSE(EvaluateCondition(deep + "1", Lookup, &result, &error));
   EXPECT_FALSE(EvaluateCondition(std::string(100000, '!') + "1", Lookup, &result, &error));
+}
+
+// A pattern a backtracking matcher takes exponential time over ('(a*)*b'
+// against a run of a's: std::regex took 20 s and more for 18 of them)
+// matches in time polynomial in the lengths, at the longest lengths allowed.
+TEST(Condition, MatchingTakesPolynomialTime) {
+  const std::string run(1024, 'a');
+  auto lookup = [&](std::string_view name) {
+    ConditionValue v;
+    if (name == "run") {
+      v.defined = v.isString = true;
+      v.text = run;
+    }
+    return v;
+  };
+  for (const char* text : {"$run =~ '(a*)*b'", "$run =~ '^(a|aa)*b$'", "$run =~ '(((a|b)*)*)*c'"}) {
+    bool result = true;
+    std::string error;
+    ASSERT_TRUE(EvaluateCondition(text, lookup, &result, &error)) << text << ": " << error;
+    EXPECT_FALSE(result) << text;
+  }
+  bool result = false;
+  std::string error;
+  ASSERT_TRUE(EvaluateCondition("$run =~ '^(a|aa)*$'", lookup, &result, &error)) << error;
+  EXPECT_TRUE(result);
+  // Longer than that is refused, not matched.
+  EXPECT_FALSE(EvaluateCondition("$run =~ '" + std::string(1025, 'a') + "'", lookup, &result, &error));
 }
 
 TEST(DisplayFallback, AnUnknownTypeWritesAFileChosenByTheExtension) {
