@@ -67,7 +67,12 @@ constexpr double kMaxTurnPerMicropolygon = 3.14159265358979323846 / 8.0;
 /// How far (radians) the test grid's rows (alongU) or columns turn: the
 /// largest over rows of the angles between consecutive non-zero edges, scaled
 /// from the rate - 1 turns between edges to the rate edges.
-double TestGridTurning(const Grid& grid, bool alongU) {
+/// `turns` holds, per line, the turn at each of its rate + 1 vertices (0 at
+/// its ends) as MeasureRoot's flatness reads them, and `whole` whether every
+/// edge of the line has a finite non-zero length: the line's turning is then
+/// their sum, else its angles are found again across the edges of no length.
+double TestGridTurning(const Grid& grid, bool alongU, const std::vector<double>& turns,
+                       const std::vector<uint8_t>& whole) {
   const int rate = alongU ? grid.nu : grid.nv, lines = (alongU ? grid.nv : grid.nu) + 1;
   const size_t n = static_cast<size_t>(grid.VertexCount());
   auto at = [&](int line, int k) {
@@ -76,6 +81,12 @@ double TestGridTurning(const Grid& grid, bool alongU) {
   };
   double most = 0.0;
   for (int line = 0; line < lines; ++line) {
+    if (whole[size_t(line)]) {
+      double turning = 0.0;
+      for (int k = 1; k < rate; ++k) turning += turns[size_t(line) * size_t(rate + 1) + size_t(k)];
+      most = std::max(most, turning);
+      continue;
+    }
     double turning = 0.0;
     Vec3 previous(0.0);
     for (int k = 0; k < rate; ++k) {
@@ -558,8 +569,9 @@ namespace {
 
 /// MeasureRoot's per-vertex arrays, kept per thread between calls.
 struct MeasureScratch {
-  std::vector<double> rx, ry, scale, turnAt;
-  std::vector<double> lengthAlong[2];
+  std::vector<double> rx, ry, scale;
+  std::vector<double> lengthAlong[2], lineTurns[2];
+  std::vector<uint8_t> lineWhole[2];
   std::vector<uint8_t> ok;
   std::vector<Vec3> P;
   void Resize(size_t n) {
@@ -670,10 +682,35 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   // micropolygons' sides are longer (ShadingRate).
   const double flatness = kFlatness * std::sqrt(shadingRate / piece.info->shadingRate);
   const bool binary = piece.info->binaryDice;
+  // The turn at each vertex of each line of the test grid (0 at a line's
+  // ends), once: the turning measure and the flatness below both read it.
+  std::vector<Vec3>& P = scratch.P;
+  for (size_t k = 0; k < n; ++k) P[k] = Vec3(test.P[k], test.P[n + k], test.P[2 * n + k]);
+  auto angle = [&](size_t a, size_t b, size_t c) {  // the turn at b between edges ab and bc
+    const Vec3 e0 = P[b] - P[a], e1 = P[c] - P[b];
+    const double l0 = glm::length(e0), l1 = glm::length(e1);
+    if (!(l0 > 0.0) || !(l1 > 0.0) || !std::isfinite(l0 + l1)) return 0.0;
+    return std::acos(std::clamp(glm::dot(e0, e1) / (l0 * l1), -1.0, 1.0));
+  };
+  std::vector<double>* lineTurns = scratch.lineTurns;  // [0] u lines (rows), [1] v lines (columns)
+  std::vector<uint8_t>* lineWhole = scratch.lineWhole;
+  for (int d = 0; d < 2; ++d) {
+    lineTurns[d].assign(size_t(row) * size_t(row), 0.0);
+    lineWhole[d].assign(size_t(row), 1);
+    for (int j = 0; j < row; ++j) {
+      auto at = [&](int t) { return d == 0 ? size_t(j * row + t) : size_t(t * row + j); };
+      for (int t = 0; t < testRate; ++t) {
+        const double l = glm::length(P[at(t + 1)] - P[at(t)]);
+        if (!(l > 0.0) || !std::isfinite(l)) lineWhole[d][size_t(j)] = 0;
+      }
+      for (int t = 1; t < testRate; ++t)
+        lineTurns[d][size_t(j) * size_t(row) + size_t(t)] = angle(at(t - 1), at(t), at(t + 1));
+    }
+  }
   // However small on screen, a curved root gets enough micropolygons to
   // follow its shape (a sub-pixel sphere diced 1 x 1 has no area at all).
-  const double turnsU = TestGridTurning(test, true) / kMaxTurnPerMicropolygon;
-  const double turnsV = TestGridTurning(test, false) / kMaxTurnPerMicropolygon;
+  const double turnsU = TestGridTurning(test, true, lineTurns[0], lineWhole[0]) / kMaxTurnPerMicropolygon;
+  const double turnsV = TestGridTurning(test, false, lineTurns[1], lineWhole[1]) / kMaxTurnPerMicropolygon;
   auto rate = [&](double longest, double extent, double turns, double* raw) {
     double perUnit = std::max(longest * testRate / side, std::ceil(turns - 0.01)) / std::max(extent, 1e-300);
     // At most kMaxRootRate micropolygons along the piece (a part of an eye
@@ -697,11 +734,9 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   density->flatU.assign(size_t(testRate), 0.0);
   density->flatV.assign(size_t(testRate), 0.0);
   {
-    std::vector<Vec3>& P = scratch.P;
     std::vector<double>& scale = scratch.scale;  // raster pixels per camera-space unit across the view at each vertex
     std::fill(scale.begin(), scale.end(), 0.0);
     for (size_t k = 0; k < n; ++k) {
-      P[k] = Vec3(test.P[k], test.P[n + k], test.P[2 * n + k]);
       if (!ok[k]) continue;
       const double d = 1e-3 * std::max(glm::length(P[k]), 1e-30);
       const Vec4 hx = s_.rasterFromCamera.TransformHPoint(Vec4(P[k] + Vec3(d, 0.0, 0.0), 1.0));
@@ -711,18 +746,10 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       const double sy = std::hypot(hy.x / hy.w - rx[k], hy.y / hy.w - ry[k]) / d;
       if (std::isfinite(sx + sy)) scale[k] = std::max(sx, sy);
     }
-    auto angle = [&](size_t a, size_t b, size_t c) {  // the turn at b between edges ab and bc
-      const Vec3 e0 = P[b] - P[a], e1 = P[c] - P[b];
-      const double l0 = glm::length(e0), l1 = glm::length(e1);
-      if (!(l0 > 0.0) || !(l1 > 0.0) || !std::isfinite(l0 + l1)) return 0.0;
-      return std::acos(std::clamp(glm::dot(e0, e1) / (l0 * l1), -1.0, 1.0));
-    };
     const bool displaced = piece.info->displacementRadius > 0.0;
-    // Along a line of the test grid, vertex t of `count` + 1 at index at(t).
-    std::vector<double>& turnAt = scratch.turnAt;  // the turn at each inner vertex of the line, once
-    auto line = [&](auto at, int count, IntervalValues& need, IntervalValues& flatNeed) {
-      turnAt.assign(size_t(count) + 1, 0.0);
-      for (int t = 1; t < count; ++t) turnAt[size_t(t)] = angle(at(t - 1), at(t), at(t + 1));
+    // Along a line of the test grid, vertex t of `count` + 1 at index at(t),
+    // with the turn at each of its vertices.
+    auto line = [&](auto at, int count, const double* turnAt, IntervalValues& need, IntervalValues& flatNeed) {
       for (int t = 0; t < count; ++t) {
         const size_t a = at(t), b = at(t + 1);
         double turn = 0.0;
@@ -738,8 +765,10 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       }
     };
     for (int j = 0; j < row; ++j) {
-      line([&](int t) { return size_t(j * row + t); }, testRate, density->lengthU, density->flatU);
-      line([&](int t) { return size_t(t * row + j); }, testRate, density->lengthV, density->flatV);
+      line([&](int t) { return size_t(j * row + t); }, testRate, &lineTurns[0][size_t(j) * size_t(row)],
+           density->lengthU, density->flatU);
+      line([&](int t) { return size_t(t * row + j); }, testRate, &lineTurns[1][size_t(j) * size_t(row)],
+           density->lengthV, density->flatV);
     }
     double sumU = 0.0, sumV = 0.0;
     for (double l : density->lengthU) sumU += l;
