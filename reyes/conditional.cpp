@@ -147,12 +147,22 @@ class ConditionReader {
         continue;
       }
       if (pattern.text[i] != '{') continue;
-      double count = 0.0;
-      size_t k = i + 1;
-      for (; k < pattern.text.size() && (std::isdigit(static_cast<unsigned char>(pattern.text[k])) || pattern.text[k] == ','); ++k)
-        if (pattern.text[k] == ',') count = 0.0;
-        else count = std::min(1e6, count * 10.0 + (pattern.text[k] - '0'));
-      expansion *= std::max(1.0, count);
+      // {m}, {m,}, {m,n} or {,n}: the upper count when there is one, else m.
+      double bounds[2] = {0.0, 0.0};
+      int which = 0;
+      bool upper = false;
+      for (size_t k = i + 1; k < pattern.text.size(); ++k) {
+        const char ch = pattern.text[k];
+        if (ch == ',' && which == 0) {
+          which = 1;
+        } else if (std::isdigit(static_cast<unsigned char>(ch))) {
+          bounds[which] = std::min(1e6, bounds[which] * 10.0 + (ch - '0'));
+          upper = upper || which == 1;
+        } else {
+          break;
+        }
+      }
+      expansion *= std::max(1.0, upper ? bounds[1] : bounds[0]);
       if (expansion > 1024.0) return Fail("'=~' pattern repeats too much (its counts multiply past 1024)");
     }
     if (pattern.text.find('\0') != std::string::npos || lhs.text.find('\0') != std::string::npos)

@@ -228,6 +228,8 @@ TEST(Condition, EvaluatesComparisonsAndLogic) {
            {"$user:nothing =~ '.*'", false},  // nor does an undefined variable
            {"$user:pass =~ '^b[a-z]{5}$'", true},
            {"$user:pass =~ '^b[a-z]{4}$'", false},
+           {"$user:pass =~ '^b[a-z]{2,}$'", true},
+           {"$user:pass =~ '^b[a-z]{,4}$'", false},
        }) {
     bool result = !c.expected;
     std::string error;
@@ -238,7 +240,8 @@ TEST(Condition, EvaluatesComparisonsAndLogic) {
 
 TEST(Condition, WhatItDoesNotHaveIsAnError) {
   for (const char* text : {"$user:pass =~ '(b'", "$user:pass =~ 1", "$user:pass =~", "$user:pass =~ '(b)\\1'",
-                           "$user:pass =~ '((a{1,100}){1,100}){1,100}'", "$user:pass =~ 'a{2000}'", "concat($user:pass, 'x') == 'beautyx'",
+                           "$user:pass =~ '((a{1,100}){1,100}){1,100}'", "$user:pass =~ 'a{2000}'",
+                           "$user:pass =~ '(a{100,}){100,}'", "$user:pass =~ '(a{,100}){0,100}'", "concat($user:pass, 'x') == 'beautyx'",
                            "$user:level + 1 == 3", "($user:level == 2", "'open", "",
                            "$ == 1", "$user:pass ==", "== 1"}) {
     bool result = true;
