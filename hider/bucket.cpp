@@ -418,16 +418,17 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
           const float sz = float(bary[0] * td.z[0] + bary[1] * td.z[1] + bary[2] * td.z[2]);
           if (!(sz >= nearClip && sz <= farClip)) continue;
           if (!(sz <= opaqueZ[s])) continue;
-          // On a tie the point is shaded into val to be compared; it is
-          // then copied, not shaded a second time.
-          bool shadedInVal = false;
+          // Whether val holds this point's values: a constant grid's, or
+          // (smooth shading) shaded there to decide a tie, then copied
+          // rather than shaded a second time.
+          bool valReady = constant;
           if (sz == opaqueZ[s]) {
             // A tie: only an opaque point can take the sample, and only
             // one that comes first in TieOrder.
             if (!opaque) continue;
             if (!constant) {
               shade(val, hit->vert, bary);
-              shadedInVal = true;
+              valReady = true;
             }
             if (!OpaqueTieWins(s, val, grid.matte)) continue;
           }
@@ -438,12 +439,10 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
             if (grid.matte) {
               for (int q = 0; q < stride_; ++q) dst[q] = 0.0f;
             } else {
-              if (constant) {
+              if (valReady) {
                 // Ci Oi without AOVs: a copy of a known size.
                 if (stride_ == 6) std::memcpy(dst, val, 6 * sizeof(float));
                 else std::memcpy(dst, val, std::size_t(stride_) * sizeof(float));
-              } else if (shadedInVal) {
-                std::memcpy(dst, val, std::size_t(stride_) * sizeof(float));
               } else {
                 shade(dst, hit->vert, bary);
               }

@@ -570,7 +570,7 @@ namespace {
 /// MeasureRoot's per-vertex arrays, kept per thread between calls.
 struct MeasureScratch {
   std::vector<double> rx, ry, scale;
-  std::vector<double> lengthAlong[2], lineTurns[2];
+  std::vector<double> lengthAlong[2], lineEdges[2], lineTurns[2];
   std::vector<uint8_t> lineWhole[2];
   std::vector<uint8_t> ok;
   std::vector<Vec3> P;
@@ -682,29 +682,33 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
   // micropolygons' sides are longer (ShadingRate).
   const double flatness = kFlatness * std::sqrt(shadingRate / piece.info->shadingRate);
   const bool binary = piece.info->binaryDice;
-  // The turn at each vertex of each line of the test grid (0 at a line's
-  // ends), once: the turning measure and the flatness below both read it.
+  // Each line of the test grid, once: the camera-space length of each of
+  // its edges and the turn at each of its vertices (0 at its ends), which
+  // the turning measure and the flatness below both read.
   std::vector<Vec3>& P = scratch.P;
   for (size_t k = 0; k < n; ++k) P[k] = Vec3(test.P[k], test.P[n + k], test.P[2 * n + k]);
-  auto angle = [&](size_t a, size_t b, size_t c) {  // the turn at b between edges ab and bc
-    const Vec3 e0 = P[b] - P[a], e1 = P[c] - P[b];
-    const double l0 = glm::length(e0), l1 = glm::length(e1);
-    if (!(l0 > 0.0) || !(l1 > 0.0) || !std::isfinite(l0 + l1)) return 0.0;
-    return std::acos(std::clamp(glm::dot(e0, e1) / (l0 * l1), -1.0, 1.0));
-  };
-  std::vector<double>* lineTurns = scratch.lineTurns;  // [0] u lines (rows), [1] v lines (columns)
+  std::vector<double>* lineEdges = scratch.lineEdges;  // [0] u lines (rows), [1] v lines (columns)
+  std::vector<double>* lineTurns = scratch.lineTurns;
   std::vector<uint8_t>* lineWhole = scratch.lineWhole;
   for (int d = 0; d < 2; ++d) {
+    lineEdges[d].assign(size_t(row) * size_t(testRate), 0.0);
     lineTurns[d].assign(size_t(row) * size_t(row), 0.0);
     lineWhole[d].assign(size_t(row), 1);
     for (int j = 0; j < row; ++j) {
       auto at = [&](int t) { return d == 0 ? size_t(j * row + t) : size_t(t * row + j); };
+      double* edges = &lineEdges[d][size_t(j) * size_t(testRate)];
       for (int t = 0; t < testRate; ++t) {
-        const double l = glm::length(P[at(t + 1)] - P[at(t)]);
-        if (!(l > 0.0) || !std::isfinite(l)) lineWhole[d][size_t(j)] = 0;
+        edges[t] = glm::length(P[at(t + 1)] - P[at(t)]);
+        if (!(edges[t] > 0.0) || !std::isfinite(edges[t])) lineWhole[d][size_t(j)] = 0;
       }
-      for (int t = 1; t < testRate; ++t)
-        lineTurns[d][size_t(j) * size_t(row) + size_t(t)] = angle(at(t - 1), at(t), at(t + 1));
+      for (int t = 1; t < testRate; ++t) {
+        // The turn at vertex t between the edges either side.
+        const double l0 = edges[t - 1], l1 = edges[t];
+        if (!(l0 > 0.0) || !(l1 > 0.0) || !std::isfinite(l0 + l1)) continue;
+        const Vec3 e0 = P[at(t)] - P[at(t - 1)], e1 = P[at(t + 1)] - P[at(t)];
+        lineTurns[d][size_t(j) * size_t(row) + size_t(t)] =
+            std::acos(std::clamp(glm::dot(e0, e1) / (l0 * l1), -1.0, 1.0));
+      }
     }
   }
   // However small on screen, a curved root gets enough micropolygons to
@@ -748,15 +752,16 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
     }
     const bool displaced = piece.info->displacementRadius > 0.0;
     // Along a line of the test grid, vertex t of `count` + 1 at index at(t),
-    // with the turn at each of its vertices.
-    auto line = [&](auto at, int count, const double* turnAt, IntervalValues& need, IntervalValues& flatNeed) {
+    // with the length of each of its edges and the turn at each vertex.
+    auto line = [&](auto at, int count, const double* edges, const double* turnAt, IntervalValues& need,
+                    IntervalValues& flatNeed) {
       for (int t = 0; t < count; ++t) {
         const size_t a = at(t), b = at(t + 1);
         double turn = 0.0;
         if (t > 0) turn += 0.5 * turnAt[size_t(t)];
         if (t + 1 < count) turn += 0.5 * turnAt[size_t(t + 1)];
         if (t == 0 || t + 1 == count) turn *= 2.0;
-        const double chord = glm::length(P[b] - P[a]) * 0.5 * (scale[a] + scale[b]);
+        const double chord = edges[t] * 0.5 * (scale[a] + scale[b]);
         double flat = std::sqrt(std::max(0.0, chord * turn) / (8.0 * flatness));
         if (!std::isfinite(flat)) flat = 0.0;
         const double grazing = displaced ? std::min(kDisplacedGrazing * chord, s_.maxEdge) / side : 0.0;
@@ -765,10 +770,10 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
       }
     };
     for (int j = 0; j < row; ++j) {
-      line([&](int t) { return size_t(j * row + t); }, testRate, &lineTurns[0][size_t(j) * size_t(row)],
-           density->lengthU, density->flatU);
-      line([&](int t) { return size_t(t * row + j); }, testRate, &lineTurns[1][size_t(j) * size_t(row)],
-           density->lengthV, density->flatV);
+      line([&](int t) { return size_t(j * row + t); }, testRate, &lineEdges[0][size_t(j) * size_t(testRate)],
+           &lineTurns[0][size_t(j) * size_t(row)], density->lengthU, density->flatU);
+      line([&](int t) { return size_t(t * row + j); }, testRate, &lineEdges[1][size_t(j) * size_t(testRate)],
+           &lineTurns[1][size_t(j) * size_t(row)], density->lengthV, density->flatV);
     }
     double sumU = 0.0, sumV = 0.0;
     for (double l : density->lengthU) sumU += l;
