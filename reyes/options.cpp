@@ -29,8 +29,8 @@ std::array<int, 2> Options::BucketSize() const {
 }
 
 int Options::GridSize() const {
-  int n = user.Int("limits", "gridsize", 256);
-  return n > 0 ? std::min(n, kMaxGridSize) : 256;
+  int n = user.Int("limits", "gridsize", kDefaultGridSize);
+  return n > 0 ? std::min(n, kMaxGridSize) : kDefaultGridSize;
 }
 
 double Options::ShutterOffset() const {

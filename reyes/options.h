@@ -74,6 +74,13 @@ inline constexpr float kMaxFilterWidth = 16.0f;       ///< PixelFilter widths, i
 inline constexpr float kMinShadingRate = 1.0f / 256;  ///< ShadingRate (micropolygons of 1/16 pixel a side)
 inline constexpr int kMaxBucketSize = 1024;           ///< Option "limits" "bucketsize", per side
 inline constexpr int kMaxGridSize = 1 << 20;          ///< Option "limits" "gridsize"
+/// Unset, "gridsize" is 1024 micropolygons, not PRMan's 256: a grid's fixed
+/// costs (its plan measures, its setup in every bucket, the shader's
+/// uniform steps) are then shared by four times the micropolygons. The
+/// peer sphere renders 16-21% faster in less memory at the same error;
+/// a grid dices about 3-9% more micropolygons (a tensor grid's rows take
+/// the count of the row that needs most).
+inline constexpr int kDefaultGridSize = 1024;
 
 /// The options of one frame.
 struct Options {
@@ -138,7 +145,7 @@ struct Options {
   /// fewer; the image is the same for any bucket size, and a larger bucket
   /// spends less on the grids that reach several).
   std::array<int, 2> BucketSize() const;
-  /// Option "limits" "gridsize" (default 256 micropolygons).
+  /// Option "limits" "gridsize" (default kDefaultGridSize micropolygons).
   int GridSize() const;
   /// Option "shutter" "offset" (PRMan; default 0): added to both Shutter
   /// times, so that a shutter given per frame meets absolute motion times.

@@ -79,7 +79,7 @@ struct DiceScreen {
   double imageX0 = 0, imageY0 = 0, imageX1 = 0, imageY1 = 0;
   double maxEdge = 1e4;  ///< longest raster edge a measure believes
   double imagePixels = 1.0;
-  int gridSize = 256;
+  int gridSize = kDefaultGridSize;
   std::vector<ClippingPlane> clippingPlanes;
   /// DepthOfField (hider::FrameOptions::lensX, lensY, invFocalDistance):
   /// raster bounds grow by the circle of confusion of their depth range.

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "reyes/options.h"
 #include "tests/pipeline/render_rib.h"
 
 namespace {
@@ -176,8 +177,8 @@ TEST(Dicing, EachGridDicesAtTheRateItsOwnSizeOnScreenNeeds) {
   EXPECT_GE(double(image.stats.micropolygons), area);
   EXPECT_LE(double(image.stats.micropolygons), 2.0 * area);
   EXPECT_NEAR(image.AlphaSum(), area, 0.01 * area);
-  // Every grid holds at most the grid size (256).
-  EXPECT_LE(double(image.stats.micropolygons), 256.0 * double(image.stats.grids));
+  // Every grid holds at most the grid size (unset: kDefaultGridSize).
+  EXPECT_LE(double(image.stats.micropolygons), double(reyes::kDefaultGridSize) * double(image.stats.grids));
 }
 
 TEST(Dicing, SilhouettesStayRoundAtACoarseShadingRate) {
@@ -346,7 +347,10 @@ TEST(Pipeline, MirroringTransformKeepsNormalsOutwardAndReverseOrientationFlipsTh
   EXPECT_EQ(render("Scale -1 1 1").AlphaSum(), 0.0);
   const double reversed = render("ReverseOrientation").AlphaSum();
   EXPECT_GT(reversed, 100.0);
-  EXPECT_EQ(render("Scale -1 1 1 ReverseOrientation").AlphaSum(), reversed);
+  // The mirrored disk's grids need not fall on the samples as the plain
+  // one's do (a mirrored lattice is not the same lattice): the same area
+  // within sampling noise.
+  EXPECT_NEAR(render("Scale -1 1 1 ReverseOrientation").AlphaSum(), reversed, 0.01 * reversed);
 }
 
 // ---- seams: grids of one primitive meet exactly ----
