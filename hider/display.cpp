@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <type_traits>
 
@@ -184,6 +185,10 @@ class ExrDisplay final : public Display {
 // PNG at Close. A TIFF holds only the strips some bucket has reached and
 // that are not yet written, each in a buffer reused from a written one (no
 // whole-image buffer to clear and fault in); pixels no bucket wrote are 0.
+// Buckets may come from several threads at once (ConcurrentWrites): their
+// pixels are copied under a lock, and the thread whose bucket completes a
+// strip quantizes and compresses it outside it (strips in parallel), then
+// writes its bytes under the file's lock.
 class BufferedDisplay final : public Display {
  public:
   enum class Format { Tiff, Png };
@@ -224,30 +229,15 @@ class BufferedDisplay final : public Display {
     open_ = true;
   }
 
+  bool ConcurrentWrites() const override { return true; }
+
   void WriteBucket(const PixelBlock& block) override {
-    if (!open_) return;
-    const std::size_t nc = channels_.size();
-    const int y0 = std::max(block.rect.y0, crop_.y0), y1 = std::min(block.rect.y1, crop_.y1);
-    const int x0 = std::max(block.rect.x0, crop_.x0), x1 = std::min(block.rect.x1, crop_.x1);
-    const std::size_t w = std::size_t(crop_.Width());
-    for (int y = y0; y < y1; ++y) {
-      // The row's floats: in the image (PNG) or in its strip's buffer (TIFF).
-      float* row = tiff_ ? StripRow(y - crop_.y0) : image_.data() + std::size_t(y - crop_.y0) * w * nc;
-      for (int x = x0; x < x1; ++x) {
-        const std::size_t pixel = std::size_t(y - crop_.y0) * w + std::size_t(x - crop_.x0);
-        float* dst = row + std::size_t(x - crop_.x0) * nc;
-        for (std::size_t c = 0; c < nc; ++c) dst[c] = block.At(x, y, channels_[c].source);
-        if (tiff_ && !written_[pixel]) {
-          written_[pixel] = 1;
-          ++stripFilled_[std::size_t((y - crop_.y0) / TiffWriter::kRowsPerStrip)];
-        }
-      }
+    std::vector<int> complete;  // strips this bucket completed
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      CopyBucket(block, &complete);
     }
-    if (!tiff_ || y0 >= y1 || x0 >= x1) return;
-    for (int s = (y0 - crop_.y0) / TiffWriter::kRowsPerStrip; s <= (y1 - 1 - crop_.y0) / TiffWriter::kRowsPerStrip; ++s)
-      if (!stripDone_[std::size_t(s)] &&
-          stripFilled_[std::size_t(s)] == std::size_t(tiff_->RowsOf(s)) * std::size_t(crop_.Width()))
-        EncodeStrip(s);
+    for (const int s : complete) EncodeStrip(s);
   }
 
   void Close() override {
@@ -257,7 +247,10 @@ class BufferedDisplay final : public Display {
     if (tiff_) {
       // Strips some pixel of which never came (none, in a finished render).
       for (int s = 0; s < tiff_->Strips(); ++s)
-        if (!stripDone_[std::size_t(s)]) EncodeStrip(s);
+        if (!stripDone_[std::size_t(s)]) {
+          stripDone_[std::size_t(s)] = 1;
+          EncodeStrip(s);
+        }
       const bool closed = tiff_->Close(&error);
       tiff_.reset();
       if (!closed) {
@@ -293,6 +286,36 @@ class BufferedDisplay final : public Display {
   const std::string& Path() const override { return path_; }
 
  private:
+  // The bucket's pixels into the image (PNG) or their strips (TIFF), under
+  // mutex_; the TIFF strips it completes are marked done and listed.
+  void CopyBucket(const PixelBlock& block, std::vector<int>* complete) {
+    if (!open_) return;
+    const std::size_t nc = channels_.size();
+    const int y0 = std::max(block.rect.y0, crop_.y0), y1 = std::min(block.rect.y1, crop_.y1);
+    const int x0 = std::max(block.rect.x0, crop_.x0), x1 = std::min(block.rect.x1, crop_.x1);
+    const std::size_t w = std::size_t(crop_.Width());
+    for (int y = y0; y < y1; ++y) {
+      // The row's floats: in the image (PNG) or in its strip's buffer (TIFF).
+      float* row = tiff_ ? StripRow(y - crop_.y0) : image_.data() + std::size_t(y - crop_.y0) * w * nc;
+      for (int x = x0; x < x1; ++x) {
+        const std::size_t pixel = std::size_t(y - crop_.y0) * w + std::size_t(x - crop_.x0);
+        float* dst = row + std::size_t(x - crop_.x0) * nc;
+        for (std::size_t c = 0; c < nc; ++c) dst[c] = block.At(x, y, channels_[c].source);
+        if (tiff_ && !written_[pixel]) {
+          written_[pixel] = 1;
+          ++stripFilled_[std::size_t((y - crop_.y0) / TiffWriter::kRowsPerStrip)];
+        }
+      }
+    }
+    if (!tiff_ || y0 >= y1 || x0 >= x1) return;
+    for (int s = (y0 - crop_.y0) / TiffWriter::kRowsPerStrip; s <= (y1 - 1 - crop_.y0) / TiffWriter::kRowsPerStrip; ++s)
+      if (!stripDone_[std::size_t(s)] &&
+          stripFilled_[std::size_t(s)] == std::size_t(tiff_->RowsOf(s)) * std::size_t(crop_.Width())) {
+        stripDone_[std::size_t(s)] = 1;
+        complete->push_back(s);
+      }
+  }
+
   // The file's description: everything but the pixels.
   ImageFile Header() const {
     ImageFile image;
@@ -352,7 +375,7 @@ class BufferedDisplay final : public Display {
   }
 
   // Row r of the crop (TIFF): in its strip's buffer, taken when the strip
-  // is first reached.
+  // is first reached (under mutex_).
   float* StripRow(int r) {
     const int s = r / TiffWriter::kRowsPerStrip;
     std::vector<float>& strip = strips_[std::size_t(s)];
@@ -368,21 +391,36 @@ class BufferedDisplay final : public Display {
     return strip.data() + std::size_t(r - s * TiffWriter::kRowsPerStrip) * rowFloats;
   }
 
+  // Quantizes, compresses and writes strip s, marked done: no other thread
+  // touches its buffer now. Outside mutex_ but to take the buffer and give
+  // it back; the file's write under fileMutex_.
   void EncodeStrip(int s) {
     const int r0 = s * TiffWriter::kRowsPerStrip, r1 = r0 + tiff_->RowsOf(s);
     const std::size_t w = std::size_t(crop_.Width()), nc = channels_.size();
-    float* rows = StripRow(r0);
-    // A reused buffer holds an earlier strip's pixels: those no bucket
-    // wrote here (none, in a finished render) are cleared.
-    if (stripFilled_[std::size_t(s)] != std::size_t(r1 - r0) * w)
-      for (std::size_t p = std::size_t(r0) * w; p < std::size_t(r1) * w; ++p)
-        if (!written_[p]) std::fill_n(rows + (p - std::size_t(r0) * w) * nc, nc, 0.0f);
+    std::vector<float> strip;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      StripRow(r0);
+      strip.swap(strips_[std::size_t(s)]);
+      // A reused buffer holds an earlier strip's pixels: those no bucket
+      // wrote here (none, in a finished render) are cleared.
+      if (stripFilled_[std::size_t(s)] != std::size_t(r1 - r0) * w)
+        for (std::size_t p = std::size_t(r0) * w; p < std::size_t(r1) * w; ++p)
+          if (!written_[p]) std::fill_n(strip.data() + (p - std::size_t(r0) * w) * nc, nc, 0.0f);
+    }
     std::string error;
-    if (!tiff_->WriteStrip(s, Pixels(rows, r0, r1, stripCodes_), &error))
-      throw std::runtime_error("display " + path_ + ": " + error);
-    stripDone_[std::size_t(s)] = 1;
-    freeStrips_.push_back(std::move(strips_[std::size_t(s)]));
-    strips_[std::size_t(s)] = std::vector<float>();
+    Codes codes;
+    std::vector<unsigned char> bytes;
+    bool ok = tiff_->EncodeStrip(s, Pixels(strip.data(), r0, r1, codes), &bytes, &error);
+    if (ok) {
+      std::lock_guard<std::mutex> lock(fileMutex_);
+      ok = tiff_->WriteEncoded(s, bytes, &error);
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      freeStrips_.push_back(std::move(strip));
+    }
+    if (!ok) throw std::runtime_error("display " + path_ + ": " + error);
   }
 
   DisplaySpec spec_;
@@ -404,7 +442,8 @@ class BufferedDisplay final : public Display {
   std::vector<std::uint8_t> stripDone_;
   std::vector<std::vector<float>> strips_;      // per strip its rows' floats, while reached and not written
   std::vector<std::vector<float>> freeStrips_;  // buffers of written strips, for reuse
-  Codes stripCodes_;
+  std::mutex mutex_;      // guards the pixels' buffers and what is in (WriteBucket from several threads)
+  std::mutex fileMutex_;  // guards the file's writes
 };
 
 }  // namespace

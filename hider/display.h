@@ -76,6 +76,10 @@ class Display {
   virtual void Open(const Frame& frame) = 0;
   /// Takes one finished bucket (frame channel layout, after exposure).
   virtual void WriteBucket(const PixelBlock& block) = 0;
+  /// True when WriteBucket may be called from several threads at once (the
+  /// display guards itself and compresses outside its lock); otherwise the
+  /// Hider calls it from one thread at a time.
+  virtual bool ConcurrentWrites() const { return false; }
   /// Completes the file and renames it to its final name; throws on failure
   /// (then nothing is left under the final name).
   virtual void Close() = 0;

@@ -36,6 +36,14 @@ void Hider::Deliver(Bucket& bucket) {
 }
 
 void Hider::Write(PixelBlock&& block) {
+  // A display that takes buckets from several threads at once (a TIFF,
+  // compressing its strips in parallel) takes this one here, now.
+  bool queued = false;
+  for (auto& d : displays_) {
+    if (d->ConcurrentWrites()) d->WriteBucket(block);
+    else queued = true;
+  }
+  if (!queued) return;
   {
     std::lock_guard<std::mutex> lock(queueMutex_);
     queue_.push_back(std::move(block));
@@ -52,7 +60,8 @@ void Hider::WriteQueued() {
       next = std::move(queue_.front());
       queue_.pop_front();
     }
-    for (auto& d : displays_) d->WriteBucket(next);
+    for (auto& d : displays_)
+      if (!d->ConcurrentWrites()) d->WriteBucket(next);
   }
 }
 

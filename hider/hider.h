@@ -40,8 +40,10 @@ class Hider {
   void Deliver(Bucket& bucket);
   /// Hands an exposed block to every display, taking it. Thread-safe, and
   /// never waits for another thread's writing (a display compresses as it
-  /// writes): a block that arrives while one is written is queued, and the
-  /// thread writing takes it next (or Close does).
+  /// writes): a display that takes concurrent writes (Display::
+  /// ConcurrentWrites) takes the block at once; for the others a block that
+  /// arrives while one is written is queued, and the thread writing takes
+  /// it next (or Close does).
   void Write(PixelBlock&& block);
   /// Finishes every display and renames its file into place.
   void Close();

@@ -65,6 +65,12 @@ class TiffWriter {
   std::size_t RowBytes() const { return rowBytes_; }
   /// Encodes strip s from rows (RowsOf(s) x RowBytes() bytes; not changed).
   bool WriteStrip(int s, const void* rows, std::string* error);
+  /// The same in two steps, so that strips are compressed in parallel:
+  /// EncodeStrip makes strip s's bytes from rows into *out (any thread,
+  /// several at once, while the file is open); WriteEncoded writes them as
+  /// strip s (one thread at a time). The file is the one WriteStrip makes.
+  bool EncodeStrip(int s, const void* rows, std::vector<unsigned char>* out, std::string* error) const;
+  bool WriteEncoded(int s, const std::vector<unsigned char>& bytes, std::string* error);
   /// Finishes the file; false with *error set when it cannot.
   bool Close(std::string* error);
 
@@ -75,6 +81,7 @@ class TiffWriter {
   int height_ = 0;
   std::size_t rowBytes_ = 0;
   std::vector<unsigned char> strip_;  // libtiff's predictors encode in place: a copy
+  ImageFile header_;                  // the tags, for EncodeStrip
 };
 
 /// Writes image as a PNG file at path; false with *error set when it cannot

@@ -101,6 +101,50 @@ bool SetTags(TIFF* tif, const ImageFile& image) {
   return ok;
 }
 
+// A file in memory, for encoding one strip on its own (TiffWriter::EncodeStrip).
+struct MemoryFile {
+  std::vector<unsigned char> bytes;
+  std::size_t at = 0;
+};
+
+tmsize_t MemoryRead(thandle_t handle, void* data, tmsize_t size) {
+  auto* f = static_cast<MemoryFile*>(handle);
+  const std::size_t n = f->at < f->bytes.size() ? std::min(std::size_t(size), f->bytes.size() - f->at) : 0;
+  if (n) std::memcpy(data, f->bytes.data() + f->at, n);
+  f->at += n;
+  return tmsize_t(n);
+}
+
+tmsize_t MemoryWrite(thandle_t handle, void* data, tmsize_t size) {
+  auto* f = static_cast<MemoryFile*>(handle);
+  if (size < 0) return -1;
+  if (f->at + std::size_t(size) > f->bytes.size()) f->bytes.resize(f->at + std::size_t(size));
+  if (size) std::memcpy(f->bytes.data() + f->at, data, std::size_t(size));
+  f->at += std::size_t(size);
+  return size;
+}
+
+toff_t MemorySeek(thandle_t handle, toff_t offset, int whence) {
+  auto* f = static_cast<MemoryFile*>(handle);
+  const std::size_t base = whence == SEEK_CUR ? f->at : whence == SEEK_END ? f->bytes.size() : 0;
+  f->at = base + std::size_t(offset);
+  return toff_t(f->at);
+}
+
+int MemoryClose(thandle_t) {
+  return 0;
+}
+
+toff_t MemorySize(thandle_t handle) {
+  return toff_t(static_cast<MemoryFile*>(handle)->bytes.size());
+}
+
+int MemoryMap(thandle_t, void**, toff_t*) {
+  return 0;
+}
+
+void MemoryUnmap(thandle_t, void*, toff_t) {}
+
 }  // namespace
 
 TiffWriter::~TiffWriter() {
@@ -126,6 +170,9 @@ bool TiffWriter::Open(const std::string& path, const ImageFile& header, std::str
                                                                                : 4;
   height_ = header.height;
   rowBytes_ = std::size_t(header.width) * std::size_t(header.channels) * bytesPerValue;
+  header_ = header;
+  header_.pixels = nullptr;
+  header_.worldToCamera = header_.worldToScreen = nullptr;  // not needed to encode
   return true;
 }
 
@@ -138,6 +185,50 @@ bool TiffWriter::WriteStrip(int s, const void* rows, std::string* error) {
   const auto* bytes = static_cast<const unsigned char*>(rows);
   strip_.assign(bytes, bytes + std::size_t(RowsOf(s)) * rowBytes_);
   if (TIFFWriteEncodedStrip(tif_, uint32_t(s), strip_.data(), tmsize_t(strip_.size())) < 0)
+    return Fail("cannot write the file", error);
+  return true;
+}
+
+bool TiffWriter::EncodeStrip(int s, const void* rows, std::vector<unsigned char>* out, std::string* error) const {
+  if (!tif_ || s < 0 || s >= Strips()) {
+    if (error) *error = "no such strip";
+    return false;
+  }
+  // A file of this one strip, in memory, with the file's tags: libtiff's
+  // own predictor and codec make its bytes, which are the strip's bytes in
+  // the file (each strip is encoded on its own).
+  std::string reason;
+  MemoryFile memory;
+  memory.bytes.reserve(std::size_t(RowsOf(s)) * rowBytes_ + 4096);  // a strip compresses to less, or little more
+  TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
+  TIFFOpenOptionsSetErrorHandlerExtR(options, KeepError, &reason);
+  TIFFOpenOptionsSetWarningHandlerExtR(options, DropWarning, nullptr);
+  TIFF* tif = TIFFClientOpenExt("strip", "w", &memory, MemoryRead, MemoryWrite, MemorySeek, MemoryClose,
+                                MemorySize, MemoryMap, MemoryUnmap, options);
+  TIFFOpenOptionsFree(options);
+  ImageFile one = header_;
+  one.height = RowsOf(s);
+  one.fullWidth = one.width;
+  one.fullHeight = one.height;
+  one.x = one.y = 0;
+  const auto* bytes = static_cast<const unsigned char*>(rows);
+  std::vector<unsigned char> copy(bytes, bytes + std::size_t(RowsOf(s)) * rowBytes_);  // encoded in place
+  bool ok = tif && SetTags(tif, one) && TIFFWriteEncodedStrip(tif, 0, copy.data(), tmsize_t(copy.size())) >= 0;
+  if (ok) {
+    const uint64_t offset = TIFFGetStrileOffset(tif, 0), count = TIFFGetStrileByteCount(tif, 0);
+    ok = offset <= memory.bytes.size() && count <= memory.bytes.size() - offset;
+    if (ok)
+      out->assign(memory.bytes.begin() + std::ptrdiff_t(offset),
+                  memory.bytes.begin() + std::ptrdiff_t(offset + count));
+  }
+  if (tif) TIFFCleanup(tif);  // the strip's bytes were all it was for
+  if (!ok && error) *error = reason.empty() ? std::string("cannot encode the file") : reason;
+  return ok;
+}
+
+bool TiffWriter::WriteEncoded(int s, const std::vector<unsigned char>& bytes, std::string* error) {
+  if (!tif_ || s < 0 || s >= Strips()) return Fail("no such strip", error);
+  if (TIFFWriteRawStrip(tif_, uint32_t(s), const_cast<unsigned char*>(bytes.data()), tmsize_t(bytes.size())) < 0)
     return Fail("cannot write the file", error);
   return true;
 }

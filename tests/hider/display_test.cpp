@@ -589,4 +589,51 @@ TEST(Display, TiffStripsAreWrittenAsTheyFillInAnyBucketOrder) {
   }
 }
 
+// A TIFF display takes buckets from several threads at once
+// (ConcurrentWrites): each compresses the strips its buckets complete, in
+// parallel. Eight threads hand over the 32 buckets of a 128 x 256 float
+// image (eight strips) at once, and every pixel reads back exactly, as it
+// does from the same buckets written one at a time.
+TEST(Display, TiffStripsCompressInParallelFromSeveralThreads) {
+  const ScopedDir scoped("tiff_parallel");
+  const fs::path& dir = scoped.path;
+  hider::FrameOptions opt;
+  opt.xResolution = 128;
+  opt.yResolution = 256;
+  opt.bucketSize = 32;
+  const hider::Frame frame(opt);
+  const int buckets = frame.BucketsX() * frame.BucketsY();
+  ASSERT_EQ(buckets, 32);
+  auto value = [](int x, int y, int c) { return 0.001f * float(x) + 0.003f * float(y) + 0.25f * float(c); };
+  hider::DisplaySpec many{(dir / "many.tif").string(), "tiff", "rgba"};
+  many.colorQuantize = {0, 0, 0, 0.0f};
+  hider::DisplaySpec one{(dir / "one.tif").string(), "tiff", "rgba"};
+  one.colorQuantize = {0, 0, 0, 0.0f};
+  auto parallel = hider::CreateDisplay(many), serial = hider::CreateDisplay(one);
+  EXPECT_TRUE(parallel->ConcurrentWrites());
+  parallel->Open(frame);
+  serial->Open(frame);
+  std::atomic<int> next{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t)
+    threads.emplace_back([&] {
+      for (int b = next++; b < buckets; b = next++) parallel->WriteBucket(BlockOf(frame, b, value));
+    });
+  for (int b = 0; b < buckets; ++b) serial->WriteBucket(BlockOf(frame, b, value));
+  for (std::thread& t : threads) t.join();
+  parallel->Close();
+  serial->Close();
+  const ReadImage a = Read(many.name), b = Read(one.name);
+  ASSERT_EQ(a.spec.width, 128);
+  ASSERT_EQ(a.spec.height, 256);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  const char* name[4] = {"R", "G", "B", "A"};
+  for (int y = 0; y < 256; ++y)
+    for (int x = 0; x < 128; ++x)
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_EQ(a.At(x, y, name[c]), value(x, y, c)) << x << "," << y << "," << c;
+        ASSERT_EQ(b.At(x, y, name[c]), value(x, y, c)) << x << "," << y << "," << c;
+      }
+}
+
 }  // namespace
