@@ -38,6 +38,9 @@ constexpr double kFlatness = 0.01;
 constexpr double kDisplacedGrazing = 0.5;
 /// A level of a plan with at least this many pieces is measured in parallel.
 constexpr size_t kParallelMeasure = 32;
+/// The most micropolygons of a planned piece that blur dices coarser
+/// (motion blur, depth of field): PRMan's default grid size.
+constexpr double kBlurredGridSize = 256.0;
 /// Test grid of a part of a planned root (the root itself uses kTestRate).
 constexpr int kPieceTestRate = 4;
 /// The most micropolygons a plan's leaves still spanning the eye plane (a
@@ -677,6 +680,7 @@ std::shared_ptr<const RootDensity> Dicer::MeasureRoot(const Piece& piece, bool o
     }
   }
   const double shadingRate = ShadingRate(piece);
+  density->shadingRate = shadingRate;
   const double side = std::sqrt(shadingRate);
   // A blurred piece's silhouettes may stray as much farther as its
   // micropolygons' sides are longer (ShadingRate).
@@ -1036,10 +1040,17 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       const primitives::ParamRange& r = surface->Range();
       const double nu = count(d.rawU * (r.u1 - r.u0)), nv = count(d.rawV * (r.v1 - r.v0));
       // Halved while it asks for more than a grid, or while its rate
-      // varies so much across it that halving saves a good share.
+      // varies so much across it that halving saves a good share. A piece
+      // that blur dices coarser takes grids of at most kBlurredGridSize:
+      // its rate follows its least blur, which a large piece takes from
+      // its sharpest part (and its cost is the blur's samples, not the
+      // grid's fixed costs).
+      const double most = d.shadingRate > level[i].info->shadingRate
+                              ? std::min<double>(s_.gridSize, kBlurredGridSize)
+                              : double(s_.gridSize);
       const bool uneven = nu * nv >= kMinUnevenSplit && std::max(d.gainU, d.gainV) > kUnevenGain;
-      if ((nu * nv > s_.gridSize && std::max(nu, nv) >= 2.0) || uneven) {
-        const bool alongU = nu * nv > s_.gridSize ? nu >= nv : d.gainU >= d.gainV;
+      if ((nu * nv > most && std::max(nu, nv) >= 2.0) || uneven) {
+        const bool alongU = nu * nv > most ? nu >= nv : d.gainU >= d.gainV;
         halve[i] = 1;
         SplitParts(level[i], alongU ? primitives::SplitDirection::U : primitives::SplitDirection::V, false,
                    level[i].eyeSplits, halves[i]);

@@ -86,6 +86,8 @@ struct RootDensity {
   /// Of those, what the flatness alone asks (kFlatness in dicing.cpp).
   IntervalValues flatU, flatV;
   double turnsU = 0.0, turnsV = 0.0;
+  /// The shading rate it was measured at (Dicer::ShadingRate: raised by blur).
+  double shadingRate = 1.0;
 };
 
 /// Where a planned leaf lies on a side of its mesh face (the face across is

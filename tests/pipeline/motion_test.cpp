@@ -370,4 +370,21 @@ TEST(BlurredDicing, OutOfFocusAndMovingPrimitivesDiceCoarserAndCoverTheSame) {
   EXPECT_NEAR(blurred.AlphaSum(), sharp.AlphaSum(), 0.01 * sharp.AlphaSum());
 }
 
+TEST(BlurredDicing, APieceThatBlurDicesCoarserTakesGridsOfAtMostPRMansSize) {
+  // A square at depth 4 filling the view at ShadingRate 0.25: sharp, its
+  // grids hold up to the default gridsize (more than 256 micropolygons on
+  // average); out of focus (focused at 16: its rate is raised by its blur)
+  // each holds at most 256, so a large piece takes its rate from its own
+  // blur, not from a sharper part elsewhere in it.
+  const std::string square = "ShadingRate 0.25\nWorldBegin\nSurface \"constant\"\n"
+                             "Patch \"bilinear\" \"P\" [-4 -4 4  4 -4 4  -4 4 4  4 4 4]\nWorldEnd\n";
+  const Image sharp = Render(LensHeader("") + square);
+  const Image blurred = Render(LensHeader("DepthOfField 0.25 1 16\nGeometricApproximation \"focusfactor\" 0.02\n") + square);
+  ASSERT_GT(sharp.stats.grids, 0u);
+  ASSERT_GT(blurred.stats.grids, 0u);
+  EXPECT_GT(double(sharp.stats.micropolygons), 256.0 * double(sharp.stats.grids));
+  EXPECT_LE(double(blurred.stats.micropolygons), 256.0 * double(blurred.stats.grids));
+  EXPECT_LT(blurred.stats.micropolygons, sharp.stats.micropolygons);
+}
+
 }  // namespace
