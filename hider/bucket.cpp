@@ -49,6 +49,45 @@ inline int TieOrder(const float* a, bool aMatte, const float* b, bool bMatte, in
   return 0;
 }
 
+// For each pixel offset k = kk - margin (kk < span), the strata i of the
+// neighbour pixel that can hold a sample inside the filter's support along
+// one axis: stratum i spans [i / strata, (i + 1) / strata) of its pixel,
+// widened by 1e-3 for rounding; range[2 kk] > range[2 kk + 1] when none.
+void FilterReach(int span, int margin, int strata, float half, std::vector<int>& range) {
+  range.assign(std::size_t(span) * 2, 0);
+  for (int k = 0; k < span; ++k) {
+    // Neighbour pixel q = p + k - margin: its stratum i lies at offsets
+    // [k - margin - 0.5 + i / strata, k - margin - 0.5 + (i + 1) / strata) from p's centre.
+    int lo = strata, hi = -1;
+    for (int i = 0; i < strata; ++i) {
+      const double a = double(k - margin) - 0.5 + double(i) / strata, b = a + 1.0 / strata;
+      if (b >= -double(half) - 1e-3 && a < double(half) + 1e-3) {
+        lo = std::min(lo, i);
+        hi = std::max(hi, i);
+      }
+    }
+    range[std::size_t(2 * k)] = lo;
+    range[std::size_t(2 * k + 1)] = hi;
+  }
+}
+
+// The strata [*first, *last] along one axis of a bucket whose `count`
+// pixels have `margin` sample pixels either side (strata per pixel): those
+// some pixel's filter reaches, and every stratum of its own pixels.
+void LiveStrata(int count, int margin, int strata, float half, int* first, int* last) {
+  std::vector<int> reach;
+  FilterReach(2 * margin + 1, margin, strata, half, reach);
+  *first = margin * strata;
+  *last = (margin + count) * strata - 1;
+  for (int kk = 0; kk <= 2 * margin; ++kk) {
+    const int lo = reach[std::size_t(2 * kk)], hi = reach[std::size_t(2 * kk + 1)];
+    if (lo > hi) continue;
+    // Offset kk - margin from the first pixel (sample pixel kk) and from the last (count - 1 + kk).
+    *first = std::min(*first, kk * strata + lo);
+    *last = std::max(*last, (count - 1 + kk) * strata + hi);
+  }
+}
+
 }  // namespace
 
 bool Bucket::OpaqueTieWins(std::size_t s, const float* val, bool matte) const {
@@ -69,6 +108,21 @@ void Bucket::Reset(int bx, int by) {
   strataW_ = std::max(0, samplePixels_.Width()) * xs_;
   strataH_ = std::max(0, samplePixels_.Height()) * ys_;
   sampleCount_ = std::size_t(strataW_) * std::size_t(strataH_);
+  liveC0_ = liveR0_ = 0;
+  liveC1_ = strataW_ - 1;
+  liveR1_ = strataH_ - 1;
+  if (!pixels_.Empty() && strataW_ > 0 && strataH_ > 0) {
+    const PixelFilter& filter = frame_.Filter();
+    const int mx = pixels_.x0 - samplePixels_.x0, my = pixels_.y0 - samplePixels_.y0;
+    if (mx == filter.MarginX() && my == filter.MarginY()) {
+      LiveStrata(pixels_.Width(), mx, xs_, filter.HalfX(), &liveC0_, &liveC1_);
+      LiveStrata(pixels_.Height(), my, ys_, filter.HalfY(), &liveR0_, &liveR1_);
+      liveC0_ = std::max(liveC0_, 0);
+      liveR0_ = std::max(liveR0_, 0);
+      liveC1_ = std::min(liveC1_, strataW_ - 1);
+      liveR1_ = std::min(liveR1_, strataH_ - 1);
+    }
+  }
   // The samples wait for the first micropolygon or occlusion query: a
   // bucket nothing reaches never generates them.
   materialized_ = false;
@@ -308,10 +362,12 @@ void Bucket::InsertGrid(const ShadedGrid& grid) {
       // may lie left of / above the region (the offset is then <= 0 and
       // clamps to 0); its upper corner does not, so the offsets are >= 0
       // and truncation is floor.
-      const int c0 = ClampedIndex((double(xmin) - rx0) * fxs - padX, strataW_ - 1);
-      const int c1 = ClampedIndex((double(xmax) - rx0) * fxs + padX, strataW_ - 1);
-      const int r0 = ClampedIndex((double(ymin) - ry0) * fys - padY, strataH_ - 1);
-      const int r1 = ClampedIndex((double(ymax) - ry0) * fys + padY, strataH_ - 1);
+      // Only the strata the filter can weigh here (the rest of the margin
+      // is the neighbour's).
+      const int c0 = std::max(liveC0_, ClampedIndex((double(xmin) - rx0) * fxs - padX, strataW_ - 1));
+      const int c1 = std::min(liveC1_, ClampedIndex((double(xmax) - rx0) * fxs + padX, strataW_ - 1));
+      const int r0 = std::max(liveR0_, ClampedIndex((double(ymin) - ry0) * fys - padY, strataH_ - 1));
+      const int r1 = std::min(liveR1_, ClampedIndex((double(ymax) - ry0) * fys + padY, strataH_ - 1));
       if (c0 > c1 || r0 > r1) continue;
       // The strata range is taken in chunks of up to kChunk samples, row by
       // row. Per chunk: the samples inside the bound are gathered without
@@ -548,6 +604,10 @@ void Bucket::StrataRange(float xmin, float xmax, float ymin, float ymax, int* c0
                          int* r1) const {
   StrataRangeOf(float(samplePixels_.x0), float(samplePixels_.y0), xs_, ys_, strataW_, strataH_, xmin, xmax, ymin,
                 ymax, c0, c1, r0, r1);
+  *c0 = std::max(*c0, liveC0_);
+  *c1 = std::min(*c1, liveC1_);
+  *r0 = std::max(*r0, liveR0_);
+  *r1 = std::min(*r1, liveR1_);
 }
 
 bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) {
@@ -558,10 +618,12 @@ bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) {
   Materialize();
   // Strata whose sample may lie in the rectangle, one stratum wider on each
   // side (a sample may sit a rounding error across its stratum edge).
-  const int c0 = ClampedIndex(std::floor((double(x0) - rx0) * xs_) - 1.0, strataW_ - 1);
-  const int c1 = ClampedIndex(std::floor((double(x1) - rx0) * xs_) + 1.0, strataW_ - 1);
-  const int r0 = ClampedIndex(std::floor((double(y0) - ry0) * ys_) - 1.0, strataH_ - 1);
-  const int r1 = ClampedIndex(std::floor((double(y1) - ry0) * ys_) + 1.0, strataH_ - 1);
+  // Only the strata this bucket hides (the rest of the margin stays empty).
+  const int c0 = std::max(liveC0_, ClampedIndex(std::floor((double(x0) - rx0) * xs_) - 1.0, strataW_ - 1));
+  const int c1 = std::min(liveC1_, ClampedIndex(std::floor((double(x1) - rx0) * xs_) + 1.0, strataW_ - 1));
+  const int r0 = std::max(liveR0_, ClampedIndex(std::floor((double(y0) - ry0) * ys_) - 1.0, strataH_ - 1));
+  const int r1 = std::min(liveR1_, ClampedIndex(std::floor((double(y1) - ry0) * ys_) + 1.0, strataH_ - 1));
+  if (c0 > c1 || r0 > r1) return true;
   // Four samples at a time (the arrays hold kSamplePad floats past the
   // last sample; lanes past the row's range are off): a sample inside the
   // rectangle whose opaque depth is not strictly nearer than zmin answers.
@@ -694,25 +756,8 @@ void Bucket::Resolve(PixelBlock& block) {
   // pixel, widened by 1e-3 for rounding. Outside that range every sample
   // fails the support test (its weight is 0 and adds nothing), so a pixel
   // visits only its footprint's samples.
-  auto reach = [](int span, int margin, int strata, float half, std::vector<int>& range) {
-    range.assign(std::size_t(span) * 2, 0);
-    for (int k = 0; k < span; ++k) {
-      // Neighbour pixel q = p + k - margin: its stratum i lies at offsets
-      // [k - margin - 0.5 + i / strata, k - margin - 0.5 + (i + 1) / strata) from p's centre.
-      int lo = strata, hi = -1;
-      for (int i = 0; i < strata; ++i) {
-        const double a = double(k - margin) - 0.5 + double(i) / strata, b = a + 1.0 / strata;
-        if (b >= -double(half) - 1e-3 && a < double(half) + 1e-3) {
-          lo = std::min(lo, i);
-          hi = std::max(hi, i);
-        }
-      }
-      range[std::size_t(2 * k)] = lo;
-      range[std::size_t(2 * k + 1)] = hi;
-    }
-  };
-  reach(spanX, mx, xs_, hx, reachX_);
-  reach(spanY, my, ys_, hy, reachY_);
+  FilterReach(spanX, mx, xs_, hx, reachX_);
+  FilterReach(spanY, my, ys_, hy, reachY_);
   const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
   // The footprint from this bucket's samples: a strata column (row) at
   // either end of an offset's range is dropped when, in every pixel that

@@ -198,6 +198,11 @@ class Bucket {
   PixelRect pixels_, samplePixels_;
   int xs_ = 1, ys_ = 1;
   int strataW_ = 0, strataH_ = 0;  // samples across / down the sample region
+  // The strata columns [liveC0_, liveC1_] and rows [liveR0_, liveR1_] whose
+  // samples the filter can weigh for this bucket's pixels (Reset): the
+  // margin's others are hidden by the neighbour that owns them, never
+  // here (InsertGrid, InsertPoints, Occluded); Resolve reads none of them.
+  int liveC0_ = 0, liveC1_ = -1, liveR0_ = 0, liveR1_ = -1;
   int stride_ = 6;                 // floats per stored point: Ci Oi aovs
   std::size_t sampleCount_ = 0;
   std::vector<float> sampleX_, sampleY_;  // sampleCount_ samples, then padding

@@ -211,8 +211,9 @@ TEST(ResolveExact, FootprintFromTheSamplesMatchesThePlainSum) {
       }
 }
 
-// Occluded against its definition: every sample of the bucket inside the
-// rectangle holds an opaque point strictly nearer than zmin. Depths per
+// Occluded against its definition: every sample the bucket hides (those
+// its filter can weigh for its own pixels) inside the rectangle holds an
+// opaque point strictly nearer than zmin. Depths per
 // covered pixel from the scene; rectangles whose samples include one on a
 // pixel edge (whose owner is the coverage tests' business) are left out.
 TEST(ResolveExact, OccludedIsThePlainScanOfTheSamples) {
@@ -244,10 +245,21 @@ TEST(ResolveExact, OccludedIsThePlainScanOfTheSamples) {
           const float zmin = u(6) < 0.2f ? 1e30f : 1.0f + 0.01f * float(int(u(7) * 90.0f));
           bool want = true, onEdge = false;
           if (!(x1 >= x0) || !(y1 >= y0)) want = false;
+          // The bucket hides only the samples the filter can weigh for its
+          // own pixels: a stratum [a, a + 1 / n) within the half width (1)
+          // of one of their centres, or inside one of them; the rest of the
+          // margin is its neighbours'.
+          const hider::PixelRect own = frame.BucketPixels(bx, by);
+          auto live = [&](int p, int i, int lo, int hi) {
+            const double a = double(p) + double(i) / samples, b = a + 1.0 / samples;
+            return (p >= lo && p < hi) || (b >= double(lo) + 0.5 - 1.0 - 1e-3 && a < double(hi) - 0.5 + 1.0 + 1e-3);
+          };
           for (int py = sp.y0; py < sp.y1 && want; ++py)
             for (int px = sp.x0; px < sp.x1 && want; ++px) {
               frame.Sampler().GeneratePositions(px, py, ps.data());
-              for (const hider::PixelSample& s : ps) {
+              for (int k = 0; k < samples * samples; ++k) {
+                const hider::PixelSample& s = ps[std::size_t(k)];
+                if (!live(px, k % samples, own.x0, own.x1) || !live(py, k / samples, own.y0, own.y1)) continue;
                 if (s.x < x0 || s.x > x1 || s.y < y0 || s.y > y1) continue;
                 if (s.x == std::floor(s.x) || s.y == std::floor(s.y)) onEdge = true;
                 const float z = sc.depth[std::size_t(sc.Index(px, py))];
