@@ -71,20 +71,20 @@ void FilterReach(int span, int margin, int strata, float half, std::vector<int>&
   }
 }
 
-// The strata [*first, *last] along one axis of a bucket whose `count`
-// pixels have `margin` sample pixels either side (strata per pixel): those
-// some pixel's filter reaches, and every stratum of its own pixels.
-void LiveStrata(int count, int margin, int strata, float half, int* first, int* last) {
-  std::vector<int> reach;
-  FilterReach(2 * margin + 1, margin, strata, half, reach);
-  *first = margin * strata;
-  *last = (margin + count) * strata - 1;
+// Along one axis, the strata at each end of a bucket's sample region that
+// no pixel of the bucket can weigh (reach: FilterReach's ranges, `margin`
+// sample pixels either side, `strata` per pixel): *lead at the start and
+// *trail at the end. Neither reaches into the bucket's own pixels, and
+// neither depends on how many pixels the bucket has.
+void MarginTrim(const std::vector<int>& reach, int margin, int strata, int* lead, int* trail) {
+  *lead = *trail = margin * strata;
   for (int kk = 0; kk <= 2 * margin; ++kk) {
     const int lo = reach[std::size_t(2 * kk)], hi = reach[std::size_t(2 * kk + 1)];
     if (lo > hi) continue;
-    // Offset kk - margin from the first pixel (sample pixel kk) and from the last (count - 1 + kk).
-    *first = std::min(*first, kk * strata + lo);
-    *last = std::max(*last, (count - 1 + kk) * strata + hi);
+    // Offset kk - margin: from the first pixel it reads sample pixel kk,
+    // from the last the (2 margin - kk)-th pixel before the region's end.
+    *lead = std::min(*lead, kk * strata + lo);
+    *trail = std::min(*trail, (2 * margin - kk) * strata + strata - 1 - hi);
   }
 }
 
@@ -98,6 +98,11 @@ Bucket::Bucket(const Frame& frame) : frame_(frame) {
   xs_ = frame.Sampler().XSamples();
   ys_ = frame.Sampler().YSamples();
   stride_ = 6 + frame.AovComponents();
+  const PixelFilter& filter = frame.Filter();
+  FilterReach(2 * filter.MarginX() + 1, filter.MarginX(), xs_, filter.HalfX(), filterReachX_);
+  FilterReach(2 * filter.MarginY() + 1, filter.MarginY(), ys_, filter.HalfY(), filterReachY_);
+  MarginTrim(filterReachX_, filter.MarginX(), xs_, &trimX0_, &trimX1_);
+  MarginTrim(filterReachY_, filter.MarginY(), ys_, &trimY0_, &trimY1_);
 }
 
 void Bucket::Reset(int bx, int by) {
@@ -108,21 +113,11 @@ void Bucket::Reset(int bx, int by) {
   strataW_ = std::max(0, samplePixels_.Width()) * xs_;
   strataH_ = std::max(0, samplePixels_.Height()) * ys_;
   sampleCount_ = std::size_t(strataW_) * std::size_t(strataH_);
-  liveC0_ = liveR0_ = 0;
-  liveC1_ = strataW_ - 1;
-  liveR1_ = strataH_ - 1;
-  if (!pixels_.Empty() && strataW_ > 0 && strataH_ > 0) {
-    const PixelFilter& filter = frame_.Filter();
-    const int mx = pixels_.x0 - samplePixels_.x0, my = pixels_.y0 - samplePixels_.y0;
-    if (mx == filter.MarginX() && my == filter.MarginY()) {
-      LiveStrata(pixels_.Width(), mx, xs_, filter.HalfX(), &liveC0_, &liveC1_);
-      LiveStrata(pixels_.Height(), my, ys_, filter.HalfY(), &liveR0_, &liveR1_);
-      liveC0_ = std::max(liveC0_, 0);
-      liveR0_ = std::max(liveR0_, 0);
-      liveC1_ = std::min(liveC1_, strataW_ - 1);
-      liveR1_ = std::min(liveR1_, strataH_ - 1);
-    }
-  }
+  // (The sample region is the pixels and the filter margin, BucketSamplePixels.)
+  liveC0_ = trimX0_;
+  liveC1_ = strataW_ - 1 - trimX1_;
+  liveR0_ = trimY0_;
+  liveR1_ = strataH_ - 1 - trimY1_;
   // The samples wait for the first micropolygon or occlusion query: a
   // bucket nothing reaches never generates them.
   materialized_ = false;
@@ -756,8 +751,8 @@ void Bucket::Resolve(PixelBlock& block) {
   // pixel, widened by 1e-3 for rounding. Outside that range every sample
   // fails the support test (its weight is 0 and adds nothing), so a pixel
   // visits only its footprint's samples.
-  FilterReach(spanX, mx, xs_, hx, reachX_);
-  FilterReach(spanY, my, ys_, hy, reachY_);
+  reachX_ = filterReachX_;  // (tightened below, for this bucket's samples)
+  reachY_ = filterReachY_;
   const int sampleW = samplePixels_.Width(), sampleH = samplePixels_.Height();
   // The footprint from this bucket's samples: a strata column (row) at
   // either end of an offset's range is dropped when, in every pixel that

@@ -203,6 +203,11 @@ class Bucket {
   // margin's others are hidden by the neighbour that owns them, never
   // here (InsertGrid, InsertPoints, Occluded); Resolve reads none of them.
   int liveC0_ = 0, liveC1_ = -1, liveR0_ = 0, liveR1_ = -1;
+  // Per frame: the filter's reach per pixel offset (FilterReach in
+  // bucket.cpp, as reachX_ before Resolve tightens it), and the strata at
+  // each end of the margin no pixel of a bucket weighs.
+  std::vector<int> filterReachX_, filterReachY_;
+  int trimX0_ = 0, trimX1_ = 0, trimY0_ = 0, trimY1_ = 0;
   int stride_ = 6;                 // floats per stored point: Ci Oi aovs
   std::size_t sampleCount_ = 0;
   std::vector<float> sampleX_, sampleY_;  // sampleCount_ samples, then padding

@@ -400,7 +400,7 @@ class BufferedDisplay final : public Display {
     std::vector<float> strip;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      StripRow(r0);
+      StripRow(r0);  // a buffer for a strip no bucket reached (Close)
       strip.swap(strips_[std::size_t(s)]);
       // A reused buffer holds an earlier strip's pixels: those no bucket
       // wrote here (none, in a finished render) are cleared.

@@ -63,12 +63,13 @@ class TiffWriter {
   int RowsOf(int s) const;
   /// Bytes of one row (width x channels values of the header's type).
   std::size_t RowBytes() const { return rowBytes_; }
-  /// Encodes strip s from rows (RowsOf(s) x RowBytes() bytes; not changed).
+  /// Encodes strip s from rows (RowsOf(s) x RowBytes() bytes; not changed)
+  /// and writes it: EncodeStrip, then WriteEncoded.
   bool WriteStrip(int s, const void* rows, std::string* error);
   /// The same in two steps, so that strips are compressed in parallel:
   /// EncodeStrip makes strip s's bytes from rows into *out (any thread,
-  /// several at once, while the file is open); WriteEncoded writes them as
-  /// strip s (one thread at a time). The file is the one WriteStrip makes.
+  /// several at once, while the file is open; rows not changed);
+  /// WriteEncoded writes them as strip s (one thread at a time).
   bool EncodeStrip(int s, const void* rows, std::vector<unsigned char>* out, std::string* error) const;
   bool WriteEncoded(int s, const std::vector<unsigned char>& bytes, std::string* error);
   /// Finishes the file; false with *error set when it cannot.
@@ -80,8 +81,7 @@ class TiffWriter {
   std::string reason_;  // the library's first error (its handler writes it)
   int height_ = 0;
   std::size_t rowBytes_ = 0;
-  std::vector<unsigned char> strip_;  // libtiff's predictors encode in place: a copy
-  ImageFile header_;                  // the tags, for EncodeStrip
+  ImageFile header_;  // the tags, for EncodeStrip
 };
 
 /// Writes image as a PNG file at path; false with *error set when it cannot

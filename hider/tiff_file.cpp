@@ -181,12 +181,8 @@ int TiffWriter::RowsOf(int s) const {
 }
 
 bool TiffWriter::WriteStrip(int s, const void* rows, std::string* error) {
-  if (!tif_ || s < 0 || s >= Strips()) return Fail("no such strip", error);
-  const auto* bytes = static_cast<const unsigned char*>(rows);
-  strip_.assign(bytes, bytes + std::size_t(RowsOf(s)) * rowBytes_);
-  if (TIFFWriteEncodedStrip(tif_, uint32_t(s), strip_.data(), tmsize_t(strip_.size())) < 0)
-    return Fail("cannot write the file", error);
-  return true;
+  std::vector<unsigned char> bytes;
+  return EncodeStrip(s, rows, &bytes, error) && WriteEncoded(s, bytes, error);
 }
 
 bool TiffWriter::EncodeStrip(int s, const void* rows, std::vector<unsigned char>* out, std::string* error) const {
