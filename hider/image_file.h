@@ -20,6 +20,8 @@
 //       PNG requires; the origin in an oFFs chunk; no full size.
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -52,7 +54,7 @@ bool WriteTiff(const std::string& path, const ImageFile& image, std::string* err
 class TiffWriter {
  public:
   static constexpr int kRowsPerStrip = 32;
-  TiffWriter() = default;
+  TiffWriter();
   TiffWriter(const TiffWriter&) = delete;
   TiffWriter& operator=(const TiffWriter&) = delete;
   ~TiffWriter();
@@ -69,15 +71,21 @@ class TiffWriter {
   /// The same in two steps, so that strips are compressed in parallel:
   /// EncodeStrip makes strip s's bytes from rows into *out (any thread,
   /// several at once, while the file is open; rows not changed);
-  /// WriteEncoded writes them as strip s (one thread at a time).
+  /// WriteEncoded writes them as strip s (one thread at a time). Each
+  /// EncodeStrip takes an idle encoder (a one-strip file in memory with
+  /// its codec's state and buffers) and gives it back: a file's strips
+  /// reuse the memory of as many encoders as ran at once.
   bool EncodeStrip(int s, const void* rows, std::vector<unsigned char>* out, std::string* error) const;
   bool WriteEncoded(int s, const std::vector<unsigned char>& bytes, std::string* error);
   /// Finishes the file; false with *error set when it cannot.
   bool Close(std::string* error);
 
  private:
+  struct StripEncoder;  // tiff_file.cpp
   bool Fail(const char* what, std::string* error);
   struct tiff* tif_ = nullptr;
+  mutable std::mutex encodersMutex_;
+  mutable std::vector<std::unique_ptr<StripEncoder>> encoders_;  // idle, for the next strips
   std::string reason_;  // the library's first error (its handler writes it)
   int height_ = 0;
   std::size_t rowBytes_ = 0;

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "hider/image_file.h"
@@ -147,6 +149,30 @@ void MemoryUnmap(thandle_t, void*, toff_t) {}
 
 }  // namespace
 
+// A one-strip file in memory with the file's tags, which encodes strip
+// after strip: libtiff's own predictor and codec make the bytes, which are
+// the strip's bytes in the file. Each encoding rewrites the file's one strip
+// (libtiff writes it again in place, or at the end of the file, which is
+// cut back to its header first), so the codec's state, libtiff's buffers
+// and the copy the predictor works on are allocated, and their pages
+// touched, once per encoder rather than once per strip.
+struct TiffWriter::StripEncoder {
+  MemoryFile memory;
+  struct tiff* tif = nullptr;
+  int rows = 0;                     // the strip height its tags say
+  std::size_t headerBytes = 0;      // the file before any strip
+  std::string reason;               // libtiff's first error
+  std::vector<unsigned char> copy;  // the rows, which the predictor changes in place
+  StripEncoder() = default;
+  StripEncoder(const StripEncoder&) = delete;
+  StripEncoder& operator=(const StripEncoder&) = delete;
+  ~StripEncoder() {
+    if (tif) TIFFCleanup(tif);  // the strips' bytes were all it was for
+  }
+};
+
+TiffWriter::TiffWriter() = default;
+
 TiffWriter::~TiffWriter() {
   if (tif_) TIFFClose(tif_);
 }
@@ -190,26 +216,44 @@ bool TiffWriter::EncodeStrip(int s, const void* rows, std::vector<unsigned char>
     if (error) *error = "no such strip";
     return false;
   }
-  // A file of this one strip, in memory, with the file's tags: libtiff's
-  // own predictor and codec make its bytes, which are the strip's bytes in
-  // the file (each strip is encoded on its own).
-  std::string reason;
-  MemoryFile memory;
-  memory.bytes.reserve(std::size_t(RowsOf(s)) * rowBytes_ + 4096);  // a strip compresses to less, or little more
-  TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
-  TIFFOpenOptionsSetErrorHandlerExtR(options, KeepError, &reason);
-  TIFFOpenOptionsSetWarningHandlerExtR(options, DropWarning, nullptr);
-  TIFF* tif = TIFFClientOpenExt("strip", "w", &memory, MemoryRead, MemoryWrite, MemorySeek, MemoryClose,
-                                MemorySize, MemoryMap, MemoryUnmap, options);
-  TIFFOpenOptionsFree(options);
-  ImageFile one = header_;
-  one.height = RowsOf(s);
-  one.fullWidth = one.width;
-  one.fullHeight = one.height;
-  one.x = one.y = 0;
+  const int height = RowsOf(s);
+  std::unique_ptr<StripEncoder> encoder;
+  {
+    std::lock_guard<std::mutex> lock(encodersMutex_);
+    for (std::size_t k = 0; k < encoders_.size(); ++k)
+      if (encoders_[k]->rows == height) {
+        encoder = std::move(encoders_[k]);
+        encoders_.erase(encoders_.begin() + std::ptrdiff_t(k));
+        break;
+      }
+  }
+  if (!encoder) {
+    encoder = std::make_unique<StripEncoder>();
+    encoder->rows = height;
+    TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
+    TIFFOpenOptionsSetErrorHandlerExtR(options, KeepError, &encoder->reason);
+    TIFFOpenOptionsSetWarningHandlerExtR(options, DropWarning, nullptr);
+    encoder->tif = TIFFClientOpenExt("strip", "w", &encoder->memory, MemoryRead, MemoryWrite, MemorySeek,
+                                     MemoryClose, MemorySize, MemoryMap, MemoryUnmap, options);
+    TIFFOpenOptionsFree(options);
+    ImageFile one = header_;
+    one.height = height;
+    one.fullWidth = one.width;
+    one.fullHeight = one.height;
+    one.x = one.y = 0;
+    if (!encoder->tif || !SetTags(encoder->tif, one)) {
+      if (error) *error = encoder->reason.empty() ? std::string("cannot encode the file") : encoder->reason;
+      return false;
+    }
+    encoder->headerBytes = encoder->memory.bytes.size();
+  }
+  MemoryFile& memory = encoder->memory;
+  memory.bytes.resize(encoder->headerBytes);  // the last strip's bytes are taken
+  memory.at = memory.bytes.size();
   const auto* bytes = static_cast<const unsigned char*>(rows);
-  std::vector<unsigned char> copy(bytes, bytes + std::size_t(RowsOf(s)) * rowBytes_);  // encoded in place
-  bool ok = tif && SetTags(tif, one) && TIFFWriteEncodedStrip(tif, 0, copy.data(), tmsize_t(copy.size())) >= 0;
+  encoder->copy.assign(bytes, bytes + std::size_t(height) * rowBytes_);
+  TIFF* tif = encoder->tif;
+  bool ok = TIFFWriteEncodedStrip(tif, 0, encoder->copy.data(), tmsize_t(encoder->copy.size())) >= 0;
   if (ok) {
     const uint64_t offset = TIFFGetStrileOffset(tif, 0), count = TIFFGetStrileByteCount(tif, 0);
     ok = offset <= memory.bytes.size() && count <= memory.bytes.size() - offset;
@@ -217,9 +261,14 @@ bool TiffWriter::EncodeStrip(int s, const void* rows, std::vector<unsigned char>
       out->assign(memory.bytes.begin() + std::ptrdiff_t(offset),
                   memory.bytes.begin() + std::ptrdiff_t(offset + count));
   }
-  if (tif) TIFFCleanup(tif);  // the strip's bytes were all it was for
-  if (!ok && error) *error = reason.empty() ? std::string("cannot encode the file") : reason;
-  return ok;
+  if (!ok) {
+    // A failed encoder is not reused.
+    if (error) *error = encoder->reason.empty() ? std::string("cannot encode the file") : encoder->reason;
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(encodersMutex_);
+  encoders_.push_back(std::move(encoder));
+  return true;
 }
 
 bool TiffWriter::WriteEncoded(int s, const std::vector<unsigned char>& bytes, std::string* error) {
@@ -231,6 +280,10 @@ bool TiffWriter::WriteEncoded(int s, const std::vector<unsigned char>& bytes, st
 
 bool TiffWriter::Close(std::string* error) {
   if (!tif_) return Fail("not open", error);
+  {
+    std::lock_guard<std::mutex> lock(encodersMutex_);
+    encoders_.clear();
+  }
   const bool ok = TIFFFlush(tif_) != 0;
   TIFFClose(tif_);
   tif_ = nullptr;

@@ -16,7 +16,7 @@ size_t StringSource::Read(char* dst, size_t size) {
   return n;
 }
 
-FileSource::FileSource(const std::string& path) : input_(1 << 18) {
+FileSource::FileSource(const std::string& path) {
   if (path == "-") {
     fd_ = 0;
   } else {
@@ -51,9 +51,9 @@ FileSource::~FileSource() {
 bool FileSource::FillInput() {
   if (rawEof_) return false;
   if (inputPos_ > 0 && inputPos_ == inputEnd_) inputPos_ = inputEnd_ = 0;
-  if (inputEnd_ == input_.size()) return true;
+  if (inputEnd_ == kInputSize) return true;
   for (;;) {
-    ssize_t n = ::read(fd_, input_.data() + inputEnd_, input_.size() - inputEnd_);
+    ssize_t n = ::read(fd_, input_.get() + inputEnd_, kInputSize - inputEnd_);
     if (n > 0) {
       inputEnd_ += static_cast<size_t>(n);
       return true;
@@ -70,7 +70,7 @@ size_t FileSource::ReadRaw(char* dst, size_t size) {
   while (total < size) {
     if (inputPos_ < inputEnd_) {
       size_t n = std::min(size - total, inputEnd_ - inputPos_);
-      std::memcpy(dst + total, input_.data() + inputPos_, n);
+      std::memcpy(dst + total, input_.get() + inputPos_, n);
       inputPos_ += n;
       total += n;
       continue;
@@ -98,7 +98,7 @@ size_t FileSource::Inflate(char* dst, size_t size) {
       streamEnded_ = true;
       break;
     }
-    zs_.next_in = input_.data() + inputPos_;
+    zs_.next_in = input_.get() + inputPos_;
     zs_.avail_in = static_cast<uInt>(inputEnd_ - inputPos_);
     zs_.next_out = reinterpret_cast<Bytef*>(dst + total);
     zs_.avail_out = static_cast<uInt>(std::min<size_t>(size - total, 1u << 30));

@@ -5,6 +5,7 @@
 #include <zlib.h>
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,7 +64,10 @@ class FileSource : public ByteSource {
   bool gzip_ = false;
   bool rawEof_ = false;
   bool streamEnded_ = false;
-  std::vector<unsigned char> input_;  // raw bytes not yet consumed
+  // Raw bytes not yet consumed. Left uninitialised: a short RIB touches
+  // only the pages it reads into (each page first touched costs a fault).
+  static constexpr size_t kInputSize = size_t(1) << 18;
+  std::unique_ptr<unsigned char[]> input_{new unsigned char[kInputSize]};
   size_t inputPos_ = 0;
   size_t inputEnd_ = 0;
   z_stream zs_{};

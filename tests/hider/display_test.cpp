@@ -18,6 +18,8 @@
 #include <thread>
 
 #include "hider/hider.h"
+#include "hider/image_file.h"
+#include "hider/sampler.h"
 #include "tests/hider/image_files.h"
 #include "tests/hider/test_scenes.h"
 
@@ -634,6 +636,59 @@ TEST(Display, TiffStripsCompressInParallelFromSeveralThreads) {
         ASSERT_EQ(a.At(x, y, name[c]), value(x, y, c)) << x << "," << y << "," << c;
         ASSERT_EQ(b.At(x, y, name[c]), value(x, y, c)) << x << "," << y << "," << c;
       }
+}
+
+// A TiffWriter reuses its strip encoders: one encodes strip after strip,
+// each time rewriting its one-strip file in memory, in place when the new
+// strip compresses to no more than the last and at the end when to more.
+// Strips of zeros (a few bytes) and of noise (about their raw size), in
+// both orders, and a short last strip (70 rows: 32, 32 and 6) read back
+// exactly.
+TEST(Display, TiffStripEncodersAreReusedWhateverTheStripsCompressTo) {
+  const ScopedDir scoped("tiff_encoders");
+  const int width = 40, height = 70, channels = 4;
+  auto noise = [](int x, int y, int c) {
+    return hider::UnitFloat(hider::HashPixel(x, y, std::uint32_t(c), 7)) * 1000.0f - 500.0f;
+  };
+  for (int order = 0; order < 2; ++order) {
+    // order 0: zeros, then noise; order 1: noise, then zeros.
+    auto value = [&](int x, int y, int c) {
+      const bool noisy = (y / hider::TiffWriter::kRowsPerStrip == 1) == (order == 0);
+      return noisy ? noise(x, y, c) : 0.0f;
+    };
+    hider::ImageFile header;
+    header.width = header.fullWidth = width;
+    header.height = header.fullHeight = height;
+    header.channels = channels;
+    header.alphaChannel = 3;
+    const std::string path = (scoped.path / ("order" + std::to_string(order) + ".tif")).string();
+    hider::TiffWriter writer;
+    std::string error;
+    ASSERT_TRUE(writer.Open(path, header, &error)) << error;
+    ASSERT_EQ(writer.Strips(), 3);
+    ASSERT_EQ(writer.RowsOf(2), 6);
+    std::vector<std::vector<unsigned char>> encoded(3);
+    // Strip 0, then 1 (the same encoder: both 32 rows), then the short one.
+    for (int s = 0; s < 3; ++s) {
+      std::vector<float> rows;
+      for (int y = s * 32; y < s * 32 + writer.RowsOf(s); ++y)
+        for (int x = 0; x < width; ++x)
+          for (int c = 0; c < channels; ++c) rows.push_back(value(x, y, c));
+      ASSERT_TRUE(writer.EncodeStrip(s, rows.data(), &encoded[std::size_t(s)], &error)) << error;
+    }
+    const std::size_t zeros = encoded[order == 0 ? 0 : 1].size(), noisy = encoded[order == 0 ? 1 : 0].size();
+    EXPECT_LT(zeros * 10, noisy);  // the two paths of a rewrite were both taken
+    for (int s = 2; s >= 0; --s) ASSERT_TRUE(writer.WriteEncoded(s, encoded[std::size_t(s)], &error)) << error;
+    ASSERT_TRUE(writer.Close(&error)) << error;
+    const ReadImage image = Read(path);
+    ASSERT_EQ(image.spec.width, width);
+    ASSERT_EQ(image.spec.height, height);
+    const char* name[4] = {"R", "G", "B", "A"};
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        for (int c = 0; c < channels; ++c)
+          ASSERT_EQ(image.At(x, y, name[c]), value(x, y, c)) << order << ": " << x << "," << y << "," << c;
+  }
 }
 
 }  // namespace
