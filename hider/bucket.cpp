@@ -134,8 +134,13 @@ void Bucket::Materialize() {
   if (materialized_) return;
   materialized_ = true;
   const std::size_t n = sampleCount_;
-  sampleX_.assign(n + kSamplePad, 0.0f);
-  sampleY_.assign(n + kSamplePad, 0.0f);
+  // Every sample's position is written below; only the padding is set
+  // here (a reused bucket's arrays are not cleared first: a page or a cache
+  // line written twice per bucket is a cost the size of the bucket).
+  sampleX_.resize(n + kSamplePad);
+  sampleY_.resize(n + kSamplePad);
+  std::fill(sampleX_.begin() + std::ptrdiff_t(n), sampleX_.end(), 0.0f);
+  std::fill(sampleY_.begin() + std::ptrdiff_t(n), sampleY_.end(), 0.0f);
   for (int py = samplePixels_.y0; py < samplePixels_.y1; ++py) {
     for (int px = samplePixels_.x0; px < samplePixels_.x1; ++px) {
       // No motion blur or depth of field here: positions only.
@@ -641,8 +646,9 @@ void Bucket::ResolveSamples() {
   const std::size_t n = sampleCount_;
   const int aovComps = frame_.AovComponents();
   const int os = 4 + aovComps;
-  sampleOut_.assign(n * std::size_t(os), 0.0f);
-  sampleDepth_.assign(n, kInfinity);
+  // Each sample's values and depth are written below, once.
+  sampleOut_.resize(n * std::size_t(os));
+  sampleDepth_.resize(n);
   const float* thr = frame_.Options().opacityThreshold;
   struct Entry {
     float z;
@@ -656,7 +662,10 @@ void Bucket::ResolveSamples() {
     if (!anyTransparent_ || listHead_[s] < 0) {
       // Fast path: only the nearest opaque point (or nothing).
       sampleDepth_[s] = oz;
-      if (oz == kInfinity) continue;
+      if (oz == kInfinity) {
+        std::fill(out, out + os, 0.0f);
+        continue;
+      }
       const float* d = &opaqueData_[s * std::size_t(stride_)];
       out[0] = d[0];
       out[1] = d[1];
@@ -679,6 +688,7 @@ void Bucket::ResolveSamples() {
     });
     float trans[3] = {1, 1, 1}, color[3] = {0, 0, 0}, alpha[3] = {0, 0, 0};
     float* aov = out + 4;
+    std::fill(aov, aov + aovComps, 0.0f);
     auto composite = [&](const float* d, bool matte) {
       float weight = 0;
       for (int c = 0; c < 3; ++c) {
