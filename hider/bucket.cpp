@@ -150,6 +150,8 @@ void Bucket::Materialize() {
     }
   }
   opaqueZ_.assign(n + kSamplePad, kInfinity);
+  pixelFarZ_.assign(std::size_t(std::max(0, samplePixels_.Width())) * std::size_t(std::max(0, samplePixels_.Height())),
+                    kInfinity);
   // Read only where opaqueZ_ is finite, i.e. after a write.
   opaqueData_.resize(n * std::size_t(stride_));
   opaqueMatte_.assign(n, 0);
@@ -628,15 +630,58 @@ bool Bucket::Occluded(float x0, float y0, float x1, float y1, float zmin) {
   // last sample; lanes past the row's range are off): a sample inside the
   // rectangle whose opaque depth is not strictly nearer than zmin answers.
   const Int4 lane = {0, 1, 2, 3};
-  for (int r = r0; r <= r1; ++r) {
-    const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
-    for (int c = 0; c <= c1 - c0; c += 4) {
+  auto open = [&](int r, int ca, int cb) {  // strata row r, columns [ca, cb]
+    const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(ca);
+    for (int c = 0; c <= cb - ca; c += 4) {
       Float4 sx, sy, oz;
       std::memcpy(&sx, &sampleX_[s0 + std::size_t(c)], sizeof sx);
       std::memcpy(&sy, &sampleY_[s0 + std::size_t(c)], sizeof sy);
       std::memcpy(&oz, &opaqueZ_[s0 + std::size_t(c)], sizeof oz);
-      const Int4 open = (lane <= (c1 - c0 - c)) & ~((sx < x0) | (sx > x1) | (sy < y0) | (sy > y1)) & ~(oz < zmin);
-      if ((open[0] | open[1] | open[2] | open[3]) != 0) return false;
+      const Int4 in = (lane <= (cb - ca - c)) & ~((sx < x0) | (sx > x1) | (sy < y0) | (sy > y1)) & ~(oz < zmin);
+      if ((in[0] | in[1] | in[2] | in[3]) != 0) return true;
+    }
+    return false;
+  };
+  if (!occlusionBounds_) {
+    for (int r = r0; r <= r1; ++r)
+      if (open(r, c0, c1)) return false;
+    return true;
+  }
+  // Per sample pixel: one whose square lies inside the rectangle has all
+  // its samples inside, and is answered by its bound when that is nearer
+  // than zmin, else by its farthest opaque depth (found once, kept as its
+  // bound). The others' samples are tested one by one, as above.
+  const int pc0 = c0 / xs_, pc1 = c1 / xs_, pr0 = r0 / ys_, pr1 = r1 / ys_;
+  const int sampleW = samplePixels_.Width();
+  for (int pr = pr0; pr <= pr1; ++pr) {
+    // The pixel row's strata rows within the range.
+    const int ra = std::max(r0, pr * ys_), rb = std::min(r1, pr * ys_ + ys_ - 1);
+    const float py = float(samplePixels_.y0 + pr);
+    const bool rowInside = py >= y0 && py + 1.0f <= y1;
+    for (int pc = pc0; pc <= pc1; ++pc) {
+      const int ca = std::max(c0, pc * xs_), cb = std::min(c1, pc * xs_ + xs_ - 1);
+      const float px = float(samplePixels_.x0 + pc);
+      if (rowInside && px >= x0 && px + 1.0f <= x1) {
+        // Inside: the range holds the pixel's live strata (it is the
+        // rectangle's, one stratum wider, clamped to the live ones).
+        float& bound = pixelFarZ_[std::size_t(pr) * std::size_t(sampleW) + std::size_t(pc)];
+        if (bound < zmin) continue;
+        Float4 far4 = {-kInfinity, -kInfinity, -kInfinity, -kInfinity};
+        for (int r = ra; r <= rb; ++r) {
+          const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(ca);
+          for (int c = 0; c <= cb - ca; c += 4) {
+            Float4 oz;
+            std::memcpy(&oz, &opaqueZ_[s0 + std::size_t(c)], sizeof oz);
+            const Int4 in = lane <= (cb - ca - c);
+            far4 = in ? (oz > far4 ? oz : far4) : far4;
+          }
+        }
+        bound = std::max(std::max(far4[0], far4[1]), std::max(far4[2], far4[3]));
+        if (!(bound < zmin)) return false;
+        continue;
+      }
+      for (int r = ra; r <= rb; ++r)
+        if (open(r, ca, cb)) return false;
     }
   }
   return true;

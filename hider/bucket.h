@@ -138,6 +138,10 @@ class Bucket {
   bool Occluded(float x0, float y0, float x1, float y1, float zmin);
   /// Filters the samples into the bucket's output pixels (block is resized).
   void Resolve(PixelBlock& block);
+  /// Occluded answers from per-pixel bounds where it can (the default), or
+  /// scans every sample (off): the same answers either way (a reference for
+  /// tests and benchmarks).
+  void SetOcclusionBounds(bool on) { occlusionBounds_ = on; }
   /// Turns the early depth reject on (the default) or off. Either way the
   /// bucket's samples and pixels come out the same; off, every sample in a
   /// micropolygon's bound is tested (a reference for tests and benchmarks).
@@ -231,6 +235,13 @@ class Bucket {
   std::vector<float> weightCentre_;       // Resolve scratch: per strata column of a run, its pixel's centre
   std::vector<float> strataBound_;        // Resolve scratch: per strata column least, greatest x; per row y
   bool depthReject_ = true;
+  // Occluded's per sample pixel bound: at least the farthest opaque depth
+  // among the pixel's live samples. Opaque depths only ever come nearer
+  // (a sample takes a point at or nearer than the one it holds), so a bound
+  // once found stays a bound; it is found again only when it does not
+  // settle a query. +infinity (a bound of anything) at Materialize.
+  std::vector<float> pixelFarZ_;
+  bool occlusionBounds_ = true;
   std::vector<int> aovMap_;
   std::vector<const float*> planes_;  // Insert scratch: per stored float, its grid plane (null: 0)
   std::vector<float> rowBound_;  // Insert scratch: per vertex row x0 x1 y0 y1  // per frame AOV: index into grid.aovs or -1

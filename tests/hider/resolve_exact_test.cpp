@@ -19,6 +19,7 @@
 #include "hider/frame.h"
 #include "hider/sampler.h"
 #include "hider/shaded_grid.h"
+#include "tests/hider/test_scenes.h"
 
 namespace {
 
@@ -277,6 +278,64 @@ TEST(ResolveExact, OccludedIsThePlainScanOfTheSamples) {
     EXPECT_GT(checked, 1000);
     EXPECT_GT(occluded, checked / 20);
     EXPECT_LT(occluded, checked - checked / 20);
+  }
+}
+
+// Occluded keeps a bound per sample pixel between queries and finds it
+// again only when it does not settle one: with opaque rectangles inserted
+// between the queries, each nearer than the last, every answer is the scan
+// of every sample's (SetOcclusionBounds(false)), rectangles from a part of
+// a pixel to past the bucket, depths in front of, between and behind the
+// layers.
+TEST(ResolveExact, OcclusionBoundsAnswerAsTheScanBetweenInserts) {
+  const float color[3] = {0.5f, 0.25f, 0.125f}, opaque[3] = {1, 1, 1};
+  for (int samples : {1, 3, 8}) {
+    hider::FrameOptions opt;
+    opt.xResolution = 48;
+    opt.yResolution = 40;
+    opt.xSamples = opt.ySamples = samples;
+    opt.filter = {"gaussian", 2.0f, 2.0f};
+    opt.bucketSize = 16;
+    const hider::Frame frame(opt);
+    hider::Bucket bounded(frame), scanned(frame);
+    scanned.SetOcclusionBounds(false);
+    int checked = 0, occluded = 0;
+    for (int by = 0; by < frame.BucketsY(); ++by)
+      for (int bx = 0; bx < frame.BucketsX(); ++bx) {
+        bounded.Reset(bx, by);
+        scanned.Reset(bx, by);
+        const hider::PixelRect sp = bounded.SamplePixels();
+        const float w = float(sp.Width()), h = float(sp.Height());
+        for (int layer = 0; layer < 12; ++layer) {
+          auto u = [&](unsigned k) { return hider::UnitFloat(hider::HashPixel(bx, by, unsigned(layer * 977 + samples), k)); };
+          // Every fourth layer covers the whole sample region, the others a part.
+          const bool whole = layer % 4 == 3;
+          const float rx0 = whole ? float(sp.x0) - 1.0f : float(sp.x0) - 1.0f + u(0) * w;
+          const float ry0 = whole ? float(sp.y0) - 1.0f : float(sp.y0) - 1.0f + u(1) * h;
+          const float rx1 = whole ? float(sp.x1) + 1.0f : rx0 + 0.3f + u(2) * w;
+          const float ry1 = whole ? float(sp.y1) + 1.0f : ry0 + 0.3f + u(3) * h;
+          const float z = 20.0f - 1.5f * float(layer);
+          const hider::ShadedGridStorage g = hidertest::Rectangle(rx0, ry0, rx1, ry1, z, 3, 2, color, opaque);
+          bounded.Insert(g.View());
+          scanned.Insert(g.View());
+          for (int q = 0; q < 40; ++q) {
+            auto v = [&](unsigned k) { return u(16 + unsigned(q) * 8 + k); };
+            const float x0 = float(sp.x0) - 1.5f + v(0) * (w + 2.0f);
+            const float y0 = float(sp.y0) - 1.5f + v(1) * (h + 2.0f);
+            const float x1 = x0 + v(2) * v(2) * (w + 2.0f);
+            const float y1 = y0 + v(3) * v(3) * (h + 2.0f);
+            const float zmin = z - 3.0f + v(4) * 30.0f;
+            const bool want = scanned.Occluded(x0, y0, x1, y1, zmin);
+            ASSERT_EQ(bounded.Occluded(x0, y0, x1, y1, zmin), want)
+                << samples << " samples, bucket " << bx << "," << by << ", layer " << layer << ", rect " << x0
+                << "," << y0 << " " << x1 << "," << y1 << " z " << zmin;
+            ++checked;
+            occluded += want ? 1 : 0;
+          }
+        }
+      }
+    EXPECT_GT(occluded, checked / 10) << samples;
+    EXPECT_LT(occluded, checked - checked / 10) << samples;
   }
 }
 
