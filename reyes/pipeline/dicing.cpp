@@ -894,10 +894,9 @@ bool Dicer::UnderDiced(const Piece& piece, double nu, double nv) {
   return most > kUnderDiceFactor * std::sqrt(ShadingRate(piece)) + kUnderDiceSlack;
 }
 
-Dicer::RootSides Dicer::SideLattices(const Closure& closure, double shadingRate) const {
+Dicer::RootSides Dicer::SideLattices(const Closure& closure, double shadingRate, const Grid& g) const {
   RootSides sides;
   sides.range = closure.range;
-  const Grid& g = testGrid_;
   const size_t n = static_cast<size_t>(g.VertexCount());
   if (g.P.size() < 3 * n || n == 0) return sides;
   auto raster = [&](int i, int j, double* x, double* y) {
@@ -985,6 +984,10 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   // grid and has no closed direction of its own; any other root is tested
   // for closure on kTestRate x kTestRate.
   const bool face = root.meshFace;
+  // This thread's test grid: plans of different roots may run at once.
+  // (Nothing in it is read across the parallel measures below, which may
+  // run on this thread too.)
+  Grid& test = testGrids_.local();
   if (const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(root.prim.get())) {
     if (face) {
       // kPieceTestRate points per unit of parameter along each side.
@@ -993,12 +996,12 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       const int nu = kPieceTestRate * std::max(1, static_cast<int>(std::lround(r.u1 - r.u0)));
       const int nv = kPieceTestRate * std::max(1, static_cast<int>(std::lround(r.v1 - r.v0)));
       if (nu <= 4 * kPieceTestRate && nv <= 4 * kPieceTestRate) {
-        root.prim->Dice(nu, nv, GridFields(GridField::P), testGrid_);
-        sides = SideLattices(closure, ShadingRate(root));
+        root.prim->Dice(nu, nv, GridFields(GridField::P), test);
+        sides = SideLattices(closure, ShadingRate(root), test);
       }
     } else {
-      root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), testGrid_);
-      closure = ClosureOf(*surface, testGrid_);
+      root.prim->Dice(kTestRate, kTestRate, GridFields(GridField::P), test);
+      closure = ClosureOf(*surface, test);
     }
   }
   const bool binary = root.info->binaryDice;
@@ -1085,8 +1088,8 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
         continue;
       }
       std::shared_ptr<const RootDensity> d = std::move(measures[at]);
-      if (spans) d = MeasureRoot(p, true, kTestRate, testGrid_);
-      if (!d) d = MeasureRoot(p, false, rate, testGrid_);
+      if (spans) d = MeasureRoot(p, true, kTestRate, test);
+      if (!d) d = MeasureRoot(p, false, rate, test);
       if (halve[at] && leaves.size() + level.size() + next.size() < kPlanPieces) {
         ++count_.splits;
         if (allowed[at]) {
@@ -1294,18 +1297,23 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   for (size_t i = leaves.size(); i-- > 0;) stack.push_back(std::move(leaves[i]));
 }
 
+bool Dicer::Plans(const Piece& piece, bool spansEye) const {
+  const bool aggregate = !piece.prim->Diceable();
+  if (aggregate || piece.plan) return false;
+  const bool parametric = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get()) != nullptr;
+  return (spansEye && piece.eyeSplits < kEyeSplitLimit) ||
+         (!piece.root && parametric && piece.prim->FixedRateU() == 0);
+}
+
 bool Dicer::Prepare(Piece& piece, bool spansEye, std::vector<Piece>& stack) {
   // A parametric root (or a face spanning the eye plane) is planned: split
   // into leaves each measured on its own. An aggregate (a mesh) waits for
   // its first bucket (SplitAggregate); its faces are roots of their own.
-  const bool aggregate = !piece.prim->Diceable();
-  if (aggregate || piece.plan) return false;
-  const bool parametric = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get()) != nullptr;
-  if ((spansEye && piece.eyeSplits < kEyeSplitLimit) ||
-      (!piece.root && parametric && piece.prim->FixedRateU() == 0)) {
+  if (Plans(piece, spansEye)) {
     Plan(std::move(piece), stack);
     return true;
   }
+  if (!piece.prim->Diceable() || piece.plan) return false;
   if (!piece.root) {
     // A part left spanning the eye plane is measured on its edges well on
     // screen: those reaching towards the eye plane project without bound.

@@ -87,7 +87,8 @@ struct DiceScreen {
 };
 
 /// The dicing policy of one render's geometry step (one at a time: it keeps
-/// a test grid; Plan measures a level's pieces in parallel itself).
+/// a test grid; Plan measures a level's pieces in parallel itself, and
+/// plans, which keep their test grids per thread, may run at once).
 class Dicer {
  public:
   Dicer(DiceScreen screen, DiceCounters& counts) : s_(std::move(screen)), count_(counts) {}
@@ -119,6 +120,13 @@ class Dicer {
   /// spanning the eye plane), pushing its leaves onto `stack` (true), or
   /// measures the density of any other root (false: go on with the piece).
   bool Prepare(Piece& piece, bool spansEye, std::vector<Piece>& stack);
+  /// True when Prepare plans the piece (a parametric root, or a piece
+  /// spanning the eye plane that may still be halved).
+  bool Plans(const Piece& piece, bool spansEye) const;
+  /// Prepare's plan of a piece Plans says it plans, its leaves pushed onto
+  /// `stack` as Prepare pushes them. Several may run at once on different
+  /// threads (each plan is its piece's alone: the same leaves either way).
+  void PlanRoot(Piece root, std::vector<Piece>& stack) { Plan(std::move(root), stack); }
   /// An aggregate (a mesh) at its first bucket: pushes its parts onto
   /// `stack`, each to be planned on its own, sharing its budget; false when
   /// the piece is not an aggregate.
@@ -151,9 +159,9 @@ class Dicer {
   /// the screen only, null when there is none.
   std::shared_ptr<const RootDensity> MeasureRoot(const Piece& piece, bool onScreenOnly, int testRate,
                                                  Grid& test) const;
-  /// The side lattices of a mesh face from its test grid (testGrid_, diced at
+  /// The side lattices of a mesh face from its test grid (diced at
   /// kPieceTestRate points per unit of parameter) and its closed directions.
-  RootSides SideLattices(const Closure& closure, double shadingRate) const;
+  RootSides SideLattices(const Closure& closure, double shadingRate, const Grid& test) const;
   /// True when the piece's micropolygons at nu x nv would be far larger on
   /// screen than its shading rate asks: the root's test grid missed how it
   /// bends in raster space (a control point far behind the rest, seen in
@@ -172,7 +180,7 @@ class Dicer {
   DiceScreen s_;
   DiceCounters& count_;
   Grid testGrid_;
-  tbb::enumerable_thread_specific<Grid> testGrids_;  // Plan's parallel measures
+  tbb::enumerable_thread_specific<Grid> testGrids_;  // Plan's and its parallel measures'
 };
 
 /// Moves the vertices of a planned leaf's seams onto the coarser

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 #include <unistd.h>
 
@@ -33,6 +34,11 @@
 
 namespace reyes {
 namespace {
+
+// At most this many roots are planned at once (Renderer::Geometry): their
+// leaves are held together until the plans end.
+constexpr size_t kParallelPlans = 64;
+
 
 using Clock = std::chrono::steady_clock;
 
@@ -202,6 +208,9 @@ class Renderer {
   /// every bucket (its projection has no bound). False, counted as culled,
   /// when there is no bucket.
   bool ClipAtEye(Piece& piece, BucketRange* range);
+  /// True when Process would plan the piece (not culled, not diced at a
+  /// fixed rate, and Dicer::Plans).
+  bool WouldPlan(const Piece& piece) const;
   /// A piece in front of the eye plane: its raster bound and bucket range.
   /// False when it is culled (off screen, counted) or queued at its first
   /// bucket, later than k (then `piece` is moved from).
@@ -560,6 +569,15 @@ bool Renderer::ClipAtEye(Piece& piece, BucketRange* range) {
   if (!range->Empty()) return true;
   ++counts_.culled;
   return false;
+}
+
+bool Renderer::WouldPlan(const Piece& piece) const {
+  // Process's tests before Prepare, then Prepare's own.
+  const Bound3 b = dicer_->WidenedBound(piece);
+  if (dicer_->Culled(b)) return false;
+  int nu = 0, nv = 0;
+  if (piece.prim->Diceable() && piece.prim->FixedDice(&nu, &nv)) return false;
+  return dicer_->Plans(piece, dicer_->SpansEye(b));
 }
 
 void Renderer::Process(Piece piece, int k, std::vector<Piece>& stack) {
@@ -1051,6 +1069,23 @@ void Renderer::Geometry(int k) {
   queue.clear();
   try {
     while (!stack.empty() && !failed_.load()) {
+      // Roots that are planned, next on the stack one after another (every
+      // primitive of the scene at bucket 0, a mesh's faces): planned in
+      // parallel, each on its own, then their leaves taken in the order one
+      // plan at a time would take them (the first root's on top). The same
+      // leaves, the same order, the same image.
+      size_t run = 0;
+      while (run < stack.size() && run < kParallelPlans && WouldPlan(stack[stack.size() - 1 - run])) ++run;
+      if (run >= 2) {
+        std::vector<Piece> roots(run);
+        for (size_t i = 0; i < run; ++i) roots[i] = std::move(stack[stack.size() - 1 - i]);
+        stack.resize(stack.size() - run);
+        std::vector<std::vector<Piece>> leaves(run);
+        tbb::parallel_for(size_t(0), run, [&](size_t i) { dicer_->PlanRoot(std::move(roots[i]), leaves[i]); });
+        for (size_t i = run; i-- > 0;)
+          for (Piece& leaf : leaves[i]) stack.push_back(std::move(leaf));
+        continue;
+      }
       Piece piece = std::move(stack.back());
       stack.pop_back();
       Process(std::move(piece), k, stack);

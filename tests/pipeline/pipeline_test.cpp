@@ -55,6 +55,38 @@ TEST(Pipeline, IdenticalPixelsForOneTwoAndEightThreads) {
   EXPECT_EQ(one.stats.grids, eight.stats.grids);
 }
 
+// The roots a geometry step meets one after another (here every primitive
+// of the scene, at bucket 0) are planned in parallel. Each plan is its
+// root's alone: twelve spheres apart on screen, of different sizes and
+// tilts, split and dice exactly what the twelve rendered one by one do,
+// summed, on any number of threads.
+TEST(Pipeline, RootsPlannedTogetherDiceAsEachAlone) {
+  const std::string header = Header(128, "Option \"limits\" \"bucketsize\" [16 16]\n") + "WorldBegin\nTranslate 0 0 9\n";
+  auto sphere = [](int i) {
+    const double x = -3.0 + 2.0 * (i % 4), y = -2.0 + 2.0 * (i / 4), r = 0.35 + 0.05 * i;
+    return "AttributeBegin Translate " + std::to_string(x) + " " + std::to_string(y) + " 0 Rotate " +
+           std::to_string(17 * i) + " 1 1 0 Sphere " + std::to_string(r) + " -" + std::to_string(r) + " " +
+           std::to_string(r) + " 360 AttributeEnd\n";
+  };
+  std::string all = header;
+  uint64_t splits = 0, grids = 0, micropolygons = 0;
+  for (int i = 0; i < 12; ++i) {
+    all += sphere(i);
+    const Image alone = Render(header + sphere(i) + "WorldEnd\n", 1);
+    EXPECT_GT(alone.stats.splits, 0u) << i;  // each is planned into several leaves
+    splits += alone.stats.splits;
+    grids += alone.stats.grids;
+    micropolygons += alone.stats.micropolygons;
+  }
+  all += "WorldEnd\n";
+  for (int threads : {1, 2, 4}) {
+    const Image together = Render(all, threads);
+    EXPECT_EQ(together.stats.splits, splits) << threads;
+    EXPECT_EQ(together.stats.grids, grids) << threads;
+    EXPECT_EQ(together.stats.micropolygons, micropolygons) << threads;
+  }
+}
+
 TEST(Pipeline, ASingleBucketHoldsOneBatchOfGridsAtATime) {
   // One 16 x 16 bucket: its hide step dices its pieces two at a time (a
   // batch shaded in parallel), samples them and lets them go (no later
