@@ -799,7 +799,6 @@ void Bucket::Resolve(PixelBlock& block) {
   // by reach so that a pixel reads its samples' weights contiguously.
   const bool separable = filter.Separable();
   const int spanX = 2 * mx + 1, spanY = 2 * my + 1;
-  const std::size_t n = sampleCount_;
   // Footprint: for each pixel offset (kx, ky), the strata columns i (rows
   // j) of the neighbour pixel that can hold a sample inside the filter's
   // support along x (y): stratum i spans [i / xs, (i + 1) / xs) of its
@@ -877,12 +876,25 @@ void Bucket::Resolve(PixelBlock& block) {
   };
   tighten(spanX, mx, xs_, hx, pixels_.x0, pixels_.x1, samplePixels_.x0, sampleW, colLo, colHi, reachX_);
   tighten(spanY, my, ys_, hy, pixels_.y0, pixels_.y1, samplePixels_.y0, sampleH, rowLo, rowHi, reachY_);
+  // The weights are kept for 2 * my + 1 rows of sample pixels at a time,
+  // those the output row being filtered reads (a ring: sample pixel row q
+  // in slot q % window), each row's made just before the first output row
+  // that reads it: the same weights as for the whole bucket at once, in a
+  // table that stays in cache. Four weights at a time (WeightX4 /
+  // WeightY4: the same arithmetic per lane); a run's last group may write
+  // up to three weights past the run, into places a later run (or row)
+  // writes again or the padding after each slot's rows. Reads stay inside
+  // the sample arrays' padding.
+  const int window = 2 * my + 1;
+  const std::size_t slotStride = std::size_t(ys_) * std::size_t(strataW_) + kSamplePad;
+  const std::size_t ringStride = std::size_t(window) * slotStride;
+  // The ring's place of strata row r (its sample pixel row's slot).
+  auto ringRow = [&](int r) {
+    return std::size_t((r / ys_) % window) * slotStride + std::size_t(r % ys_) * std::size_t(strataW_);
+  };
+  int rLo = 0, rHi = -1;  // the strata rows some output pixel's footprint reaches
+  std::vector<int> denseX;  // per x offset: its weights made a row of pixels at a time (see below)
   if (separable) {
-    // Four weights at a time (WeightX4 / WeightY4: the same arithmetic per
-    // lane); a run's last group may write up to three weights past the run,
-    // into places a later run (or row) writes again or nothing reads, and
-    // the tables hold kSamplePad floats past their end for the last one.
-    // Reads stay inside the sample arrays' padding.
     // Strata rows read: offset k's pixel rows py + k, strata rows j0..j1.
     int rowFirst = strataH_, rowLast = -1;
     for (int ky = 0; ky < spanY; ++ky) {
@@ -891,65 +903,81 @@ void Bucket::Resolve(PixelBlock& block) {
       rowFirst = std::min(rowFirst, (pixels_.y0 + k - samplePixels_.y0) * ys_ + j0);
       rowLast = std::max(rowLast, (pixels_.y1 - 1 + k - samplePixels_.y0) * ys_ + j1);
     }
-    weightX_.resize(n * std::size_t(spanX) + kSamplePad);
-    weightY_.resize(n * std::size_t(spanY) + kSamplePad);
+    rLo = std::max(0, rowFirst);
+    rHi = std::min(strataH_ - 1, rowLast);
+    weightX_.resize(ringStride * std::size_t(spanX) + kSamplePad);
+    weightY_.resize(ringStride * std::size_t(spanY) + kSamplePad);
+    // Per x offset, its weights run by run (i0..i1 of each pixel, four at a
+    // time) or, when that takes more groups of four (few strata per pixel),
+    // the strata of pixels q0..q1-1 in one run with each lane's own centre
+    // (weightCentre_, per offset): the same weights where they are read.
+    denseX.assign(std::size_t(spanX), 0);
+    weightCentre_.resize(std::size_t(spanX) * (std::size_t(strataW_) + kSamplePad));
+    for (int kx = 0; kx < spanX; ++kx) {
+      const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
+      const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
+      const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
+      if (i0 > i1 || q0 >= q1) continue;
+      const int runGroups = (q1 - q0) * ((i1 - i0 + 4) / 4);
+      const int denseGroups = ((q1 - q0) * xs_ + 3) / 4;
+      if (denseGroups >= runGroups) continue;
+      denseX[std::size_t(kx)] = 1;
+      float* centres = &weightCentre_[std::size_t(kx) * (std::size_t(strataW_) + kSamplePad)];
+      const int c0 = q0 * xs_, c1 = q1 * xs_;
+      for (int c = c0; c < c1; ++c) centres[c - c0] = float(samplePixels_.x0 + c / xs_ - k) + 0.5f;
+      for (int c = c1; c < c1 + int(kSamplePad); ++c) centres[c - c0] = 0.0f;
+    }
+  }
+  // The weights of sample pixel row q (0-based), into its slot.
+  auto makeWeights = [&](int q) {
+    const int ra = std::max(rLo, q * ys_), rb = std::min(rHi, q * ys_ + ys_ - 1);
     for (int kx = 0; kx < spanX; ++kx) {
       const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
       if (i0 > i1) continue;
-      float* w = &weightX_[std::size_t(kx) * n];
-      // Read only for the sample pixels qx = px + k of output pixels px, in
-      // the strata rows [rowFirst, rowLast] some output pixel's footprint reaches.
+      float* w = &weightX_[std::size_t(kx) * ringStride];
+      // Read only for the sample pixels qx = px + k of output pixels px.
       const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
       const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
-      const int rLo = std::max(0, rowFirst);
-      const int rHi = std::min(strataH_ - 1, rowLast);
       if (q0 >= q1) continue;
-      // Per pixel its run i0..i1 four at a time, or, when that takes more
-      // groups of four (few strata per pixel), the row's strata of pixels
-      // q0..q1-1 in one run with each lane's own centre: the same weights
-      // where they are read.
-      const int runGroups = (q1 - q0) * ((i1 - i0 + 4) / 4);
-      const int denseGroups = ((q1 - q0) * xs_ + 3) / 4;
-      if (denseGroups < runGroups) {
+      if (denseX[std::size_t(kx)]) {
+        const float* centres = &weightCentre_[std::size_t(kx) * (std::size_t(strataW_) + kSamplePad)];
         const int c0 = q0 * xs_, c1 = q1 * xs_;
-        weightCentre_.resize(std::size_t(c1 - c0) + kSamplePad);
-        for (int c = c0; c < c1; ++c)
-          weightCentre_[std::size_t(c - c0)] = float(samplePixels_.x0 + c / xs_ - k) + 0.5f;
-        for (int c = c1; c < c1 + int(kSamplePad); ++c) weightCentre_[std::size_t(c - c0)] = 0.0f;
-        for (int r = rLo; r <= rHi; ++r) {
+        for (int r = ra; r <= rb; ++r) {
           const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(c0);
-          for (int c = 0; c < c1 - c0; c += 4)
-            filter.WeightX4(sampleX + s0 + std::size_t(c), &weightCentre_[std::size_t(c)], w + s0 + std::size_t(c));
+          float* d = w + ringRow(r) + std::size_t(c0);
+          for (int c = 0; c < c1 - c0; c += 4) filter.WeightX4(sampleX + s0 + std::size_t(c), centres + c, d + c);
         }
         continue;
       }
-      for (int r = rLo; r <= rHi; ++r)
-        for (int q = q0; q < q1; ++q) {
+      for (int r = ra; r <= rb; ++r) {
+        const std::size_t ring = ringRow(r);
+        for (int qq = q0; qq < q1; ++qq) {
           // Pixel qx - k has its centre at qx - k + 0.5.
-          const int qx = samplePixels_.x0 + q;
+          const int qx = samplePixels_.x0 + qq;
           const float centre = float(qx - k) + 0.5f;
           const float c4[4] = {centre, centre, centre, centre};
-          const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(q * xs_);
-          for (int i = i0; i <= i1; i += 4) filter.WeightX4(sampleX + s0 + std::size_t(i), c4, w + s0 + std::size_t(i));
-        }
-    }
-    for (int ky = 0; ky < spanY; ++ky) {
-      const int k = ky - my, j0 = reachY_[std::size_t(2 * ky)], j1 = reachY_[std::size_t(2 * ky + 1)];
-      float* w = &weightY_[std::size_t(ky) * n];
-      // Read only for the sample pixel rows qy = py + k of output pixels py.
-      const int q0 = std::max(0, pixels_.y0 + k - samplePixels_.y0);
-      const int q1 = std::min(sampleH, pixels_.y1 + k - samplePixels_.y0);
-      for (int q = q0; q < q1; ++q) {
-        const int qy = samplePixels_.y0 + q;
-        const float centre = float(qy - k) + 0.5f;
-        const float c4[4] = {centre, centre, centre, centre};
-        for (int j = j0; j <= j1; ++j) {
-          const std::size_t s0 = std::size_t(q * ys_ + j) * std::size_t(strataW_);
-          for (int c = 0; c < strataW_; c += 4) filter.WeightY4(sampleY + s0 + std::size_t(c), c4, w + s0 + std::size_t(c));
+          const std::size_t s0 = std::size_t(r) * std::size_t(strataW_) + std::size_t(qq * xs_);
+          float* d = w + ring + std::size_t(qq * xs_);
+          for (int i = i0; i <= i1; i += 4) filter.WeightX4(sampleX + s0 + std::size_t(i), c4, d + i);
         }
       }
     }
-  }
+    for (int ky = 0; ky < spanY; ++ky) {
+      const int k = ky - my, j0 = reachY_[std::size_t(2 * ky)], j1 = reachY_[std::size_t(2 * ky + 1)];
+      // Read only by output row qy - k, when it is one of the bucket's.
+      const int qy = samplePixels_.y0 + q, py = qy - k;
+      if (py < pixels_.y0 || py >= pixels_.y1) continue;
+      float* w = &weightY_[std::size_t(ky) * ringStride];
+      const float centre = float(py) + 0.5f;
+      const float c4[4] = {centre, centre, centre, centre};
+      for (int j = j0; j <= j1; ++j) {
+        const int r = q * ys_ + j;
+        const std::size_t s0 = std::size_t(r) * std::size_t(strataW_);
+        float* d = w + ringRow(r);
+        for (int c = 0; c < strataW_; c += 4) filter.WeightY4(sampleY + s0 + std::size_t(c), c4, d + c);
+      }
+    }
+  };
   // With no negative weight, a pixel whose neighbour pixels' samples all
   // hold nothing sums +0 everywhere: it stays +0 with depth +infinity.
   // occupied_: per sample pixel, whether any of its samples holds a point.
@@ -1016,6 +1044,8 @@ void Bucket::Resolve(PixelBlock& block) {
     for (int qy = py - my; qy <= py + my; ++qy) {
       const int row0 = (qy - samplePixels_.y0) * ys_;
       const std::size_t ky = std::size_t(qy - py + my);
+      // The ring's place of this sample pixel row's first strata row.
+      const std::size_t ring0 = std::size_t((qy - samplePixels_.y0) % window) * slotStride;
       for (int qx = px - mx; qx <= px + mx; ++qx) {
         const int col0 = (qx - samplePixels_.x0) * xs_;
         const std::size_t kx = std::size_t(qx - px + mx);
@@ -1024,8 +1054,9 @@ void Bucket::Resolve(PixelBlock& block) {
         for (int j = j0; j <= j1; ++j) {
           const std::size_t s0 = std::size_t(row0 + j) * std::size_t(strataW_) + std::size_t(col0);
           if (separable) {
-            const float* wx = &weightX_[kx * n + s0];
-            const float* wy = &weightY_[ky * n + s0];
+            const std::size_t w0 = ring0 + std::size_t(j) * std::size_t(strataW_) + std::size_t(col0);
+            const float* wx = &weightX_[kx * ringStride + w0];
+            const float* wy = &weightY_[ky * ringStride + w0];
             for (int i = i0; i <= i1; ++i)
               for (int p = 0; p < kP; ++p) {
                 const std::size_t o = std::size_t(i) + std::size_t(p) * pixelStep;
@@ -1060,7 +1091,14 @@ void Bucket::Resolve(PixelBlock& block) {
     if (aovComps > 0) filterPixels(pixelCount, std::true_type{}, px, py);
     else filterPixels(pixelCount, std::false_type{}, px, py);
   };
+  int madeUpTo = -1;  // the last sample pixel row whose weights are in the ring
   for (int py = pixels_.y0; py < pixels_.y1; ++py) {
+    if (separable) {
+      // The rows this output row reads, those not made yet.
+      const int qLast = py + my - samplePixels_.y0;
+      for (int q = std::max(madeUpTo + 1, py - my - samplePixels_.y0); q <= qLast; ++q) makeWeights(q);
+      madeUpTo = qLast;
+    }
     for (int px = pixels_.x0; px < pixels_.x1;) {
       const bool empty = skipEmpty && footprintEmpty(px, py);
       auto full = [&](int q) { return q < pixels_.x1 && !(skipEmpty && footprintEmpty(q, py)); };

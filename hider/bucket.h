@@ -64,7 +64,8 @@
 // neighbour pixels that hold a sample inside the filter's support somewhere
 // in the bucket (the other samples' weights are exactly 0, so the sums come
 // out the same bits); separable filters' weights are computed once per
-// bucket, per sample and pixel offset.
+// bucket, per sample and pixel offset, and kept only for the rows of sample
+// pixels the output row being filtered reads.
 //
 // Visibility. Micropolygons with every opacity channel >= othreshold (and
 // matte ones that are opaque) go to the opaque fast path: per sample, the
@@ -229,10 +230,10 @@ class Bucket {
   bool anyTransparent_ = false;
   // Resolve scratch: per-sample r g b a aovs, and nearest depth.
   std::vector<float> sampleOut_, sampleDepth_;
-  std::vector<float> weightX_, weightY_;  // separable filter weights per sample and reach
+  std::vector<float> weightX_, weightY_;  // separable filter weights per offset, for 2 * my + 1 sample pixel rows (a ring)
   std::vector<int> reachX_, reachY_;      // per pixel offset: first and last strata column (row) in the support
   std::vector<std::uint8_t> occupied_;   // per sample pixel: a sample holds a point (Resolve)
-  std::vector<float> weightCentre_;       // Resolve scratch: per strata column of a run, its pixel's centre
+  std::vector<float> weightCentre_;       // Resolve scratch: per x offset and strata column of a run, its pixel's centre
   std::vector<float> strataBound_;        // Resolve scratch: per strata column least, greatest x; per row y
   bool depthReject_ = true;
   // Occluded's per sample pixel bound: at least the farthest opaque depth
