@@ -16,21 +16,59 @@ namespace {
 typedef std::int32_t I32x4 __attribute__((vector_size(16)));
 typedef float F32x4 __attribute__((vector_size(16)));
 
-// UnitFloat(HashIndex(streamHash, k)) for k < n, four at a time; out has
-// room for n rounded up to four.
-inline void UnitFloats(std::uint32_t streamHash, int n, float* out) {
+// UnitFloats' groups of four from element `from` on.
+inline void UnitFloatsFrom(std::uint32_t streamHash, int from, int n, float* out) {
   // HashIndex's k * 0xc2b2ae35 + 0x27d4eb2f for k, k + 1, k + 2, k + 3,
   // stepped by an addition (the same value modulo 2^32: no lane multiply,
   // which SSE2 has not).
-  U32x4 index = U32x4{0, 1, 2, 3} * 0xc2b2ae35U + 0x27d4eb2fU;
+  U32x4 index = (U32x4{0, 1, 2, 3} + std::uint32_t(from)) * 0xc2b2ae35U + 0x27d4eb2fU;
   const std::uint32_t step = 4u * 0xc2b2ae35U;
-  for (int i = 0; i < n; i += 4) {
+  for (int i = from; i < n; i += 4) {
     const U32x4 h = HashU32x4(streamHash ^ index) >> 8;
     // h < 2^24: exact as a signed integer and as a float.
     const F32x4 f = __builtin_convertvector(I32x4(h), F32x4) * (1.0f / 16777216.0f);
     std::memcpy(out + i, &f, sizeof f);
     index += step;
   }
+}
+
+#if defined(__x86_64__)
+// The same eight at a time with AVX2's lane multiply, for the groups of
+// eight; returns where it stopped. (HashU32Lanes written out: a function
+// built for another target is not inlined here.)
+__attribute__((target("avx2"))) int UnitFloatsAvx2(std::uint32_t streamHash, int n, float* out) {
+  typedef std::uint32_t U32x8 __attribute__((vector_size(32)));
+  typedef std::int32_t I32x8 __attribute__((vector_size(32)));
+  typedef float F32x8 __attribute__((vector_size(32)));
+  U32x8 index = U32x8{0, 1, 2, 3, 4, 5, 6, 7} * 0xc2b2ae35U + 0x27d4eb2fU;
+  const std::uint32_t step = 8u * 0xc2b2ae35U;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    U32x8 a = streamHash ^ index;
+    a ^= a >> 16;
+    a *= 0x7feb352dU;
+    a ^= a >> 15;
+    a *= 0x846ca68bU;
+    a ^= a >> 16;
+    const U32x8 h = a >> 8;
+    const F32x8 f = __builtin_convertvector(I32x8(h), F32x8) * (1.0f / 16777216.0f);
+    std::memcpy(out + i, &f, sizeof f);
+    index += step;
+  }
+  return i;
+}
+#endif
+
+// UnitFloat(HashIndex(streamHash, k)) for k < n, four at a time (eight
+// where the processor has AVX2: the same integers, the same floats); out
+// has room for n rounded up to four.
+inline void UnitFloats(std::uint32_t streamHash, int n, float* out) {
+  int from = 0;
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) from = UnitFloatsAvx2(streamHash, n, out);
+#endif
+  UnitFloatsFrom(streamHash, from, n, out);
 }
 
 // A pixel's jitter along x and y per stratum, then each stratum column's

@@ -84,9 +84,10 @@ namespace {
 
 // The position rule of sampler.h computed from HashPixel directly: stratum
 // (i, j) of pixel (px, py) at px + (i + jitter) / xs, kept below the
-// stratum's upper edge.
+// stratum's upper edge. 2, 6, 8, 10 and 16 samples a pixel: the jitter
+// four, eight (AVX2) and eight then four at a time.
 TEST(PixelSampler, PositionsFollowTheHashRuleAndGeneratePositionsAgrees) {
-  for (int xs : {1, 3, 4}) {
+  for (int xs : {1, 3, 4, 5, 8}) {
     hider::PixelSampler sampler(xs, 2);
     std::vector<hider::PixelSample> full(std::size_t(xs * 2)), pos(std::size_t(xs * 2));
     for (int py = -40; py < 40; py += 7) {
@@ -100,9 +101,9 @@ TEST(PixelSampler, PositionsFollowTheHashRuleAndGeneratePositionsAgrees) {
                                       std::nextafter(float(px) + float(i + 1) / float(xs), -1e30f));
             const float ey = std::min(float(py) + (float(j) + hider::UnitFloat(hider::HashPixel(px, py, 1, k))) / 2.0f,
                                       std::nextafter(float(py) + float(j + 1) / 2.0f, -1e30f));
-            // invXs multiplication and division agree for xs = 1, 2, 4;
-            // for 3 allow the one rounding the two forms may differ by.
-            if (xs != 3) EXPECT_EQ(full[k].x, ex);
+            // invXs multiplication and division agree for powers of two;
+            // for 3 and 5 allow the one rounding the two forms may differ by.
+            if ((xs & (xs - 1)) == 0) EXPECT_EQ(full[k].x, ex);
             else EXPECT_NEAR(full[k].x, ex, 1e-4f * (1.0f + std::abs(ex)));
             EXPECT_EQ(full[k].y, ey);
             EXPECT_EQ(pos[k].x, full[k].x);
