@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "primitives/parametric.h"
 
@@ -308,17 +309,18 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dic
     size_t leaf;
     double line;  // the side's own line
   };
-  std::vector<SharedEdge> out;
-  out.reserve(2 * dice.size());
-  std::vector<Side> sides;
-  sides.reserve(2 * dice.size());
-  // The edges along u, then those along v.
-  for (const bool alongU : {true, false}) {
+  // The edges along u, then those along v: the two sweeps in parallel
+  // (each its own), joined in that order.
+  std::vector<SharedEdge> found[2];
+  auto sweep = [&](const bool alongU) {
+    std::vector<SharedEdge>& out = found[alongU ? 0 : 1];
+    out.reserve(dice.size());
+    std::vector<Side> sides;
+    sides.reserve(2 * dice.size());
     // Across a closed direction the sides ending at its end meet those
     // starting at its start.
     const bool closed = alongU ? closure.v : closure.u;
     const double first = alongU ? closure.range.v0 : closure.range.u0, last = alongU ? closure.range.v1 : closure.range.u1;
-    sides.clear();
     for (size_t i = 0; i < dice.size(); ++i) {
       if (!dice[i].surface) continue;
       const primitives::ParamRange& r = dice[i].surface->Range();
@@ -349,7 +351,14 @@ std::vector<SharedEdge> SharedEdges(const std::vector<LeafDice>& dice, const Dic
       }
       at = end;
     }
+  };
+  if (dice.size() >= kParallelMeasure) tbb::parallel_invoke([&] { sweep(true); }, [&] { sweep(false); });
+  else {
+    sweep(true);
+    sweep(false);
   }
+  std::vector<SharedEdge> out = std::move(found[0]);
+  out.insert(out.end(), found[1].begin(), found[1].end());
   return out;
 }
 
