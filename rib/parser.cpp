@@ -1018,6 +1018,45 @@ void Parser::Dispatch(const Request& r) {
   target_.Handle(r);
 }
 
+bool Parser::TypeReplayed(Request& r) {
+  for (Parameter& p : r.params) {
+    if (p.declared) continue;
+    Declaration decl;
+    std::string name, error, note;
+    bool undeclared = false;
+    if (!decls_.Resolve(p.name, &decl, &name, &error, &undeclared, &note)) continue;  // still undeclared
+    if (!note.empty())
+      WarnOncePerRender(note, r.loc, std::string(RequestName(r.id)) + ": parameter " + Quote(p.name) + ": " + note);
+    // As ReadParamValue reads them: strings for a string, numbers for the
+    // rest, integral ones for an integer (an empty array fits any type).
+    const bool strings = !p.strings.empty(), numbers = !p.floats.empty();
+    auto mismatch = [&](const char* expects, const char* found) {
+      Fail(r.loc, std::string(RequestName(r.id)) + ": parameter " + Quote(p.name) + " expects " + expects +
+                      ", found " + found);
+      return false;
+    };
+    if (decl.type == DataType::String && numbers) return mismatch("strings", "a number");
+    if (decl.type != DataType::String && strings) return mismatch("numbers", "a string");
+    if (decl.type == DataType::Integer) {
+      for (float f : p.floats) {
+        int asInt = 0;
+        if (!IntegralFloat(f, &asInt)) {
+          Fail(r.loc, std::string(RequestName(r.id)) + ": parameter " + Quote(p.name) +
+                          ": expected an integer, found " + FormatFloat(f));
+          return false;
+        }
+        p.ints.push_back(asInt);
+      }
+      p.floats.clear();
+    }
+    if (decl.type == DataType::Color) decl.colorSamples = colorSamples_;
+    p.decl = decl;
+    p.name = name;
+    p.declared = true;
+  }
+  return true;
+}
+
 void Parser::ReadArchive(const Request& r) {
   const std::string& name = r.S(0);
   if (depth_ >= options_.maxArchiveDepth) {
@@ -1045,7 +1084,17 @@ void Parser::ReadArchive(const Request& r) {
                           " requests replayed from archives; stopping");
         break;
       }
-      Execute(recorded);
+      bool untyped = false;
+      for (const Parameter& param : recorded.params) untyped = untyped || !param.declared;
+      if (untyped) {
+        // An inline archive is read again where it is replayed: a name
+        // declared since it was recorded is typed now (so the request means
+        // what the same text read here would mean).
+        Request typed = recorded;
+        if (TypeReplayed(typed)) Execute(typed);
+      } else {
+        Execute(recorded);
+      }
       CheckStrict();
     }
     --depth_;

@@ -129,6 +129,11 @@ class Parser {
   bool ApplyBasis(const Request& request);
   void ApplyOption(const Request& request);
   void ReadArchive(const Request& request);
+  /// A replayed request's parameters that had no declaration when it was
+  /// recorded, typed by the declarations now in force as reading them
+  /// here would type them; false (with an error) when one's values do not
+  /// fit its declaration now, and the request is dropped.
+  bool TypeReplayed(Request& request);
   void EmitStructure(std::string_view text, int line);
   void FlushStructure();
 

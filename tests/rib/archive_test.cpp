@@ -101,6 +101,37 @@ TEST(Archives, InlineArchiveWithDeclareAndNesting) {
   EXPECT_EQ(r.requests[1].params.at(0).floats, std::vector<float>{2.0f});
 }
 
+// An inline archive is read again where it is replayed: a parameter
+// without a declaration when the archive was recorded is typed by the
+// declaration in force at the replay, as the same text read there would be
+// (so the canonical RIB of a render reads back the same); one whose values
+// no longer fit is dropped with an error at its line.
+TEST(Archives, ReplayTypesNamesDeclaredSinceTheArchiveWasRecorded) {
+  ParseResult r = Parse(
+      "ArchiveBegin \"a\"\nSurface \"s\" \"n\" 2 \"w\" \"x\"\nArchiveEnd\n"
+      "ReadArchive \"a\"\nDeclare \"n\" \"uniform integer\"\nReadArchive \"a\"\n"
+      "Declare \"w\" \"uniform float\"\nReadArchive \"a\"");
+  EXPECT_EQ(Ids(r.requests), (std::vector<RequestId>{RequestId::Surface, RequestId::Declare, RequestId::Surface,
+                                                     RequestId::Declare}));
+  ASSERT_EQ(r.requests.size(), 4u);
+  // First replay: neither name declared; the values as written.
+  ASSERT_EQ(r.requests[0].params.size(), 2u);
+  EXPECT_FALSE(r.requests[0].params[0].declared);
+  EXPECT_EQ(r.requests[0].params[0].floats, std::vector<float>{2.0f});
+  // Second: "n" is an integer now.
+  const Parameter& n = r.requests[2].params.at(0);
+  EXPECT_TRUE(n.declared);
+  EXPECT_EQ(n.decl.type, DataType::Integer);
+  EXPECT_EQ(n.ints, std::vector<int>{2});
+  EXPECT_TRUE(n.floats.empty());
+  EXPECT_FALSE(r.requests[2].params.at(1).declared);
+  // Third: "w" is a float now, and "x" is no number: the request is dropped.
+  EXPECT_EQ(r.errors, 1);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(r.diagnostics[0].find("test.rib:2"), std::string::npos) << r.diagnostics[0];
+  EXPECT_NE(r.diagnostics[0].find("'w' expects numbers"), std::string::npos) << r.diagnostics[0];
+}
+
 TEST(Archives, InlineArchiveCountsUseTheBasisAtReplay) {
   std::string zeros = "[";
   for (int i = 0; i < 72; ++i) zeros += " 0";
