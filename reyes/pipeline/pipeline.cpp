@@ -572,7 +572,9 @@ bool Renderer::ClipAtEye(Piece& piece, BucketRange* range) {
 }
 
 bool Renderer::WouldPlan(const Piece& piece) const {
-  // Process's tests before Prepare, then Prepare's own.
+  // A leaf of a plan (most pieces here) or a mesh never is: that first,
+  // before the bound. Then Process's tests before Prepare, and Prepare's.
+  if (piece.plan || !piece.prim->Diceable()) return false;
   const Bound3 b = dicer_->WidenedBound(piece);
   if (dicer_->Culled(b)) return false;
   int nu = 0, nv = 0;
