@@ -893,7 +893,6 @@ void Bucket::Resolve(PixelBlock& block) {
     return std::size_t((r / ys_) % window) * slotStride + std::size_t(r % ys_) * std::size_t(strataW_);
   };
   int rLo = 0, rHi = -1;  // the strata rows some output pixel's footprint reaches
-  std::vector<int> denseX;  // per x offset: its weights made a row of pixels at a time (see below)
   if (separable) {
     // Strata rows read: offset k's pixel rows py + k, strata rows j0..j1.
     int rowFirst = strataH_, rowLast = -1;
@@ -907,21 +906,26 @@ void Bucket::Resolve(PixelBlock& block) {
     rHi = std::min(strataH_ - 1, rowLast);
     weightX_.resize(ringStride * std::size_t(spanX) + kSamplePad);
     weightY_.resize(ringStride * std::size_t(spanY) + kSamplePad);
-    // Per x offset, its weights run by run (i0..i1 of each pixel, four at a
-    // time) or, when that takes more groups of four (few strata per pixel),
-    // the strata of pixels q0..q1-1 in one run with each lane's own centre
-    // (weightCentre_, per offset): the same weights where they are read.
-    denseX.assign(std::size_t(spanX), 0);
+    // Per x offset, the sample pixels qx = px + k of output pixels px it
+    // is read for, [q0, q1) (weightRunX_), and its weights run by run
+    // (i0..i1 of each pixel, four at a time) or, when that takes more groups
+    // of four (few strata per pixel), the strata of pixels q0..q1-1 in one
+    // run with each lane's own centre (weightCentre_, per offset): the same
+    // weights where they are read.
+    weightRunX_.assign(3 * std::size_t(spanX), 0);
     weightCentre_.resize(std::size_t(spanX) * (std::size_t(strataW_) + kSamplePad));
     for (int kx = 0; kx < spanX; ++kx) {
       const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
       const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
       const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
+      int* run = &weightRunX_[3 * std::size_t(kx)];
       if (i0 > i1 || q0 >= q1) continue;
+      run[0] = q0;
+      run[1] = q1;
       const int runGroups = (q1 - q0) * ((i1 - i0 + 4) / 4);
       const int denseGroups = ((q1 - q0) * xs_ + 3) / 4;
       if (denseGroups >= runGroups) continue;
-      denseX[std::size_t(kx)] = 1;
+      run[2] = 1;
       float* centres = &weightCentre_[std::size_t(kx) * (std::size_t(strataW_) + kSamplePad)];
       const int c0 = q0 * xs_, c1 = q1 * xs_;
       for (int c = c0; c < c1; ++c) centres[c - c0] = float(samplePixels_.x0 + c / xs_ - k) + 0.5f;
@@ -933,13 +937,11 @@ void Bucket::Resolve(PixelBlock& block) {
     const int ra = std::max(rLo, q * ys_), rb = std::min(rHi, q * ys_ + ys_ - 1);
     for (int kx = 0; kx < spanX; ++kx) {
       const int k = kx - mx, i0 = reachX_[std::size_t(2 * kx)], i1 = reachX_[std::size_t(2 * kx + 1)];
-      if (i0 > i1) continue;
+      const int* run = &weightRunX_[3 * std::size_t(kx)];
+      const int q0 = run[0], q1 = run[1];
+      if (q0 >= q1) continue;  // (also when the offset reaches no stratum)
       float* w = &weightX_[std::size_t(kx) * ringStride];
-      // Read only for the sample pixels qx = px + k of output pixels px.
-      const int q0 = std::max(0, pixels_.x0 + k - samplePixels_.x0);
-      const int q1 = std::min(sampleW, pixels_.x1 + k - samplePixels_.x0);
-      if (q0 >= q1) continue;
-      if (denseX[std::size_t(kx)]) {
+      if (run[2]) {
         const float* centres = &weightCentre_[std::size_t(kx) * (std::size_t(strataW_) + kSamplePad)];
         const int c0 = q0 * xs_, c1 = q1 * xs_;
         for (int r = ra; r <= rb; ++r) {

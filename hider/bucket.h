@@ -234,6 +234,7 @@ class Bucket {
   std::vector<int> reachX_, reachY_;      // per pixel offset: first and last strata column (row) in the support
   std::vector<std::uint8_t> occupied_;   // per sample pixel: a sample holds a point (Resolve)
   std::vector<float> weightCentre_;       // Resolve scratch: per x offset and strata column of a run, its pixel's centre
+  std::vector<int> weightRunX_;           // Resolve scratch: per x offset the sample pixels [q0, q1) it is read for, dense
   std::vector<float> strataBound_;        // Resolve scratch: per strata column least, greatest x; per row y
   bool depthReject_ = true;
   // Occluded's per sample pixel bound: at least the farthest opaque depth

@@ -218,6 +218,10 @@ bool TiffWriter::EncodeStrip(int s, const void* rows, std::vector<unsigned char>
   }
   const int height = RowsOf(s);
   std::unique_ptr<StripEncoder> encoder;
+  auto failed = [&] {  // libtiff's reason, or ours
+    if (error) *error = encoder->reason.empty() ? std::string("cannot encode the file") : encoder->reason;
+    return false;
+  };
   {
     std::lock_guard<std::mutex> lock(encodersMutex_);
     for (std::size_t k = 0; k < encoders_.size(); ++k)
@@ -241,10 +245,7 @@ bool TiffWriter::EncodeStrip(int s, const void* rows, std::vector<unsigned char>
     one.fullWidth = one.width;
     one.fullHeight = one.height;
     one.x = one.y = 0;
-    if (!encoder->tif || !SetTags(encoder->tif, one)) {
-      if (error) *error = encoder->reason.empty() ? std::string("cannot encode the file") : encoder->reason;
-      return false;
-    }
+    if (!encoder->tif || !SetTags(encoder->tif, one)) return failed();
     encoder->headerBytes = encoder->memory.bytes.size();
   }
   MemoryFile& memory = encoder->memory;
@@ -261,11 +262,7 @@ bool TiffWriter::EncodeStrip(int s, const void* rows, std::vector<unsigned char>
       out->assign(memory.bytes.begin() + std::ptrdiff_t(offset),
                   memory.bytes.begin() + std::ptrdiff_t(offset + count));
   }
-  if (!ok) {
-    // A failed encoder is not reused.
-    if (error) *error = encoder->reason.empty() ? std::string("cannot encode the file") : encoder->reason;
-    return false;
-  }
+  if (!ok) return failed();  // (a failed encoder is not reused)
   std::lock_guard<std::mutex> lock(encodersMutex_);
   encoders_.push_back(std::move(encoder));
   return true;

@@ -118,6 +118,22 @@ bool IntegralFloat(float f, int* out) {
   return true;
 }
 
+// A parameter read without a declaration, typed integer: its numbers
+// become its integers; false, with *bad the first, when one is not integral.
+bool FloatsToInts(Parameter& p, float* bad) {
+  p.ints.reserve(p.floats.size());
+  for (float f : p.floats) {
+    int asInt = 0;
+    if (!IntegralFloat(f, &asInt)) {
+      *bad = f;
+      return false;
+    }
+    p.ints.push_back(asInt);
+  }
+  p.floats.clear();
+  return true;
+}
+
 bool IsFile(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
@@ -837,19 +853,11 @@ bool Parser::ReadWrittenValue(Parameter& p, int line) {
     return true;
   }
   p.decl = decl;
-  if (decl.type != DataType::Integer) return true;
-  p.ints.reserve(p.floats.size());
-  for (float f : p.floats) {
-    int asInt = 0;
-    if (!IntegralFloat(f, &asInt)) {
-      Fail(line, std::string(RequestName(req_.id)) + ": parameter " + Quote(p.name) +
-                     ": expected an integer, found " + FormatFloat(f));
-      return false;
-    }
-    p.ints.push_back(asInt);
-  }
-  p.floats.clear();
-  return true;
+  float bad = 0.0f;
+  if (decl.type != DataType::Integer || FloatsToInts(p, &bad)) return true;
+  Fail(line, std::string(RequestName(req_.id)) + ": parameter " + Quote(p.name) + ": expected an integer, found " +
+                 FormatFloat(bad));
+  return false;
 }
 
 void Parser::WarnOncePerRender(const std::string& key, const Location& loc,
@@ -1037,17 +1045,11 @@ bool Parser::TypeReplayed(Request& r) {
     };
     if (decl.type == DataType::String && numbers) return mismatch("strings", "a number");
     if (decl.type != DataType::String && strings) return mismatch("numbers", "a string");
-    if (decl.type == DataType::Integer) {
-      for (float f : p.floats) {
-        int asInt = 0;
-        if (!IntegralFloat(f, &asInt)) {
-          Fail(r.loc, std::string(RequestName(r.id)) + ": parameter " + Quote(p.name) +
-                          ": expected an integer, found " + FormatFloat(f));
-          return false;
-        }
-        p.ints.push_back(asInt);
-      }
-      p.floats.clear();
+    float bad = 0.0f;
+    if (decl.type == DataType::Integer && !FloatsToInts(p, &bad)) {
+      Fail(r.loc, std::string(RequestName(r.id)) + ": parameter " + Quote(p.name) + ": expected an integer, found " +
+                      FormatFloat(bad));
+      return false;
     }
     if (decl.type == DataType::Color) decl.colorSamples = colorSamples_;
     p.decl = decl;
@@ -1084,8 +1086,11 @@ void Parser::ReadArchive(const Request& r) {
                           " requests replayed from archives; stopping");
         break;
       }
+      // (Only when one of its names undeclared then is declared now: the
+      // request is copied to be typed.)
       bool untyped = false;
-      for (const Parameter& param : recorded.params) untyped = untyped || !param.declared;
+      for (const Parameter& param : recorded.params)
+        untyped = untyped || (!param.declared && decls_.Find(param.name) != nullptr);
       if (untyped) {
         // An inline archive is read again where it is replayed: a name
         // declared since it was recorded is typed now (so the request means

@@ -578,7 +578,7 @@ bool Renderer::WouldPlan(const Piece& piece) const {
   const Bound3 b = dicer_->WidenedBound(piece);
   if (dicer_->Culled(b)) return false;
   int nu = 0, nv = 0;
-  if (piece.prim->Diceable() && piece.prim->FixedDice(&nu, &nv)) return false;
+  if (piece.prim->FixedDice(&nu, &nv)) return false;
   return dicer_->Plans(piece, dicer_->SpansEye(b));
 }
 
