@@ -160,6 +160,12 @@ struct LeafDice {
   }
 };
 
+/// The micropolygons a piece asks for at its measure (0 when not parametric).
+double Asked(const Piece& piece, const RootDensity& d) {
+  const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(piece.prim.get());
+  return LeafDice{surface, d.rawU, d.rawV}.Micropolygons();
+}
+
 /// Two parts whose sides meet: along u at v = line (or along v at u =
 /// line), over [lo, hi] of the other parameter; a's side is the one below.
 struct SharedEdge {
@@ -1018,6 +1024,11 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     const double c = std::max(1.0, std::ceil(raw - 1e-9));
     return binary ? PowerOfTwoAtLeast(c) : c;
   };
+  // The most micropolygons the plan's leaves dice together (the budget of
+  // its root, below).
+  const double budget =
+      std::min(MicropolygonBudget(root), std::max(kMinBudget, kBudgetScreens * 16.0 * s_.imagePixels));
+  double leavesAsk = 0.0;  // what the leaves so far ask, before the budget scales them
   level.push_back(std::move(root));
   int splitsLeft = kEyeSplitBudget;
   std::vector<std::shared_ptr<const RootDensity>> measures;
@@ -1035,22 +1046,17 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     allowed.assign(level.size(), 0);
     halves.resize(level.size());
     // Each piece's measure and, in front of the eye, whether it asks to be
-    // halved (its halves made here too, in parallel).
-    auto measure = [&](size_t i) {
-      const Bound3 b = WidenedBound(level[i]);
-      // Against the whole image, not the crop window: what a plan splits
-      // and how its leaves meet must not depend on the crop (a farm tile
-      // dices as the whole render does); leaves off the crop are culled
-      // when they are processed.
-      culledAt[i] = Culled(b, true);
-      spansAt[i] = !culledAt[i] && SpansEye(b);
+    // halved (its halves made here too, in parallel), at `scale` of the
+    // rate it measures along u and v.
+    auto decide = [&](size_t i, double scale) {
+      halve[i] = allowed[i] = 0;
       halves[i].clear();
-      if (culledAt[i] || spansAt[i]) return;
-      const RootDensity& d = *(measures[i] = MeasureRoot(level[i], false, rate, testGrids_.local()));
+      if (!measures[i]) return;
+      const RootDensity& d = *measures[i];
       const auto* surface = dynamic_cast<const primitives::ParametricSurface*>(level[i].prim.get());
       if (!surface) return;
       const primitives::ParamRange& r = surface->Range();
-      const double nu = count(d.rawU * (r.u1 - r.u0)), nv = count(d.rawV * (r.v1 - r.v0));
+      const double nu = count(d.rawU * scale * (r.u1 - r.u0)), nv = count(d.rawV * scale * (r.v1 - r.v0));
       // Halved while it asks for more than a grid, or while its rate
       // varies so much across it that halving saves a good share. A piece
       // that blur dices coarser takes grids of at most kBlurredGridSize:
@@ -1071,7 +1077,34 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
         allowed[i] = sides.Allow(halves[i], 0);
       }
     };
+    auto measure = [&](size_t i) {
+      const Bound3 b = WidenedBound(level[i]);
+      // Against the whole image, not the crop window: what a plan splits
+      // and how its leaves meet must not depend on the crop (a farm tile
+      // dices as the whole render does); leaves off the crop are culled
+      // when they are processed.
+      culledAt[i] = Culled(b, true);
+      spansAt[i] = !culledAt[i] && SpansEye(b);
+      if (!culledAt[i] && !spansAt[i]) measures[i] = MeasureRoot(level[i], false, rate, testGrids_.local());
+      decide(i, 1.0);
+    };
     ForEachPart(level.size(), measure);
+    // Past the budget, every leaf is diced coarser in the end (planScale
+    // below): a piece is halved only while it asks for more than a grid at
+    // the scale the plan's ask so far already implies. (A piece whose halves
+    // each ask as much as it does, as a flatness need capped at the longest
+    // edge does, would otherwise be halved to kPlanPieces leaves.)
+    {
+      double ask = leavesAsk;
+      for (size_t i = 0; i < level.size(); ++i)
+        if (measures[i]) ask += Asked(level[i], *measures[i]);
+      if (ask > budget) {
+        const double scale = std::sqrt(budget / ask);
+        ForEachPart(level.size(), [&](size_t i) {
+          if (halve[i]) decide(i, scale);
+        });
+      }
+    }
     {
       size_t halfCount = 0, leafCount = 0;
       for (size_t i = 0; i < level.size(); ++i) {
@@ -1109,6 +1142,7 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
       if (spans) p.eyeSplits = kEyeSplitLimit;  // diced across the plane, clipped
       p.root = nullptr;
       spanning.push_back(spans);
+      leavesAsk += Asked(p, *d);
       measured.push_back(std::move(d));
       leaves.push_back(std::move(p));
     }
@@ -1131,9 +1165,6 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   for (const LeafDice& l : dice) total += l.Micropolygons();
   // (and at most kBudgetScreens screens at 16 micropolygons per pixel,
   // whatever tiny shading rate asks for more)
-  const double budget = leaves.empty() ? 0.0
-                                       : std::min(MicropolygonBudget(leaves.front()),
-                                                  std::max(kMinBudget, kBudgetScreens * 16.0 * s_.imagePixels));
   double planScale = 1.0;
   if (total > budget) {
     planScale = std::sqrt(budget / total);

@@ -108,6 +108,29 @@ TEST(ExtremeNumbers, AControlPointFarBehindMakesNoHugeMicropolygons) {
   EXPECT_LE(image.stats.micropolygons, uint64_t(64 * w * h) * 2);
 }
 
+TEST(ExtremeNumbers, APlanPastItsBudgetStopsHalvingWhenItsPiecesFitAGrid) {
+  // The spiked patch seen orthographically (fuzz_render found it with the
+  // Projection request broken, RISpec's default): the spike runs along the
+  // view, and every piece near it, however small, asks for the flatness of
+  // a chord 1e11 long seen side on, capped at the longest edge a measure
+  // believes. Each half then asked as much as the whole, and the plan was
+  // halved to its 65536 pieces (82 s under the sanitizers) to be diced at
+  // its budget's scale anyway. At that scale a piece fits a grid once the
+  // plan has budget / gridsize of them: the budget here is 64 images of
+  // 32 x 24 micropolygons, 49152, in grids of 256, so about 192 pieces; at
+  // most twice the budget over kMinUnevenSplit (64) even if every piece
+  // were halved for its uneven rate.
+  std::string rib = SpikedPatch(32, 24);
+  const size_t at = rib.find("Projection");
+  rib.replace(at, rib.find('\n', at) - at, "Projection \"orthographic\"");
+  const RenderedImage image = pipelinetest::Render(rib);
+  EXPECT_EQ(image.errors, 0) << image.FirstLine();
+  EXPECT_EQ(image.renders, 1);
+  EXPECT_LE(image.stats.splits, 2u * 49152u / 64u);
+  EXPECT_GT(image.AlphaSum(), 0.0);
+  EXPECT_LE(image.stats.micropolygons, uint64_t(64 * 32 * 24) * 2);
+}
+
 TEST(ExtremeNumbers, TextureLookupCountsAndWidthsAreBoundedWithAWarning) {
   // shadow() with "samples" [1e38] ran for many seconds per grid.
   const std::string dir = pipelinetest::ShaderDir(
