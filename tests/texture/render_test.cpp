@@ -18,12 +18,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// A scratch folder for the maps of one test program, removed when it ends.
+struct ScratchDir {
+    fs::path path = fs::temp_directory_path() / ("reyes-texture-render-" + std::to_string(::getpid()));
+    ScratchDir() { fs::create_directories(path); }
+    ~ScratchDir() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+};
+
 std::string Dir() {
-    static const std::string dir = [] {
-        fs::path p = fs::temp_directory_path() / ("reyes-texture-render-" + std::to_string(::getpid()));
-        fs::create_directories(p);
-        return p.string();
-    }();
+    static const ScratchDir scratch;
+    static const std::string dir = scratch.path.string();
     return dir;
 }
 

@@ -21,13 +21,19 @@ namespace fs = std::filesystem;
 using slvm::texture::TextureSystem;
 using slvm::vm::TextureParams;
 
-/// A scratch folder for the maps of one test program.
+/// A scratch folder for the maps of one test program, removed when it ends.
+struct ScratchDir {
+    fs::path path = fs::temp_directory_path() / ("reyes-texture-test-" + std::to_string(::getpid()));
+    ScratchDir() { fs::create_directories(path); }
+    ~ScratchDir() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+};
+
 const std::string& Dir() {
-    static const std::string dir = [] {
-        fs::path p = fs::temp_directory_path() / ("reyes-texture-test-" + std::to_string(::getpid()));
-        fs::create_directories(p);
-        return p.string();
-    }();
+    static const ScratchDir scratch;
+    static const std::string dir = scratch.path.string();
     return dir;
 }
 
