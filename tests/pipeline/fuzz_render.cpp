@@ -3,9 +3,13 @@
 // overflow (with the sanitizers), whatever the numbers in it (1e38, NaN,
 // huge counts). The renderer bounds what a scene asks for itself; the only
 // thing this harness changes is the image: at most 16 x 16 pixels, 2 x 2
-// samples and micropolygons of a pixel, so that one input renders in
-// milliseconds and a slow input is a real finding (libFuzzer's -timeout),
-// not a large image. Nothing is
+// samples and micropolygons of a pixel, and grids of at least such an
+// image's 256 micropolygons ("gridsize" 1 makes each micropolygon a grid of
+// its own, measured and planned alone: bounded by the micropolygon budget,
+// yet 2 s for the spiked patch in a release build and a hundred times that
+// under the sanitizers, for each primitive of an input), so that one input
+// renders in milliseconds and a slow input is a real finding (libFuzzer's
+// -timeout), not a large image or a fine grid. Nothing is
 // written: no displays, no Make* files, no archives read from disk.
 
 #include <tbb/global_control.h>
@@ -23,6 +27,8 @@
 #include "rib/parser.h"
 
 namespace {
+
+constexpr int kMinGridSize = 256;
 
 class NullSink : public rib::DiagnosticSink {
  protected:
@@ -52,6 +58,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         o.yResolution = std::clamp(o.yResolution, 1, 16);
         o.xSamples = std::min(o.xSamples, 2.0f);
         o.ySamples = std::min(o.ySamples, 2.0f);
+        if (o.GridSize() < kMinGridSize)
+          if (const rib::Parameter* given = o.user.Find("limits", "gridsize")) {
+            rib::Parameter coarser = *given;
+            for (int& n : coarser.ints) n = kMinGridSize;
+            for (float& n : coarser.floats) n = float(kMinGridSize);
+            o.user.Set("limits", coarser);
+          }
         small.spaces = reyes::BuildSpaceTable(o, scene->spaces.cameraFromWorld, scene->spaces.cameraFromNamed);
         // Micropolygons no finer than a pixel: the renderer's budget scales
         // with the image at the shading rate, and must be met in time.
