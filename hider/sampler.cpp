@@ -33,29 +33,52 @@ inline void UnitFloatsFrom(std::uint32_t streamHash, int from, int n, float* out
 }
 
 #if defined(__x86_64__)
+typedef std::uint32_t U32x8 __attribute__((vector_size(32)));
+typedef std::int32_t I32x8 __attribute__((vector_size(32)));
+typedef float F32x8 __attribute__((vector_size(32)));
+
+// HashU32Lanes over eight lanes, written out for AVX2 (a function built
+// for another target is not inlined into these).
+__attribute__((target("avx2"), always_inline)) inline U32x8 HashU32x8(U32x8 a) {
+  a ^= a >> 16;
+  a *= 0x7feb352dU;
+  a ^= a >> 15;
+  a *= 0x846ca68bU;
+  a ^= a >> 16;
+  return a;
+}
+
 // The same eight at a time with AVX2's lane multiply, for the groups of
-// eight; returns where it stopped. (HashU32Lanes written out: a function
-// built for another target is not inlined here.)
+// eight; returns where it stopped.
 __attribute__((target("avx2"))) int UnitFloatsAvx2(std::uint32_t streamHash, int n, float* out) {
-  typedef std::uint32_t U32x8 __attribute__((vector_size(32)));
-  typedef std::int32_t I32x8 __attribute__((vector_size(32)));
-  typedef float F32x8 __attribute__((vector_size(32)));
   U32x8 index = U32x8{0, 1, 2, 3, 4, 5, 6, 7} * 0xc2b2ae35U + 0x27d4eb2fU;
   const std::uint32_t step = 8u * 0xc2b2ae35U;
   int i = 0;
   for (; i + 8 <= n; i += 8) {
-    U32x8 a = streamHash ^ index;
-    a ^= a >> 16;
-    a *= 0x7feb352dU;
-    a ^= a >> 15;
-    a *= 0x846ca68bU;
-    a ^= a >> 16;
-    const U32x8 h = a >> 8;
+    const U32x8 h = HashU32x8(streamHash ^ index) >> 8;
     const F32x8 f = __builtin_convertvector(I32x8(h), F32x8) * (1.0f / 16777216.0f);
     std::memcpy(out + i, &f, sizeof f);
     index += step;
   }
   return i;
+}
+
+// The first four of two streams at once, lanes 0-3 of streamA into a and
+// 4-7 of streamB into b (the same integers and floats as UnitFloatsFrom):
+// a pixel of up to four samples hashes its x and y jitter in one step.
+__attribute__((target("avx2"))) void UnitFloatPairAvx2(std::uint32_t streamA, std::uint32_t streamB, float* a,
+                                                        float* b) {
+  const U32x8 index = U32x8{0, 1, 2, 3, 0, 1, 2, 3} * 0xc2b2ae35U + 0x27d4eb2fU;
+  const U32x8 streams = {streamA, streamA, streamA, streamA, streamB, streamB, streamB, streamB};
+  const U32x8 h = HashU32x8(streams ^ index) >> 8;
+  const F32x8 f = __builtin_convertvector(I32x8(h), F32x8) * (1.0f / 16777216.0f);
+  std::memcpy(a, &f, 4 * sizeof(float));
+  std::memcpy(b, reinterpret_cast<const float*>(&f) + 4, 4 * sizeof(float));
+}
+
+bool HasAvx2() {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
 }
 #endif
 
@@ -65,8 +88,7 @@ __attribute__((target("avx2"))) int UnitFloatsAvx2(std::uint32_t streamHash, int
 inline void UnitFloats(std::uint32_t streamHash, int n, float* out) {
   int from = 0;
 #if defined(__x86_64__)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) from = UnitFloatsAvx2(streamHash, n, out);
+  if (HasAvx2()) from = UnitFloatsAvx2(streamHash, n, out);
 #endif
   UnitFloatsFrom(streamHash, from, n, out);
 }
@@ -91,8 +113,15 @@ struct PixelJitter {
     jy = jx + room;
     xBelow = jy + room;
     const std::uint32_t pixelHash = HashPixelBase(px, py);
-    UnitFloats(HashStream(pixelHash, 0), n, jx);
-    UnitFloats(HashStream(pixelHash, 1), n, jy);
+#if defined(__x86_64__)
+    if (n <= 4 && HasAvx2()) {
+      UnitFloatPairAvx2(HashStream(pixelHash, 0), HashStream(pixelHash, 1), jx, jy);
+    } else
+#endif
+    {
+      UnitFloats(HashStream(pixelHash, 0), n, jx);
+      UnitFloats(HashStream(pixelHash, 1), n, jy);
+    }
     const float invXs = 1.0f / float(xs);
     for (int i = 0; i < xs; ++i) xBelow[i] = NextBelow(float(px) + float(i + 1) * invXs);
   }

@@ -87,7 +87,7 @@ namespace {
 // stratum's upper edge. 2, 6, 8, 10 and 16 samples a pixel: the jitter
 // four, eight (AVX2) and eight then four at a time.
 TEST(PixelSampler, PositionsFollowTheHashRuleAndGeneratePositionsAgrees) {
-  for (int xs : {1, 3, 4, 5, 8}) {
+  for (int xs : {1, 2, 3, 4, 5, 8}) {
     hider::PixelSampler sampler(xs, 2);
     std::vector<hider::PixelSample> full(std::size_t(xs * 2)), pos(std::size_t(xs * 2));
     for (int py = -40; py < 40; py += 7) {
