@@ -37,8 +37,9 @@ typedef std::uint32_t U32x8 __attribute__((vector_size(32)));
 typedef std::int32_t I32x8 __attribute__((vector_size(32)));
 typedef float F32x8 __attribute__((vector_size(32)));
 
-// HashU32Lanes over eight lanes, written out for AVX2 (a function built
-// for another target is not inlined into these).
+// HashU32Lanes over eight lanes, written out for AVX2: the template, built
+// for the default target, would take and return a 256-bit vector without
+// AVX (-Wpsabi: an ABI change), so it is not called here.
 __attribute__((target("avx2"), always_inline)) inline U32x8 HashU32x8(U32x8 a) {
   a ^= a >> 16;
   a *= 0x7feb352dU;
