@@ -247,6 +247,7 @@ int Run(const CommandLine& cmd) {
         reyes::RenderSettings settings;
         settings.cancel = &interrupted;
         settings.progress = cmd.progress && !cmd.quiet;
+        settings.dicingRatio = cmd.stats;
         if (cmd.Profiling()) settings.profile = &profile;
         if (cmd.crop.size() == 4) {
           settings.overrideCrop = true;

@@ -798,7 +798,7 @@ ShadedPiece Renderer::DiceShade(ReadyPiece& ready) {
           return out;
         }
         out.actual = RangeOf(x0, y0, x1, y1);
-        if (!piece.spansEye) {
+        if (!piece.spansEye && settings_.dicingRatio) {
           measuredMicropolygons_ += static_cast<uint64_t>(nu) * static_cast<uint64_t>(nv);
           // (A grid stretched to huge raster areas counts at most 2^62: the
           // conversion of a larger double is undefined.)

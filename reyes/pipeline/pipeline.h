@@ -269,6 +269,9 @@ struct RenderSettings {
   /// bucket already holds is not diced or shaded for it. Off only to check
   /// that it changes nothing visible (tests); the image is the same either way.
   bool occlusionCulling = true;
+  /// Each grid's raster area is summed for RenderStats' dicing ratio
+  /// (`reyes --stats`); off, the ratio reads 0 and no grid pays for it.
+  bool dicingRatio = true;
   /// Pieces a bucket's hide step dices and shades at once, in parallel (at
   /// most kMaxShadeBatch); 1 takes them one at a time (tests compare the two).
   int shadeBatch = 2;

@@ -213,6 +213,28 @@ TEST(Dicing, EachGridDicesAtTheRateItsOwnSizeOnScreenNeeds) {
   EXPECT_LE(double(image.stats.micropolygons), double(reyes::kDefaultGridSize) * double(image.stats.grids));
 }
 
+TEST(Dicing, TheDicingRatioIsTheMicropolygonsOverTheAreaAndCostsNothingUnasked) {
+  // The strip above: its raster area, 16382 pixels, in closed form. The
+  // ratio --stats prints is the micropolygons over that area at ShadingRate
+  // 1 (the grids' area is their polygons', a little inside the curved
+  // strip's: within 1%). Not asked for (reyes without --stats), no grid's
+  // area is measured and the ratio reads 0; the image is the same.
+  const double area = (1.0 - 1e-4) * 128.0 * 128.0;
+  const std::string rib =
+      "Format 256 256 1\nPixelSamples 2 2\nPixelFilter \"box\" 1 1\nProjection \"perspective\" \"fov\" [90]\n"
+      "ShadingRate 1\nWorldBegin\nSurface \"constant\"\n"
+      "Patch \"bilinear\" \"P\" [-1 -1 1  1 -1 1  -1 -1 100  1 -1 100]\nWorldEnd\n";
+  pipelinetest::RenderOptions how;
+  const Image measured = pipelinetest::RenderClean(rib, how);
+  EXPECT_NEAR(measured.stats.DicingRatio(), double(measured.stats.micropolygons) / area,
+              0.01 * double(measured.stats.micropolygons) / area);
+  how.dicingRatio = false;
+  const Image unmeasured = pipelinetest::RenderClean(rib, how);
+  EXPECT_EQ(unmeasured.stats.DicingRatio(), 0.0);
+  EXPECT_EQ(unmeasured.stats.micropolygons, measured.stats.micropolygons);
+  EXPECT_EQ(unmeasured.rgba, measured.rgba);
+}
+
 TEST(Dicing, SilhouettesStayRoundAtACoarseShadingRate) {
   // Orthographic [-1,1]^2 over 128 pixels, a sphere of radius 0.6 (38.4 px)
   // seen from the side, at ShadingRate 16 (micropolygons 4 px across). On

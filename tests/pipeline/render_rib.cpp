@@ -54,6 +54,7 @@ RenderedImage Render(const std::string& rib, const RenderOptions& how) {
         settings.profile = how.profile;
         settings.onGrid = how.onGrid;
         settings.occlusionCulling = how.occlusionCulling;
+        settings.dicingRatio = how.dicingRatio;
         settings.shadeBatch = how.shadeBatch;
         settings.overrideCrop = how.overrideCrop;
         for (int k = 0; k < 4; ++k) settings.cropWindow[k] = how.cropWindow[k];

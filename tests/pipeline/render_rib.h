@@ -42,6 +42,7 @@ struct RenderOptions {
   std::function<void(const reyes::Grid&)> onGrid;  ///< RenderSettings::onGrid
   bool writeDisplays = false;                      ///< also write the RIB's Displays (shadow passes)
   bool occlusionCulling = true;                    ///< RenderSettings::occlusionCulling
+  bool dicingRatio = true;                         ///< RenderSettings::dicingRatio
   int shadeBatch = 2;                              ///< RenderSettings::shadeBatch
   bool overrideCrop = false;                       ///< RenderSettings::overrideCrop and cropWindow
   float cropWindow[4] = {0, 1, 0, 1};
