@@ -1024,8 +1024,9 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
     const double c = std::max(1.0, std::ceil(raw - 1e-9));
     return binary ? PowerOfTwoAtLeast(c) : c;
   };
-  // The most micropolygons the plan's leaves dice together (the budget of
-  // its root, below).
+  // The most micropolygons the plan's leaves dice together: the budget of
+  // its root, and at most kBudgetScreens screens at 16 micropolygons per
+  // pixel, whatever tiny shading rate asks for more.
   const double budget =
       std::min(MicropolygonBudget(root), std::max(kMinBudget, kBudgetScreens * 16.0 * s_.imagePixels));
   double leavesAsk = 0.0;  // what the leaves so far ask, before the budget scales them
@@ -1163,8 +1164,6 @@ void Dicer::Plan(Piece root, std::vector<Piece>& stack) {
   // All the parts together dice at most the budget of one root.
   double total = 0.0;
   for (const LeafDice& l : dice) total += l.Micropolygons();
-  // (and at most kBudgetScreens screens at 16 micropolygons per pixel,
-  // whatever tiny shading rate asks for more)
   double planScale = 1.0;
   if (total > budget) {
     planScale = std::sqrt(budget / total);
