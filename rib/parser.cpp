@@ -134,6 +134,12 @@ bool FloatsToInts(Parameter& p, float* bad) {
   return true;
 }
 
+// The error of a parameter whose number `bad` is not integral.
+std::string NotAnInteger(RequestId id, const std::string& name, float bad) {
+  return std::string(RequestName(id)) + ": parameter " + Quote(name) + ": expected an integer, found " +
+         FormatFloat(bad);
+}
+
 bool IsFile(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
@@ -855,8 +861,7 @@ bool Parser::ReadWrittenValue(Parameter& p, int line) {
   p.decl = decl;
   float bad = 0.0f;
   if (decl.type != DataType::Integer || FloatsToInts(p, &bad)) return true;
-  Fail(line, std::string(RequestName(req_.id)) + ": parameter " + Quote(p.name) + ": expected an integer, found " +
-                 FormatFloat(bad));
+  Fail(line, NotAnInteger(req_.id, p.name, bad));
   return false;
 }
 
@@ -1047,8 +1052,7 @@ bool Parser::TypeReplayed(Request& r) {
     if (decl.type != DataType::String && strings) return mismatch("numbers", "a string");
     float bad = 0.0f;
     if (decl.type == DataType::Integer && !FloatsToInts(p, &bad)) {
-      Fail(r.loc, std::string(RequestName(r.id)) + ": parameter " + Quote(p.name) + ": expected an integer, found " +
-                      FormatFloat(bad));
+      Fail(r.loc, NotAnInteger(r.id, p.name, bad));
       return false;
     }
     if (decl.type == DataType::Color) decl.colorSamples = colorSamples_;

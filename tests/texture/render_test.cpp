@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "tests/hider/image_files.h"
 #include "tests/pipeline/render_rib.h"
 
 namespace {
@@ -19,17 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 /// A scratch folder for the maps of one test program, removed when it ends.
-struct ScratchDir {
-    fs::path path = fs::temp_directory_path() / ("reyes-texture-render-" + std::to_string(::getpid()));
-    ScratchDir() { fs::create_directories(path); }
-    ~ScratchDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-};
-
 std::string Dir() {
-    static const ScratchDir scratch;
+    static const hidertest::ScopedDir scratch("texture_render");
     static const std::string dir = scratch.path.string();
     return dir;
 }

@@ -13,6 +13,7 @@
 
 #include "slvm/texture/make_texture.h"
 #include "slvm/texture/texture_system.h"
+#include "tests/hider/image_files.h"
 #include "tests/vm/vm_test_util.h"
 
 namespace {
@@ -22,17 +23,8 @@ using slvm::texture::TextureSystem;
 using slvm::vm::TextureParams;
 
 /// A scratch folder for the maps of one test program, removed when it ends.
-struct ScratchDir {
-    fs::path path = fs::temp_directory_path() / ("reyes-texture-test-" + std::to_string(::getpid()));
-    ScratchDir() { fs::create_directories(path); }
-    ~ScratchDir() {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-    }
-};
-
 const std::string& Dir() {
-    static const ScratchDir scratch;
+    static const hidertest::ScopedDir scratch("texture");
     static const std::string dir = scratch.path.string();
     return dir;
 }
